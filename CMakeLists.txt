@@ -1,0 +1,84 @@
+cmake_minimum_required(VERSION 3.20)
+project(vdbake VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(VDBAKE_SANITIZE "Build with ASan/UBSan" OFF)
+option(VDBAKE_BENCH "Build the Google Benchmark binaries" ON)
+
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Imath REQUIRED)
+find_package(OpenEXR REQUIRED)
+find_package(PNG REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(hwy REQUIRED)
+
+# Our own code is warning-clean; third-party headers come in as SYSTEM.
+set(VDBAKE_WARNINGS -Wall -Wextra -Werror)
+# Bit-exact results across machines: no FMA contraction behind our back.
+set(VDBAKE_FP -ffp-contract=off)
+if(VDBAKE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Kernels and recipe code: no OpenVDB headers here, so they compile fast.
+add_library(vdbake_core STATIC
+  src/noise/noise_simd.cpp
+  src/noise/noise_reference.cpp
+  src/field/expr_lexer.cpp
+  src/field/expr_parser.cpp
+  src/field/expr_node.cpp
+  src/field/nodes_noise.cpp
+  src/field/nodes_pattern.cpp
+  src/field/registry.cpp
+  src/field/program.cpp
+  src/field/color_ramp.cpp
+  src/recipe/toml_util.cpp
+  src/recipe/recipe.cpp
+  src/recipe/suggest.cpp
+  src/recipe/hash.cpp
+)
+target_include_directories(vdbake_core PUBLIC src)
+target_compile_options(vdbake_core PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
+target_link_libraries(vdbake_core PUBLIC hwy::hwy tomlplusplus::tomlplusplus TBB::tbb)
+
+# Everything that touches OpenVDB / OpenEXR.
+add_library(vdbake_vdb STATIC
+  src/bake/baker.cpp
+  src/bake/memory_estimate.cpp
+  src/bake/progress.cpp
+  src/io/atomic_file.cpp
+  src/io/vdb_file.cpp
+  src/io/slice.cpp
+  src/io/exr_writer.cpp
+  src/io/png_writer.cpp
+)
+target_include_directories(vdbake_vdb PUBLIC src)
+target_compile_options(vdbake_vdb PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
+target_link_libraries(vdbake_vdb PUBLIC vdbake_core OpenVDB::openvdb TBB::tbb Imath::Imath
+  OpenEXR::OpenEXR PNG::PNG)
+
+add_executable(vdbake
+  src/cli/main.cpp
+  src/cli/cmd_bake.cpp
+  src/cli/cmd_list.cpp
+  src/cli/cmd_info.cpp
+  src/cli/cmd_slice.cpp
+)
+target_compile_options(vdbake PRIVATE ${VDBAKE_WARNINGS})
+target_compile_definitions(vdbake PRIVATE VDBAKE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(vdbake PRIVATE vdbake_vdb CLI11::CLI11)
+set_target_properties(vdbake PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_compile_definitions(vdbake_vdb PUBLIC VDBAKE_VERSION_STRING="${PROJECT_VERSION}")
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,36 @@
+// One evaluation batch: an 8x8x8 block of voxels, the size of a VDB leaf node.
+#pragma once
+
+#include <cstddef>
+
+namespace vdbake::field {
+
+constexpr int kBlockDim = 8;
+constexpr size_t kBlockSize = 512;  // kBlockDim^3
+
+/// World positions of one block in VDB leaf order: index = (i << 6) | (j << 3) | k for the
+/// voxel at (i, j, k) inside the leaf, so z varies fastest. Positions stay double so textures
+/// far from the origin keep their precision.
+struct BlockPositions {
+  alignas(64) double x[kBlockSize];
+  alignas(64) double y[kBlockSize];
+  alignas(64) double z[kBlockSize];
+  double time = 0.0;  ///< seconds; 0 for still bakes
+};
+
+/// What a node sees while it evaluates one block: the positions and the outputs of the fields
+/// the program evaluated before it (a node may read only its declared dependencies).
+class BlockContext {
+ public:
+  BlockContext(const BlockPositions& positions, const double* const* fields)
+      : mPositions(positions), mFields(fields) {}
+  const BlockPositions& positions() const { return mPositions; }
+  /// Output buffer (kBlockSize values) of the field with this program index.
+  const double* field(int index) const { return mFields[index]; }
+
+ private:
+  const BlockPositions& mPositions;
+  const double* const* mFields;
+};
+
+}  // namespace vdbake::field
