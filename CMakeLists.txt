@@ -43,6 +43,7 @@ add_library(vdbake_core STATIC
   src/field/program.cpp
   src/field/color_ramp.cpp
   src/recipe/toml_util.cpp
+  src/recipe/overrides.cpp
   src/recipe/recipe.cpp
   src/recipe/suggest.cpp
   src/recipe/hash.cpp
@@ -61,6 +62,7 @@ add_library(vdbake_vdb STATIC
   src/io/slice.cpp
   src/io/exr_writer.cpp
   src/io/png_writer.cpp
+  src/io/bake_output.cpp
 )
 target_include_directories(vdbake_vdb PUBLIC src)
 target_compile_options(vdbake_vdb PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
@@ -73,6 +75,7 @@ add_executable(vdbake
   src/cli/cmd_list.cpp
   src/cli/cmd_info.cpp
   src/cli/cmd_slice.cpp
+  src/cli/vdb_input.cpp
 )
 target_compile_options(vdbake PRIVATE ${VDBAKE_WARNINGS})
 target_compile_definitions(vdbake PRIVATE VDBAKE_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,194 @@
+#include "bake/baker.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <openvdb/tools/Prune.h>
+
+#include "bake/progress.h"
+#include "field/program.h"
+
+namespace vdbake {
+namespace {
+
+using FloatLeaf = openvdb::FloatTree::LeafNodeType;
+using ColorLeaf = openvdb::Vec3STree::LeafNodeType;
+using LeafMask = FloatLeaf::NodeMaskType;
+using field::kBlockDim;
+using field::kBlockSize;
+
+/// Leaves by (grid, leaf index): slot g * leafCount + i, null where grid g has nothing active.
+/// Flat arrays so a bake of millions of leaves costs two allocations, not two per leaf.
+struct LeafSlots {
+  std::vector<std::unique_ptr<FloatLeaf>> scalar;
+  std::vector<std::unique_ptr<ColorLeaf>> color;
+};
+
+class Baker {
+ public:
+  Baker(const Recipe& recipe) : mRecipe(recipe), mDomain(recipe.domain) {
+    for (int a = 0; a < 3; ++a) mLeafDims[a] = (mDomain.dims[a] + kBlockDim - 1) / kBlockDim;
+    // Grids that others mask by go first, so their active masks exist when the others need them.
+    for (int pass = 0; pass < 2; ++pass)
+      for (size_t g = 0; g < recipe.grids.size(); ++g)
+        if ((recipe.grids[g].mask < 0) == (pass == 0)) mGridOrder.push_back(static_cast<int>(g));
+  }
+
+  uint64_t leafCount() const {
+    return static_cast<uint64_t>(mLeafDims[0]) * static_cast<uint64_t>(mLeafDims[1]) *
+           static_cast<uint64_t>(mLeafDims[2]);
+  }
+
+  BakeResult run(const BakeOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    const uint64_t leaves = leafCount();
+    LeafSlots slots;
+    slots.scalar.resize(leaves * mRecipe.grids.size());
+    slots.color.resize(leaves * mRecipe.grids.size());
+    std::atomic<uint64_t> nonFinite{0};
+    tbb::enumerable_thread_specific<field::ProgramScratch> scratch;
+    auto body = [&](const tbb::blocked_range<uint64_t>& range) {
+      field::ProgramScratch& s = scratch.local();
+      uint64_t bad = 0;
+      for (uint64_t i = range.begin(); i != range.end(); ++i) {
+        bakeLeaf(i, s, bad, slots);
+        if (options.progress) options.progress->advance();
+      }
+      if (bad) nonFinite.fetch_add(bad, std::memory_order_relaxed);
+    };
+    const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+    tbb::task_arena arena(threads);
+    arena.execute([&] { tbb::parallel_for(tbb::blocked_range<uint64_t>(0, leaves, 16), body); });
+
+    BakeResult result = assemble(slots, options);
+    result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.stats.voxelsEvaluated = mDomain.voxelCount();
+    result.stats.leavesEvaluated = leaves;
+    result.stats.nonFinite = nonFinite.load();
+    return result;
+  }
+
+ private:
+  void bakeLeaf(uint64_t index, field::ProgramScratch& scratch, uint64_t& nonFinite,
+                LeafSlots& slots) const {
+    const int64_t lx = static_cast<int64_t>(index % static_cast<uint64_t>(mLeafDims[0]));
+    const int64_t ly = static_cast<int64_t>(index / static_cast<uint64_t>(mLeafDims[0]) % static_cast<uint64_t>(mLeafDims[1]));
+    const int64_t lz = static_cast<int64_t>(index / static_cast<uint64_t>(mLeafDims[0] * mLeafDims[1]));
+    const openvdb::Coord origin(static_cast<int>(lx * kBlockDim), static_cast<int>(ly * kBlockDim),
+                                static_cast<int>(lz * kBlockDim));
+    field::BlockPositions pos;
+    LeafMask inside;
+    for (size_t i = 0; i < kBlockSize; ++i) {
+      const int64_t ix = origin.x() + static_cast<int64_t>(i >> 6);
+      const int64_t iy = origin.y() + static_cast<int64_t>((i >> 3) & 7);
+      const int64_t iz = origin.z() + static_cast<int64_t>(i & 7);
+      pos.x[i] = mDomain.min[0] + (static_cast<double>(ix) + 0.5) * mDomain.voxelSize;
+      pos.y[i] = mDomain.min[1] + (static_cast<double>(iy) + 0.5) * mDomain.voxelSize;
+      pos.z[i] = mDomain.min[2] + (static_cast<double>(iz) + 0.5) * mDomain.voxelSize;
+      if (ix < mDomain.dims[0] && iy < mDomain.dims[1] && iz < mDomain.dims[2]) inside.setOn(static_cast<openvdb::Index>(i));
+    }
+    const double* const* fields = mRecipe.program->evaluate(pos, scratch);
+
+    const size_t n = mRecipe.grids.size();
+    const uint64_t leaves = leafCount();
+    std::vector<LeafMask> active(n);
+    alignas(64) float values[kBlockSize];
+    for (int g : mGridOrder) {
+      const GridSpec& spec = mRecipe.grids[g];
+      const double* v = fields[spec.field];
+      LeafMask& mask = active[g];
+      mask = spec.mask >= 0 ? active[spec.mask] : inside;
+      for (size_t i = 0; i < kBlockSize; ++i) {
+        float value = static_cast<float>(v[i]);
+        if (!std::isfinite(value)) {
+          if (inside.isOn(static_cast<openvdb::Index>(i))) ++nonFinite;
+          value = 0.0f;
+        }
+        values[i] = value;
+        if (spec.hasThreshold && !(value >= spec.threshold)) mask.setOff(static_cast<openvdb::Index>(i));
+      }
+      if (mask.isOff()) continue;
+      if (spec.kind == GridKind::kScalar) {
+        auto leaf = std::make_unique<FloatLeaf>(origin, 0.0f, false);
+        float* data = leaf->buffer().data();
+        for (size_t i = 0; i < kBlockSize; ++i) data[i] = mask.isOn(static_cast<openvdb::Index>(i)) ? values[i] : 0.0f;
+        leaf->setValueMask(mask);
+        slots.scalar[g * leaves + index] = std::move(leaf);
+      } else {
+        auto leaf = std::make_unique<ColorLeaf>(origin, openvdb::Vec3s(0.0f), false);
+        openvdb::Vec3s* data = leaf->buffer().data();
+        for (size_t i = 0; i < kBlockSize; ++i) {
+          if (!mask.isOn(static_cast<openvdb::Index>(i))) {
+            data[i] = openvdb::Vec3s(0.0f);
+            continue;
+          }
+          const field::Rgb c = spec.ramp.evaluate(values[i]);
+          data[i] = openvdb::Vec3s(c[0], c[1], c[2]);
+        }
+        leaf->setValueMask(mask);
+        slots.color[g * leaves + index] = std::move(leaf);
+      }
+    }
+  }
+
+  /// Attaches the leaves in slot order (deterministic), then collapses constant regions to tiles.
+  BakeResult assemble(LeafSlots& slots, const BakeOptions& options) const {
+    const uint64_t leaves = leafCount();
+    BakeResult result;
+    const auto transform = domainTransform(mDomain);
+    for (size_t g = 0; g < mRecipe.grids.size(); ++g) {
+      const GridSpec& spec = mRecipe.grids[g];
+      openvdb::GridBase::Ptr grid;
+      if (spec.kind == GridKind::kScalar) {
+        auto fg = openvdb::FloatGrid::create(0.0f);
+        auto& tree = fg->tree();
+        for (uint64_t i = 0; i < leaves; ++i)
+          if (auto& leaf = slots.scalar[g * leaves + i]) tree.addLeaf(leaf.release());
+        openvdb::tools::prune(tree);
+        fg->setGridClass(openvdb::GRID_FOG_VOLUME);
+        fg->setSaveFloatAsHalf(options.half || mRecipe.half);
+        grid = fg;
+      } else {
+        auto cg = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
+        auto& tree = cg->tree();
+        for (uint64_t i = 0; i < leaves; ++i)
+          if (auto& leaf = slots.color[g * leaves + i]) tree.addLeaf(leaf.release());
+        openvdb::tools::prune(tree);
+        cg->setSaveFloatAsHalf(options.half || mRecipe.half);
+        grid = cg;
+      }
+      grid->setName(spec.name);
+      grid->setTransform(transform->copy());
+      result.grids.push_back(grid);
+    }
+    return result;
+  }
+
+  const Recipe& mRecipe;
+  const Domain& mDomain;
+  int64_t mLeafDims[3];
+  std::vector<int> mGridOrder;
+};
+
+}  // namespace
+
+openvdb::math::Transform::Ptr domainTransform(const Domain& domain) {
+  auto xf = openvdb::math::Transform::createLinearTransform(domain.voxelSize);
+  xf->postTranslate(openvdb::Vec3d(domain.min[0] + 0.5 * domain.voxelSize,
+                                   domain.min[1] + 0.5 * domain.voxelSize,
+                                   domain.min[2] + 0.5 * domain.voxelSize));
+  return xf;
+}
+
+BakeResult bake(const Recipe& recipe, const BakeOptions& options) {
+  Baker baker(recipe);
+  return baker.run(options);
+}
+
+}  // namespace vdbake

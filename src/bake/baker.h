@@ -1,0 +1,39 @@
+// The bake: evaluates a recipe's program on every leaf of its domain in parallel and assembles
+// sparse OpenVDB grids from the leaf buffers.
+#pragma once
+
+#include <cstdint>
+#include <openvdb/openvdb.h>
+
+#include "recipe/recipe.h"
+
+namespace vdbake {
+
+class Progress;
+
+struct BakeOptions {
+  int threads = 0;       ///< 0: all cores
+  bool half = false;     ///< mark float grids to be saved as half
+  Progress* progress = nullptr;
+};
+
+struct BakeStats {
+  double seconds = 0;            ///< evaluation and assembly, no file output
+  uint64_t voxelsEvaluated = 0;  ///< domain voxels the program ran on
+  uint64_t leavesEvaluated = 0;
+  uint64_t nonFinite = 0;        ///< NaN/Inf field values replaced by 0 (policy: never in a grid)
+};
+
+struct BakeResult {
+  openvdb::GridPtrVec grids;  ///< in recipe order, named, classed and transformed
+  BakeStats stats;
+};
+
+/// Bakes every grid of `recipe`. Deterministic: the voxels do not depend on the thread count.
+BakeResult bake(const Recipe& recipe, const BakeOptions& options);
+
+/// The world transform of a recipe's grids: voxel size, index (0,0,0) at the centre of the
+/// domain's first voxel.
+openvdb::math::Transform::Ptr domainTransform(const Domain& domain);
+
+}  // namespace vdbake

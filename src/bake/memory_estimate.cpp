@@ -1,0 +1,62 @@
+#include "bake/memory_estimate.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace vdbake {
+
+uint64_t estimateBakeBytes(const Recipe& recipe) {
+  const Domain& d = recipe.domain;
+  double leaves = 1;
+  for (int a = 0; a < 3; ++a) leaves *= std::ceil(static_cast<double>(d.dims[a]) / 8.0);
+  double perLeaf = 0;
+  for (const auto& g : recipe.grids) {
+    const double valueBytes = g.kind == GridKind::kColor ? 12.0 : 4.0;
+    // Values, the value mask, origin and buffer bookkeeping, and the assembly slot pointer.
+    perLeaf += 512.0 * valueBytes + 64.0 + 32.0 + 16.0;
+  }
+  const double bytes = leaves * perLeaf;
+  return bytes >= 1.8e19 ? UINT64_MAX : static_cast<uint64_t>(bytes);
+}
+
+uint64_t defaultMemoryLimit() {
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long pageSize = sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || pageSize <= 0) return uint64_t{8} << 30;
+  return static_cast<uint64_t>(static_cast<double>(pages) * static_cast<double>(pageSize) * 0.8);
+}
+
+bool parseByteSize(const std::string& text, uint64_t* bytes) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || !(v >= 0) || !std::isfinite(v)) return false;
+  double scale = 1;
+  const std::string unit(end);
+  if (unit == "" || unit == "B") scale = 1;
+  else if (unit == "K" || unit == "KB") scale = 1024.0;
+  else if (unit == "M" || unit == "MB") scale = 1024.0 * 1024.0;
+  else if (unit == "G" || unit == "GB") scale = 1024.0 * 1024.0 * 1024.0;
+  else if (unit == "T" || unit == "TB") scale = 1024.0 * 1024.0 * 1024.0 * 1024.0;
+  else return false;
+  const double b = v * scale;
+  if (b >= 1.8e19) return false;
+  *bytes = static_cast<uint64_t>(b);
+  return true;
+}
+
+std::string formatBytes(double bytes) {
+  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+  int u = 0;
+  while (bytes >= 1024.0 && u < 6) {
+    bytes /= 1024.0;
+    ++u;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, u == 0 ? "%.0f %s" : "%.1f %s", bytes, units[u]);
+  return buf;
+}
+
+}  // namespace vdbake

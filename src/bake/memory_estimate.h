@@ -1,0 +1,22 @@
+// Upper bound on a bake's memory, computed before anything is allocated.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "recipe/recipe.h"
+
+namespace vdbake {
+
+/// Bytes the bake needs if every voxel of the domain ends up active (the worst case): leaf
+/// buffers and masks of every grid plus the per-leaf slots of the assembly.
+uint64_t estimateBakeBytes(const Recipe& recipe);
+
+/// Default limit: 80% of physical memory.
+uint64_t defaultMemoryLimit();
+
+/// Parses "512M", "20G", "1.5T", "1000000" (bytes); false when malformed.
+bool parseByteSize(const std::string& text, uint64_t* bytes);
+std::string formatBytes(double bytes);
+
+}  // namespace vdbake

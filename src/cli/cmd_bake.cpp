@@ -1,0 +1,104 @@
+// vdbake bake: recipe -> sparse VDB grids + preview slices.
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bake/baker.h"
+#include "bake/memory_estimate.h"
+#include "bake/progress.h"
+#include "cli/commands.h"
+#include "io/atomic_file.h"
+#include "io/bake_output.h"
+
+namespace vdbake::cli {
+namespace {
+
+struct BakeArgs {
+  std::string recipe;
+  std::string outDir = "out";
+  int threads = 0;
+  std::vector<std::string> sets;
+  bool half = false;
+  bool force = false;
+  std::string maxMemory;
+};
+
+void refuseIfTooLarge(const Recipe& recipe, const BakeArgs& args) {
+  uint64_t limit = defaultMemoryLimit();
+  if (!args.maxMemory.empty() && !parseByteSize(args.maxMemory, &limit))
+    throw UsageError("--max-memory " + args.maxMemory + ": expected a size like 512M, 20G or 2T");
+  const uint64_t need = estimateBakeBytes(recipe);
+  if (need <= limit) return;
+  const Domain& d = recipe.domain;
+  throw RecipeError(recipe.domainLocation + ": this bake may need up to " + formatBytes(static_cast<double>(need)) +
+                    " (" + std::to_string(d.dims[0]) + " x " + std::to_string(d.dims[1]) + " x " +
+                    std::to_string(d.dims[2]) + " voxels, " + std::to_string(recipe.grids.size()) +
+                    " grids) but the memory limit is " + formatBytes(static_cast<double>(limit)) +
+                    "; use a larger voxel_size, or pass --max-memory SIZE (e.g. --max-memory " +
+                    std::to_string(need / (uint64_t{1} << 30) + 1) + "G) to try anyway");
+}
+
+void printSummary(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
+                  const WriteStats& written) {
+  const BakeStats& s = result.stats;
+  std::printf("baked %s: %lld x %lld x %lld voxels (voxel size %g) in %.3f s, %.1f Mvox/s\n",
+              recipe.name.c_str(), static_cast<long long>(recipe.domain.dims[0]),
+              static_cast<long long>(recipe.domain.dims[1]), static_cast<long long>(recipe.domain.dims[2]),
+              recipe.domain.voxelSize, s.seconds,
+              s.seconds > 0 ? static_cast<double>(s.voxelsEvaluated) / s.seconds * 1e-6 : 0.0);
+  for (const auto& g : result.grids)
+    std::printf("  grid %-12s %-6s %12llu active voxels  %10s in memory\n", g->getName().c_str(),
+                g->valueType().c_str(), static_cast<unsigned long long>(g->activeVoxelCount()),
+                formatBytes(static_cast<double>(g->memUsage())).c_str());
+  std::printf("  wrote %s (%s) and %zu previews in %.3f s\n", paths.vdb.c_str(),
+              formatBytes(static_cast<double>(written.vdbBytes)).c_str(), paths.previews.size() / 2,
+              written.seconds);
+  if (s.nonFinite)
+    std::fprintf(stderr, "warning: %llu voxel values were NaN or infinite and were set to 0\n",
+                 static_cast<unsigned long long>(s.nonFinite));
+}
+
+int runBake(const BakeArgs& args) {
+  const Recipe recipe = loadRecipe(args.recipe, args.sets);
+  refuseIfTooLarge(recipe, args);
+  makeDirectories(args.outDir);
+  const bool half = args.half || recipe.half;
+  const OutputPaths paths = outputPaths(recipe, args.outDir);
+  const std::string key = bakeKey(recipe, half);
+  if (!args.force && outputsUpToDate(paths, key)) {
+    std::printf("%s is up to date (same recipe, settings and version); --force bakes it again\n", paths.vdb.c_str());
+    return kExitOk;
+  }
+  BakeOptions options;
+  options.threads = args.threads;
+  options.half = half;
+  const uint64_t leaves = static_cast<uint64_t>((recipe.domain.dims[0] + 7) / 8) *
+                          static_cast<uint64_t>((recipe.domain.dims[1] + 7) / 8) *
+                          static_cast<uint64_t>((recipe.domain.dims[2] + 7) / 8);
+  Progress progress("baking " + recipe.name, leaves);
+  options.progress = &progress;
+  const BakeResult result = bake(recipe, options);
+  progress.finish();
+  const WriteStats written = writeBakeOutputs(recipe, result, paths, key, half);
+  printSummary(recipe, result, paths, written);
+  return kExitOk;
+}
+
+}  // namespace
+
+Command addBakeCommand(CLI::App& app) {
+  auto args = std::make_shared<BakeArgs>();
+  auto* cmd = app.add_subcommand("bake", "Bake a recipe into a .vdb and preview slices");
+  cmd->add_option("recipe", args->recipe, "Recipe file (TOML)")->required();
+  cmd->add_option("-o,--out", args->outDir, "Output directory")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 4096));
+  cmd->add_option("--set", args->sets, "Override a recipe value: --set fields.turb.octaves=4 (repeatable)");
+  cmd->add_flag("--half", args->half, "Store float grids as half floats (half the file; Cycles renders half anyway)");
+  cmd->add_flag("--force", args->force, "Bake even when the outputs are up to date");
+  cmd->add_option("--max-memory", args->maxMemory, "Memory the bake may use (default 80% of RAM), e.g. 16G");
+  return {cmd, [args]() { return runBake(*args); }};
+}
+
+}  // namespace vdbake::cli

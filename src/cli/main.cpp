@@ -1,0 +1,47 @@
+// vdbake: bakes procedural solid textures into sparse OpenVDB volumes.
+
+#include <openvdb/openvdb.h>
+
+#include <cstdio>
+#include <vector>
+
+#include "cli/commands.h"
+#include "recipe/recipe.h"
+
+int main(int argc, char** argv) {
+  using namespace vdbake::cli;
+  CLI::App app{"vdbake " VDBAKE_VERSION " - bake procedural solid textures into sparse OpenVDB volumes"};
+  app.require_subcommand(1);
+  std::vector<Command> commands;
+  for (auto add : {addBakeCommand, addListCommand, addInfoCommand, addSliceCommand}) commands.push_back(add(app));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+  openvdb::initialize();
+  for (auto& command : commands) {
+    if (!command.app->parsed()) continue;
+    try {
+      return command.run();
+    } catch (const vdbake::RecipeError& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return kExitBadInput;
+    } catch (const UsageError& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return kExitBadInput;
+    } catch (const std::bad_alloc&) {
+      std::fprintf(stderr, "error: out of memory\n");
+      return kExitRuntime;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return kExitRuntime;
+    }
+  }
+  return kExitBadInput;
+}

@@ -1,0 +1,45 @@
+// The compiled field graph: nodes in dependency order, evaluated block by block.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "field/node.h"
+
+namespace vdbake::field {
+
+/// Per-thread scratch: one output buffer per field.
+struct ProgramScratch {
+  std::vector<double> buffers;
+  std::vector<const double*> pointers;
+};
+
+class Program {
+ public:
+  /// `nodes[i]` is the field with index i (as FieldLookup resolved it), `names[i]` its name.
+  /// `outputs` are the indices the grids read; only fields they reach are evaluated.
+  /// Throws CycleError when dependencies form a cycle.
+  Program(std::vector<std::string> names, std::vector<FieldNodePtr> nodes, std::vector<int> outputs);
+
+  size_t fieldCount() const { return mNodes.size(); }
+  const std::string& name(int index) const { return mNames[index]; }
+
+  /// Evaluates every needed field on one block. Returns the buffers indexed by field index;
+  /// valid until the next call with the same scratch.
+  const double* const* evaluate(const BlockPositions& positions, ProgramScratch& scratch) const;
+
+ private:
+  std::vector<std::string> mNames;
+  std::vector<FieldNodePtr> mNodes;
+  std::vector<int> mOrder;  ///< needed fields, each after its dependencies
+};
+
+/// A dependency cycle; `cycle` lists field indices along it, first repeated at the end.
+struct CycleError : std::runtime_error {
+  std::vector<int> cycle;
+  explicit CycleError(std::vector<int> c)
+      : std::runtime_error("dependency cycle between fields"), cycle(std::move(c)) {}
+};
+
+}  // namespace vdbake::field

@@ -1,0 +1,70 @@
+#include "field/registry.h"
+
+namespace vdbake::field {
+
+const char* paramTypeName(ParamType type) {
+  switch (type) {
+    case ParamType::kFloat: return "float";
+    case ParamType::kInt: return "int";
+    case ParamType::kBool: return "bool";
+    case ParamType::kChoice: return "choice";
+    case ParamType::kVec3: return "vec3";
+    case ParamType::kString: return "string";
+  }
+  return "?";
+}
+
+const ParamSpec* NodeKind::findParam(const std::string& param) const {
+  for (const auto& p : params)
+    if (p.name == param) return &p;
+  return nullptr;
+}
+
+namespace {
+
+void registerExprKind(std::vector<NodeKind>& kinds) {
+  NodeKind k;
+  k.name = "expr";
+  k.doc = "Arithmetic over coordinates (x y z r t p) and other fields by name.";
+  k.range = "any (non-finite results become 0 in grids)";
+  ParamSpec e;
+  e.name = "expr";
+  e.type = ParamType::kString;
+  e.required = true;
+  e.defaultValue = std::string();
+  e.doc = "the expression, e.g. \"(1 + sin(8*x + turb/0.2)) / 2\"";
+  k.params.push_back(e);
+  k.factory = [](const ParamValues& v, const BuildContext& ctx) {
+    return compileExpr(v.string("expr"), ctx.lookup);
+  };
+  kinds.push_back(std::move(k));
+}
+
+std::vector<NodeKind> buildRegistry() {
+  std::vector<NodeKind> kinds;
+  registerPatternKinds(kinds);
+  registerNoiseKinds(kinds);
+  registerExprKind(kinds);
+  return kinds;
+}
+
+}  // namespace
+
+const std::vector<NodeKind>& registry() {
+  static const std::vector<NodeKind> kinds = buildRegistry();
+  return kinds;
+}
+
+const NodeKind* findKind(const std::string& name) {
+  for (const auto& k : registry())
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+std::vector<std::string> kindNames() {
+  std::vector<std::string> names;
+  for (const auto& k : registry()) names.push_back(k.name);
+  return names;
+}
+
+}  // namespace vdbake::field

@@ -1,0 +1,83 @@
+#include "io/bake_output.h"
+
+#include <chrono>
+#include <filesystem>
+
+#include "io/image_writers.h"
+#include "io/slice.h"
+#include "io/vdb_file.h"
+#include "recipe/hash.h"
+
+namespace vdbake {
+
+OutputPaths outputPaths(const Recipe& recipe, const std::string& outDir) {
+  const std::filesystem::path dir(outDir);
+  OutputPaths p;
+  p.vdb = (dir / (recipe.name + ".vdb")).string();
+  for (size_t i = 0; i < recipe.previews.size(); ++i) {
+    const std::string stem = recipe.name + "_slice" + std::to_string(i) + "_" + "xyz"[recipe.previews[i].axis];
+    p.previews.push_back((dir / (stem + ".exr")).string());
+    p.previews.push_back((dir / (stem + ".png")).string());
+  }
+  return p;
+}
+
+std::string bakeKey(const Recipe& recipe, bool half) {
+  const std::string s = recipe.hash + (half ? " half " : " full ") + VDBAKE_VERSION_STRING;
+  return toHex(fnv1a64(s));
+}
+
+bool outputsUpToDate(const OutputPaths& paths, const std::string& key) {
+  for (const auto& p : paths.previews)
+    if (!std::filesystem::exists(p)) return false;
+  const auto meta = readVdbMetadata(paths.vdb);
+  return meta && (*meta)[meta::kBakeKey] && meta->metaValue<std::string>(meta::kBakeKey) == key;
+}
+
+openvdb::CoordBBox domainIndexBox(const Domain& d) {
+  return openvdb::CoordBBox(openvdb::Coord(0, 0, 0),
+                            openvdb::Coord(static_cast<int>(d.dims[0] - 1), static_cast<int>(d.dims[1] - 1),
+                                           static_cast<int>(d.dims[2] - 1)));
+}
+
+namespace {
+
+openvdb::MetaMap fileMetadata(const Recipe& recipe, const std::string& key, bool half) {
+  openvdb::MetaMap m;
+  std::string overrides;
+  for (const auto& o : recipe.overrides) overrides += o + "\n";
+  m.insertMeta(meta::kVersion, openvdb::StringMetadata(VDBAKE_VERSION_STRING));
+  m.insertMeta(meta::kRecipe, openvdb::StringMetadata(recipe.text));
+  m.insertMeta(meta::kRecipePath, openvdb::StringMetadata(recipe.path));
+  m.insertMeta(meta::kRecipeHash, openvdb::StringMetadata(recipe.hash));
+  m.insertMeta(meta::kOverrides, openvdb::StringMetadata(overrides));
+  m.insertMeta(meta::kSeed, openvdb::Int64Metadata(recipe.seed));
+  m.insertMeta(meta::kBakeKey, openvdb::StringMetadata(key));
+  const Domain& d = recipe.domain;
+  m.insertMeta(meta::kDomainMin, openvdb::Vec3DMetadata(openvdb::Vec3d(d.min[0], d.min[1], d.min[2])));
+  m.insertMeta(meta::kDomainMax, openvdb::Vec3DMetadata(openvdb::Vec3d(d.max[0], d.max[1], d.max[2])));
+  m.insertMeta(meta::kVoxelSize, openvdb::DoubleMetadata(d.voxelSize));
+  m.insertMeta(meta::kQuality, openvdb::StringMetadata("point samples at voxel centres, float kernels"));
+  m.insertMeta(meta::kHalf, openvdb::BoolMetadata(half));
+  return m;
+}
+
+}  // namespace
+
+WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
+                            const std::string& key, bool half) {
+  const auto start = std::chrono::steady_clock::now();
+  writeVdb(paths.vdb, result.grids, fileMetadata(recipe, key, half));
+  const openvdb::CoordBBox box = domainIndexBox(recipe.domain);
+  for (size_t i = 0; i < recipe.previews.size(); ++i) {
+    const SliceImage img = sliceGrids(result.grids, box, recipe.previews[i].axis, recipe.previews[i].at);
+    writeExr(paths.previews[2 * i], img);
+    writePng(paths.previews[2 * i + 1], img.width, img.height, tonemap(img));
+  }
+  WriteStats s;
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  s.vdbBytes = std::filesystem::file_size(paths.vdb);
+  return s;
+}
+
+}  // namespace vdbake

@@ -1,0 +1,39 @@
+// Writing a finished bake: the .vdb with its metadata, and the preview slices (EXR + PNG).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "bake/baker.h"
+#include "recipe/recipe.h"
+
+namespace vdbake {
+
+struct OutputPaths {
+  std::string vdb;
+  std::vector<std::string> previews;  ///< EXR and PNG of each preview, in recipe order
+};
+
+/// Where a bake of `recipe` into `outDir` writes its files.
+OutputPaths outputPaths(const Recipe& recipe, const std::string& outDir);
+
+/// Identifies what a bake produces: recipe, overrides, options and program version. Two bakes
+/// with the same key produce the same file.
+std::string bakeKey(const Recipe& recipe, bool half);
+
+/// True when `paths` already hold a bake with this key (so the bake can be skipped).
+bool outputsUpToDate(const OutputPaths& paths, const std::string& key);
+
+struct WriteStats {
+  double seconds = 0;
+  uint64_t vdbBytes = 0;
+};
+
+/// Writes the .vdb (atomically, with the recipe and settings as file metadata) and the previews.
+WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
+                            const std::string& key, bool half);
+
+/// Index box of a recipe's domain: [0, dims - 1].
+openvdb::CoordBBox domainIndexBox(const Domain& domain);
+
+}  // namespace vdbake

@@ -1,0 +1,102 @@
+#include "io/slice.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vdbake {
+namespace {
+
+/// Image axes for a slice normal to `axis`: (right, up).
+void planeAxes(int axis, int* u, int* v) {
+  *u = axis == 0 ? 1 : 0;
+  *v = axis == 2 ? 1 : 2;
+}
+
+template <typename GridT, typename Store>
+void sampleGrid(const GridT& grid, const openvdb::CoordBBox& box, int axis, int index, Store store) {
+  int ua, va;
+  planeAxes(axis, &ua, &va);
+  const int w = box.max()[ua] - box.min()[ua] + 1;
+  const int h = box.max()[va] - box.min()[va] + 1;
+  auto acc = grid.getConstAccessor();
+  for (int row = 0; row < h; ++row) {
+    for (int col = 0; col < w; ++col) {
+      openvdb::Coord c;
+      c[axis] = index;
+      c[ua] = box.min()[ua] + col;
+      c[va] = box.max()[va] - row;  // top row = largest coordinate
+      store(static_cast<size_t>(row) * w + col, acc.getValue(c));
+    }
+  }
+}
+
+uint8_t toSrgb8(float linear) {
+  const float c = std::clamp(linear, 0.0f, 1.0f);
+  const float s = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+  return static_cast<uint8_t>(std::lround(s * 255.0f));
+}
+
+}  // namespace
+
+SliceImage sliceGrids(const openvdb::GridPtrVec& grids, const openvdb::CoordBBox& box, int axis, double at) {
+  SliceImage img;
+  int ua, va;
+  planeAxes(axis, &ua, &va);
+  img.width = box.max()[ua] - box.min()[ua] + 1;
+  img.height = box.max()[va] - box.min()[va] + 1;
+  if (grids.empty()) return img;
+  openvdb::Vec3d world = grids.front()->transform().indexToWorld(box.getCenter());
+  world[axis] = at;
+  const openvdb::Vec3d ijk = grids.front()->transform().worldToIndex(world);
+  const int index = std::clamp(static_cast<int>(std::lround(ijk[axis])), box.min()[axis], box.max()[axis]);
+  const size_t pixels = static_cast<size_t>(img.width) * static_cast<size_t>(img.height);
+  for (const auto& base : grids) {
+    if (auto fg = openvdb::gridConstPtrCast<openvdb::FloatGrid>(base)) {
+      img.channels.push_back(fg->getName() == "density" ? "Y" : fg->getName());
+      img.data.emplace_back(pixels);
+      auto& out = img.data.back();
+      sampleGrid(*fg, box, axis, index, [&](size_t i, float v) { out[i] = v; });
+    } else if (auto cg = openvdb::gridConstPtrCast<openvdb::Vec3SGrid>(base)) {
+      for (const char* ch : {"R", "G", "B"}) {
+        img.channels.push_back(ch);
+        img.data.emplace_back(pixels);
+      }
+      const size_t first = img.data.size() - 3;
+      sampleGrid(*cg, box, axis, index, [&](size_t i, const openvdb::Vec3s& v) {
+        for (int c = 0; c < 3; ++c) img.data[first + c][i] = v[c];
+      });
+    }
+  }
+  return img;
+}
+
+std::vector<uint8_t> tonemap(const SliceImage& image) {
+  const size_t pixels = static_cast<size_t>(image.width) * static_cast<size_t>(image.height);
+  std::vector<uint8_t> rgb(pixels * 3, 0);
+  auto find = [&](const std::string& name) -> const std::vector<float>* {
+    for (size_t i = 0; i < image.channels.size(); ++i)
+      if (image.channels[i] == name) return &image.data[i];
+    return nullptr;
+  };
+  const auto *r = find("R"), *g = find("G"), *b = find("B");
+  if (r && g && b) {
+    for (size_t i = 0; i < pixels; ++i) {
+      rgb[3 * i] = toSrgb8((*r)[i]);
+      rgb[3 * i + 1] = toSrgb8((*g)[i]);
+      rgb[3 * i + 2] = toSrgb8((*b)[i]);
+    }
+    return rgb;
+  }
+  const std::vector<float>* y = find("Y");
+  if (!y && !image.data.empty()) y = &image.data.front();
+  if (!y) return rgb;
+  float peak = 0.0f;
+  for (float v : *y) peak = std::max(peak, v);
+  for (size_t i = 0; i < pixels; ++i) {
+    const uint8_t v = toSrgb8(peak > 0.0f ? (*y)[i] / peak : 0.0f);
+    rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = v;
+  }
+  return rgb;
+}
+
+}  // namespace vdbake

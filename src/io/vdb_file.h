@@ -1,0 +1,42 @@
+// .vdb files: atomic writes with Blosc and the active mask, reads for info/slice.
+#pragma once
+
+#include <string>
+
+#include <openvdb/openvdb.h>
+
+namespace vdbake {
+
+/// File metadata keys vdbake writes (all strings unless noted).
+namespace meta {
+constexpr const char* kVersion = "vdbake:version";
+constexpr const char* kRecipe = "vdbake:recipe";  ///< full recipe text
+constexpr const char* kRecipePath = "vdbake:recipe_path";
+constexpr const char* kRecipeHash = "vdbake:recipe_hash";
+constexpr const char* kOverrides = "vdbake:overrides";  ///< --set arguments, one per line
+constexpr const char* kSeed = "vdbake:seed";            ///< int
+constexpr const char* kBakeKey = "vdbake:bake_key";     ///< identifies recipe + options + version
+constexpr const char* kDomainMin = "vdbake:domain_min";  ///< vec3d, world
+constexpr const char* kDomainMax = "vdbake:domain_max";  ///< vec3d, world
+constexpr const char* kVoxelSize = "vdbake:voxel_size";  ///< double
+constexpr const char* kQuality = "vdbake:quality";
+constexpr const char* kHalf = "vdbake:half";  ///< bool
+}  // namespace meta
+
+/// Writes `grids` with file metadata atomically (temporary file, then rename). Blosc and the
+/// active mask compress; float grids marked saveFloatAsHalf are stored as half.
+/// Throws std::runtime_error naming the path on failure.
+void writeVdb(const std::string& path, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& fileMeta);
+
+struct VdbContents {
+  openvdb::GridPtrVec grids;
+  openvdb::MetaMap::Ptr meta;
+};
+
+/// Reads all grids and the file metadata. Throws std::runtime_error on failure.
+VdbContents readVdb(const std::string& path);
+
+/// Reads only the file metadata (fast: no grid data). Returns null when unreadable.
+openvdb::MetaMap::Ptr readVdbMetadata(const std::string& path);
+
+}  // namespace vdbake

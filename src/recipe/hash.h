@@ -1,0 +1,13 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace vdbake {
+
+/// FNV-1a 64-bit: cheap, stable across platforms; identifies recipe text, not a security hash.
+uint64_t fnv1a64(std::string_view data, uint64_t h = 0xcbf29ce484222325ull);
+std::string toHex(uint64_t v);
+
+}  // namespace vdbake

@@ -1,0 +1,390 @@
+// Recipe schema and validation. Every check names file:line:col of the offending value.
+
+#include "recipe/recipe.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include "field/param_builders.h"
+#include "field/registry.h"
+#include "recipe/hash.h"
+#include "recipe/overrides.h"
+#include "recipe/suggest.h"
+#include "recipe/toml_util.h"
+
+namespace vdbake {
+namespace {
+
+using field::ParamSpec;
+using field::ParamType;
+
+/// Largest voxel count along one axis: VDB coordinates are int32, and leaves need headroom.
+constexpr int64_t kMaxDim = int64_t{1} << 30;
+
+/// Names the expr language reserves; fields may not take them.
+const std::vector<std::string> kReservedNames = {"x", "y", "z", "r", "t", "p", "pi", "tau", "e"};
+
+bool isIdentifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+bool isFileStem(const std::string& s) {
+  return !s.empty() && s[0] != '.' && std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+  });
+}
+
+std::string stemOf(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  const size_t dot = base.rfind('.');
+  return dot == std::string::npos || dot == 0 ? base : base.substr(0, dot);
+}
+
+/// Maps a byte offset inside a TOML string value back to line:col in the recipe text.
+std::string locateInString(const std::string& text, const SourceMap& sources, const toml::node& node,
+                           size_t offset) {
+  const toml::source_region& r = node.source();
+  if (r.begin.line == 0) return sources.where(node);
+  size_t pos = 0;
+  for (uint32_t line = 1; line < r.begin.line && pos != std::string::npos; ++line)
+    pos = text.find('\n', pos) == std::string::npos ? std::string::npos : text.find('\n', pos) + 1;
+  if (pos == std::string::npos) return sources.where(node);
+  pos += r.begin.column - 1;
+  // Skip the opening quote(s), and the newline TOML trims after a triple quote.
+  const bool triple = text.compare(pos, 3, "\"\"\"") == 0 || text.compare(pos, 3, "'''") == 0;
+  pos += triple ? 3 : 1;
+  if (triple && pos < text.size() && text[pos] == '\n') ++pos;
+  uint32_t line = r.begin.line, col = 1;
+  size_t lineStart = text.rfind('\n', pos == 0 ? 0 : pos - 1);
+  lineStart = lineStart == std::string::npos ? 0 : lineStart + 1;
+  for (size_t i = lineStart; i < pos + offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  return sources.path() + ":" + std::to_string(line) + ":" + std::to_string(col);
+}
+
+class RecipeBuilder {
+ public:
+  RecipeBuilder(Recipe& recipe, const TomlReader& reader) : mRecipe(recipe), mRead(reader) {}
+
+  void build(const toml::table& root) {
+    mRead.checkKeys(root, {"name", "seed", "domain", "fields", "grids", "preview", "output"}, "the recipe");
+    mRecipe.name = stemOf(mRecipe.path);
+    if (const auto* n = root.get("name")) {
+      mRecipe.name = mRead.string(*n, "name");
+      if (!isFileStem(mRecipe.name))
+        mRead.fail(*n, "name must be usable as a file name (letters, digits, _ - .)");
+    }
+    if (const auto* s = root.get("seed"))
+      mRecipe.seed = static_cast<uint32_t>(mRead.integer(*s, "seed", 0, 4294967295));
+    readDomain(root);
+    if (const auto* o = root.get("output")) {
+      const auto& t = mRead.table(*o, "output");
+      mRead.checkKeys(t, {"half"}, "[output]");
+      if (const auto* h = t.get("half")) mRecipe.half = mRead.boolean(*h, "output.half");
+    }
+    const toml::table* fields = requireTable(root, "fields");
+    const toml::table* grids = requireTable(root, "grids");
+    std::vector<std::string> names;
+    for (const auto& [k, v] : *fields) names.emplace_back(k.str());
+    for (const auto& [k, v] : *fields) checkFieldName(k);
+    readGrids(*grids, names);
+    buildProgram(*fields, names);
+    if (const auto* p = root.get("preview")) readPreviews(*p);
+  }
+
+ private:
+  const toml::table* requireTable(const toml::table& root, const std::string& key) {
+    const auto* n = root.get(key);
+    if (!n) throw RecipeError(mRead.sources().path() + ":1:1: the recipe needs a [" + key + "] table");
+    const auto& t = mRead.table(*n, key);
+    if (t.empty()) mRead.fail(*n, "[" + key + "] is empty");
+    return &t;
+  }
+
+  void readDomain(const toml::table& root) {
+    const auto* n = root.get("domain");
+    if (!n) throw RecipeError(mRead.sources().path() + ":1:1: the recipe needs a [domain] table");
+    const auto& t = mRead.table(*n, "domain");
+    mRecipe.domainLocation = mRead.sources().where(*n);
+    mRead.checkKeys(t, {"min", "max", "voxel_size", "resolution"}, "[domain]");
+    const auto* minNode = t.get("min");
+    const auto* maxNode = t.get("max");
+    if (!minNode || !maxNode) mRead.fail(*n, "[domain] needs min = [x, y, z] and max = [x, y, z]");
+    Domain& d = mRecipe.domain;
+    const auto lo = mRead.vec3(*minNode, "domain.min", -1e15, 1e15, false);
+    const auto hi = mRead.vec3(*maxNode, "domain.max", -1e15, 1e15, false);
+    for (int a = 0; a < 3; ++a) {
+      if (!(hi[a] > lo[a]))
+        mRead.fail(*maxNode, std::string("domain.max must exceed domain.min on every axis (") +
+                                 "xyz"[a] + ": " + formatNumber(lo[a]) + " .. " + formatNumber(hi[a]) + ")");
+      d.min[a] = lo[a];
+    }
+    const auto* vs = t.get("voxel_size");
+    const auto* res = t.get("resolution");
+    if ((vs != nullptr) == (res != nullptr))
+      mRead.fail(*n, "[domain] needs exactly one of voxel_size (world units) or resolution (voxels along the longest side)");
+    const double longest = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    if (vs) {
+      d.voxelSize = mRead.number(*vs, "domain.voxel_size", 0, 1e15);
+      if (!(d.voxelSize > 0)) mRead.fail(*vs, "domain.voxel_size must be positive");
+    } else {
+      d.voxelSize = longest / static_cast<double>(mRead.integer(*res, "domain.resolution", 1, kMaxDim));
+    }
+    const toml::node& sizeNode = vs ? *vs : *res;
+    for (int a = 0; a < 3; ++a) {
+      const double cells = (hi[a] - lo[a]) / d.voxelSize;
+      // Within a millionth of a whole number counts as whole (0.3 / 0.1 is 2.9999999999999996).
+      const double whole = std::ceil(cells - 1e-6);
+      if (!(whole <= static_cast<double>(kMaxDim)))
+        mRead.fail(sizeNode, std::string("the domain is ") + formatNumber(cells) + " voxels along " + "xyz"[a] +
+                                 "; at most " + std::to_string(kMaxDim) + " fit a VDB index");
+      d.dims[a] = std::max<int64_t>(1, static_cast<int64_t>(whole));
+      d.max[a] = d.min[a] + static_cast<double>(d.dims[a]) * d.voxelSize;
+    }
+  }
+
+  void checkFieldName(const toml::key& k) {
+    const std::string name(k.str());
+    if (!isIdentifier(name))
+      mRead.fail(k, "field name `" + name + "` must be an identifier (letters, digits, _) to be usable in expr");
+    if (std::find(kReservedNames.begin(), kReservedNames.end(), name) != kReservedNames.end())
+      mRead.fail(k, "field name `" + name + "` is reserved by expr (x y z r t p pi tau e)");
+  }
+
+  int resolveField(const toml::node& node, const std::vector<std::string>& names, const std::string& what) {
+    const std::string f = mRead.string(node, what);
+    const auto it = std::find(names.begin(), names.end(), f);
+    if (it == names.end()) mRead.fail(node, what + " refers to no field `" + f + "`" + didYouMean(f, names));
+    return static_cast<int>(it - names.begin());
+  }
+
+  void readGrids(const toml::table& grids, const std::vector<std::string>& names) {
+    for (const auto& [key, value] : grids) {
+      const std::string name(key.str());
+      if (std::find(gridNames().begin(), gridNames().end(), name) == gridNames().end())
+        mRead.fail(key, "unknown grid `" + name + "`; grids are density, color, temperature, flame" +
+                            didYouMean(name, gridNames()));
+      const auto& t = mRead.table(value, "grids." + name);
+      GridSpec g;
+      g.name = name;
+      g.kind = name == "color" ? GridKind::kColor : GridKind::kScalar;
+      const std::string ctx = "[grids." + name + "]";
+      if (g.kind == GridKind::kColor) {
+        mRead.checkKeys(t, {"field", "ramp", "interpolation", "mask", "threshold"}, ctx);
+      } else {
+        mRead.checkKeys(t, {"field", "threshold", "mask"}, ctx);
+      }
+      const auto* f = t.get("field");
+      if (!f) mRead.fail(value, ctx + " needs field = \"<name of a field>\"");
+      g.field = resolveField(*f, names, "grids." + name + ".field");
+      if (const auto* th = t.get("threshold")) {
+        g.hasThreshold = true;
+        g.threshold = mRead.number(*th, "grids." + name + ".threshold", -1e30, 1e30);
+      }
+      if (g.kind == GridKind::kColor) g.ramp = readRamp(t, value, name);
+      mRecipe.grids.push_back(std::move(g));
+      mMaskNodes.push_back(t.get("mask"));
+    }
+    resolveMasks();
+  }
+
+  /// A grid's `mask` names a scalar grid whose active voxels it shares. Without one, non-density
+  /// grids without a threshold follow `density` when the recipe has it.
+  void resolveMasks() {
+    auto indexOf = [&](const std::string& n) {
+      for (size_t i = 0; i < mRecipe.grids.size(); ++i)
+        if (mRecipe.grids[i].name == n) return static_cast<int>(i);
+      return -1;
+    };
+    for (size_t i = 0; i < mRecipe.grids.size(); ++i) {
+      GridSpec& g = mRecipe.grids[i];
+      if (const toml::node* m = mMaskNodes[i]) {
+        const std::string target = mRead.string(*m, "grids." + g.name + ".mask");
+        const int j = indexOf(target);
+        if (j < 0 || mRecipe.grids[j].kind != GridKind::kScalar || j == static_cast<int>(i))
+          mRead.fail(*m, "grids." + g.name + ".mask must name another scalar grid of this recipe");
+        if (mMaskNodes[j]) mRead.fail(*m, "grids." + target + " has a mask itself; masks do not chain");
+        g.mask = j;
+      } else if (g.name != "density" && !g.hasThreshold) {
+        const int j = indexOf("density");
+        if (j >= 0 && !mMaskNodes[j]) g.mask = j;
+      }
+    }
+  }
+
+  field::ColorRamp readRamp(const toml::table& t, const toml::node& gridNode, const std::string& grid) {
+    const auto* r = t.get("ramp");
+    if (!r) mRead.fail(gridNode, "[grids." + grid + "] needs ramp = [[position, \"#rrggbb\"], ...]");
+    const auto* arr = r->as_array();
+    if (!arr || arr->empty()) mRead.fail(*r, "ramp must be a non-empty array of [position, color] pairs");
+    std::vector<field::RampStop> stops;
+    for (const auto& stopNode : *arr) {
+      const auto* stop = stopNode.as_array();
+      if (!stop || stop->size() != 2)
+        mRead.fail(stopNode, "each ramp stop is [position, color], e.g. [0.5, \"#8a7a66\"]");
+      field::RampStop s;
+      s.position = mRead.number(*stop->get(0), "ramp position", -1e30, 1e30);
+      if (!stops.empty() && s.position < stops.back().position)
+        mRead.fail(*stop->get(0), "ramp positions must be in increasing order");
+      const toml::node& c = *stop->get(1);
+      if (c.is_string()) {
+        if (!field::parseHexColor(c.as_string()->get(), &s.color))
+          mRead.fail(c, "ramp color must be \"#rrggbb\" (sRGB) or [r, g, b] (linear)");
+      } else {
+        const auto v = mRead.vec3(c, "ramp color", 0, 1e6, false);
+        s.color = {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
+      }
+      stops.push_back(s);
+    }
+    field::RampInterpolation interp = field::RampInterpolation::kLinear;
+    if (const auto* i = t.get("interpolation")) {
+      const std::string s = mRead.choice(*i, "interpolation", {"constant", "linear", "smooth"});
+      interp = s == "constant" ? field::RampInterpolation::kConstant
+               : s == "smooth" ? field::RampInterpolation::kSmooth
+                               : field::RampInterpolation::kLinear;
+    }
+    return field::ColorRamp(std::move(stops), interp);
+  }
+
+  field::ParamValue readParam(const ParamSpec& spec, const toml::node& node, const std::string& what) {
+    switch (spec.type) {
+      case ParamType::kFloat: return mRead.number(node, what, spec.min, spec.max);
+      case ParamType::kInt:
+        return static_cast<double>(mRead.integer(node, what, static_cast<int64_t>(spec.min),
+                                                 static_cast<int64_t>(spec.max)));
+      case ParamType::kBool: return mRead.boolean(node, what);
+      case ParamType::kChoice: return mRead.choice(node, what, spec.choices);
+      case ParamType::kString: return mRead.string(node, what);
+      case ParamType::kVec3: return mRead.vec3(node, what, spec.min, spec.max, true);
+    }
+    return 0.0;
+  }
+
+  void buildProgram(const toml::table& fields, const std::vector<std::string>& names) {
+    field::BuildContext ctx;
+    ctx.recipeSeed = mRecipe.seed;
+    ctx.lookup.names = names;
+    ctx.lookup.find = [&names](std::string_view n) -> std::optional<int> {
+      const auto it = std::find(names.begin(), names.end(), n);
+      if (it == names.end()) return std::nullopt;
+      return static_cast<int>(it - names.begin());
+    };
+    std::vector<field::FieldNodePtr> nodes;
+    std::vector<const toml::node*> fieldNodes;
+    for (const auto& [key, value] : fields) {
+      const std::string name(key.str());
+      const auto& t = mRead.table(value, "fields." + name);
+      fieldNodes.push_back(&value);
+      nodes.push_back(buildNode(name, t, value, ctx));
+    }
+    std::vector<int> outputs;
+    for (const auto& g : mRecipe.grids) outputs.push_back(g.field);
+    try {
+      mRecipe.program = std::make_shared<field::Program>(names, std::move(nodes), outputs);
+    } catch (const field::CycleError& e) {
+      std::string path;
+      for (int i : e.cycle) path += (path.empty() ? "" : " -> ") + names[i];
+      mRead.fail(*fieldNodes[e.cycle.front()], "fields depend on each other in a cycle: " + path);
+    }
+  }
+
+  field::FieldNodePtr buildNode(const std::string& name, const toml::table& t, const toml::node& node,
+                                const field::BuildContext& ctx) {
+    const std::string ctxName = "[fields." + name + "]";
+    const auto* typeNode = t.get("type");
+    if (!typeNode) mRead.fail(node, ctxName + " needs type = \"<kind>\"; `vdbake list` shows the kinds");
+    const std::string type = mRead.string(*typeNode, "type");
+    const field::NodeKind* kind = field::findKind(type);
+    if (!kind) mRead.fail(*typeNode, "unknown field type `" + type + "`" + didYouMean(type, field::kindNames()));
+    std::vector<std::string> allowed = {"type"};
+    for (const auto& p : kind->params) allowed.push_back(p.name);
+    mRead.checkKeys(t, allowed, ctxName + " (type " + type + ")");
+    field::ParamValues values;
+    for (const auto& spec : kind->params) {
+      const auto* v = t.get(spec.name);
+      if (!v && spec.required) mRead.fail(node, ctxName + " needs `" + spec.name + "` (" + spec.doc + ")");
+      values.set(spec.name, v ? readParam(spec, *v, "fields." + name + "." + spec.name) : spec.defaultValue);
+    }
+    try {
+      return kind->factory(values, ctx);
+    } catch (const field::ExprError& e) {
+      const toml::node& exprNode = *t.get("expr");
+      throw RecipeError(locateInString(mRecipe.text, mRead.sources(), exprNode, e.offset) + ": " + e.what());
+    }
+  }
+
+  void readPreviews(const toml::node& node) {
+    const auto* arr = node.as_array();
+    if (!arr) mRead.fail(node, "preview must be an array of tables: [[preview]] axis = \"z\" at = 0.0");
+    for (const auto& item : *arr) {
+      const auto& t = mRead.table(item, "preview");
+      mRead.checkKeys(t, {"axis", "at"}, "[[preview]]");
+      PreviewSpec p;
+      if (const auto* a = t.get("axis")) p.axis = field::axisIndex(mRead.choice(*a, "preview.axis", {"x", "y", "z"}));
+      const Domain& d = mRecipe.domain;
+      p.at = 0.5 * (d.min[p.axis] + d.max[p.axis]);
+      if (const auto* at = t.get("at")) p.at = mRead.number(*at, "preview.at", d.min[p.axis], d.max[p.axis]);
+      mRecipe.previews.push_back(p);
+    }
+  }
+
+  Recipe& mRecipe;
+  const TomlReader& mRead;
+  std::vector<const toml::node*> mMaskNodes;
+};
+
+}  // namespace
+
+const std::vector<std::string>& gridNames() {
+  static const std::vector<std::string> names = {"density", "color", "temperature", "flame"};
+  return names;
+}
+
+Recipe parseRecipe(const std::string& text, const std::string& path,
+                   const std::vector<std::string>& overrides) {
+  Recipe recipe;
+  recipe.path = path;
+  recipe.text = text;
+  recipe.overrides = overrides;
+  uint64_t h = fnv1a64(text);
+  for (const auto& o : overrides) h = fnv1a64(o, fnv1a64(std::string_view("\0", 1), h));
+  recipe.hash = toHex(h);
+
+  toml::table root;
+  try {
+    root = toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    throw RecipeError(path + ":" + std::to_string(e.source().begin.line) + ":" +
+                      std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
+  }
+  SourceMap sources(path);
+  applyOverrides(root, overrides, sources);
+  const TomlReader reader(sources);
+  RecipeBuilder(recipe, reader).build(root);
+  return recipe;
+}
+
+Recipe loadRecipe(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw RecipeError(path + ": cannot read the recipe file (" + std::strerror(errno) + ")");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parseRecipe(ss.str(), path, overrides);
+}
+
+}  // namespace vdbake

@@ -1,0 +1,74 @@
+// A validated recipe: the domain, the compiled field program, the grids and the previews.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "field/color_ramp.h"
+#include "field/program.h"
+
+namespace vdbake {
+
+/// Bad input: one line, starting "file:line:col: " (or "--set key=value: ").
+struct RecipeError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// World-space box sampled at a voxel size. Voxel (i, j, k) spans
+/// [min + (i, j, k) * voxelSize, min + (i+1, j+1, k+1) * voxelSize]; its value is taken at the
+/// centre. `max` is rounded up so the box holds a whole number of voxels.
+struct Domain {
+  double min[3] = {0, 0, 0};
+  double max[3] = {0, 0, 0};
+  double voxelSize = 0;
+  int64_t dims[3] = {0, 0, 0};
+  uint64_t voxelCount() const {
+    return static_cast<uint64_t>(dims[0]) * static_cast<uint64_t>(dims[1]) * static_cast<uint64_t>(dims[2]);
+  }
+};
+
+enum class GridKind { kScalar, kColor };
+
+struct GridSpec {
+  std::string name;  ///< density, color, temperature or flame
+  GridKind kind = GridKind::kScalar;
+  int field = -1;    ///< program index of the field it samples
+  bool hasThreshold = false;
+  double threshold = 0;   ///< voxels with value < threshold are inactive
+  int mask = -1;          ///< index into Recipe::grids whose active voxels bound this grid's
+  field::ColorRamp ramp;  ///< color grids
+};
+
+struct PreviewSpec {
+  int axis = 2;
+  double at = 0;  ///< world coordinate along `axis`
+};
+
+struct Recipe {
+  std::string name;  ///< output stem
+  std::string path;
+  std::string text;
+  std::vector<std::string> overrides;  ///< the --set arguments applied, in order
+  std::string hash;                    ///< of text and overrides (hex FNV-1a 64)
+  std::string domainLocation;          ///< file:line:col of [domain], for size errors
+  uint32_t seed = 0;
+  Domain domain;
+  std::shared_ptr<const field::Program> program;
+  std::vector<GridSpec> grids;
+  std::vector<PreviewSpec> previews;
+  bool half = false;  ///< [output] half
+};
+
+/// Parses and validates a recipe. Throws RecipeError on any problem.
+Recipe parseRecipe(const std::string& text, const std::string& path,
+                   const std::vector<std::string>& overrides);
+/// Reads `path` then parses it. A missing or unreadable file is a RecipeError too.
+Recipe loadRecipe(const std::string& path, const std::vector<std::string>& overrides);
+
+/// Grid names a recipe may ask for.
+const std::vector<std::string>& gridNames();
+
+}  // namespace vdbake

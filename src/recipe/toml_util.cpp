@@ -1,0 +1,137 @@
+#include "recipe/toml_util.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "recipe/recipe.h"
+#include "recipe/suggest.h"
+
+namespace vdbake {
+
+std::string SourceMap::where(const toml::source_region& region) const {
+  return mPath + ":" + std::to_string(region.begin.line) + ":" + std::to_string(region.begin.column);
+}
+
+std::string SourceMap::where(const toml::node& node) const {
+  const auto it = mOverrides.find(&node);
+  if (it != mOverrides.end()) return it->second;
+  return where(node.source());
+}
+
+std::string SourceMap::where(const toml::key& key) const { return where(key.source()); }
+
+std::string describeType(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    default: return "a date/time";
+  }
+}
+
+std::string formatNumber(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+void TomlReader::fail(const toml::node& node, const std::string& message) const {
+  throw RecipeError(mSources.where(node) + ": " + message);
+}
+
+void TomlReader::fail(const toml::key& key, const std::string& message) const {
+  throw RecipeError(mSources.where(key) + ": " + message);
+}
+
+void TomlReader::checkKeys(const toml::table& table, const std::vector<std::string>& allowed,
+                           const std::string& context) const {
+  for (const auto& [key, value] : table) {
+    const std::string name(key.str());
+    bool known = false;
+    for (const auto& a : allowed) known = known || a == name;
+    if (!known) {
+      const std::string msg = "unknown key `" + name + "` in " + context + didYouMean(name, allowed);
+      // A key inserted by --set has no position of its own; its value does.
+      if (key.source().begin.line == 0) fail(value, msg);
+      fail(key, msg);
+    }
+  }
+}
+
+const toml::table& TomlReader::table(const toml::node& node, const std::string& what) const {
+  if (!node.is_table()) fail(node, what + " must be a table, not " + describeType(node));
+  return *node.as_table();
+}
+
+double TomlReader::number(const toml::node& node, const std::string& what, double min,
+                          double max) const {
+  double v;
+  if (const auto* i = node.as_integer()) {
+    v = static_cast<double>(i->get());
+  } else if (const auto* f = node.as_floating_point()) {
+    v = f->get();
+  } else {
+    fail(node, what + " must be a number, not " + describeType(node));
+  }
+  if (!std::isfinite(v)) fail(node, what + " must be finite, not " + formatNumber(v));
+  if (v < min || v > max)
+    fail(node, what + " = " + formatNumber(v) + " is out of range [" + formatNumber(min) + ", " +
+                   formatNumber(max) + "]");
+  return v;
+}
+
+int64_t TomlReader::integer(const toml::node& node, const std::string& what, int64_t min,
+                            int64_t max) const {
+  const auto* i = node.as_integer();
+  if (!i) {
+    if (const auto* f = node.as_floating_point(); f && std::floor(f->get()) == f->get())
+      fail(node, what + " must be an integer: write " + formatNumber(f->get()) + " without the decimal point");
+    fail(node, what + " must be an integer, not " + describeType(node));
+  }
+  const int64_t v = i->get();
+  if (v < min || v > max)
+    fail(node, what + " = " + std::to_string(v) + " is out of range [" + std::to_string(min) + ", " +
+                   std::to_string(max) + "]");
+  return v;
+}
+
+bool TomlReader::boolean(const toml::node& node, const std::string& what) const {
+  const auto* b = node.as_boolean();
+  if (!b) fail(node, what + " must be true or false, not " + describeType(node));
+  return b->get();
+}
+
+std::string TomlReader::string(const toml::node& node, const std::string& what) const {
+  const auto* s = node.as_string();
+  if (!s) fail(node, what + " must be a string, not " + describeType(node));
+  return s->get();
+}
+
+std::string TomlReader::choice(const toml::node& node, const std::string& what,
+                               const std::vector<std::string>& choices) const {
+  const std::string s = string(node, what);
+  for (const auto& c : choices)
+    if (c == s) return s;
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+  fail(node, what + " = \"" + s + "\" is not one of: " + list + didYouMean(s, choices));
+}
+
+std::array<double, 3> TomlReader::vec3(const toml::node& node, const std::string& what, double min,
+                                       double max, bool allowScalar) const {
+  if (allowScalar && (node.is_integer() || node.is_floating_point())) {
+    const double v = number(node, what, min, max);
+    return {v, v, v};
+  }
+  const auto* arr = node.as_array();
+  if (!arr || arr->size() != 3)
+    fail(node, what + " must be " + (allowScalar ? "a number or " : "") + "an array of 3 numbers");
+  std::array<double, 3> v;
+  for (size_t i = 0; i < 3; ++i) v[i] = number(*arr->get(i), what + "[" + std::to_string(i) + "]", min, max);
+  return v;
+}
+
+}  // namespace vdbake

@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests of the kernels, recipe and expr layers (no OpenVDB: fast to compile).
+add_executable(core_tests
+  noise_test.cpp
+  expr_test.cpp
+  recipe_test.cpp
+  nodes_test.cpp
+)
+target_compile_options(core_tests PRIVATE ${VDBAKE_WARNINGS})
+target_link_libraries(core_tests PRIVATE vdbake_core GTest::gtest_main)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+
+# The bake, files and slices.
+add_executable(bake_tests bake_test.cpp)
+target_compile_options(bake_tests PRIVATE ${VDBAKE_WARNINGS})
+target_link_libraries(bake_tests PRIVATE vdbake_vdb GTest::gtest_main)
+gtest_discover_tests(bake_tests DISCOVERY_TIMEOUT 60)
+
+# The command line end to end: exit codes, messages, files left behind.
+add_test(NAME cli_bad_input COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_bad_input.sh $<TARGET_FILE:vdbake>)
+add_test(NAME cli_bundled_recipes COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_recipes.sh $<TARGET_FILE:vdbake>
+  ${CMAKE_SOURCE_DIR}/recipes)
+add_test(NAME blender_render_marble COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_marble.sh
+  $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
+set_tests_properties(blender_render_marble PROPERTIES TIMEOUT 900 LABELS blender)
