@@ -4,13 +4,18 @@ include(GoogleTest)
 # Unit tests of the kernels, recipe and expr layers (no OpenVDB: fast to compile).
 add_executable(core_tests
   noise_test.cpp
-  expr_test.cpp
   recipe_test.cpp
   nodes_test.cpp
 )
 target_compile_options(core_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(core_tests PRIVATE vdbake_core GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+
+# The expr language; its own binary because it counts allocations by replacing operator new.
+add_executable(expr_tests expr_test.cpp)
+target_compile_options(expr_tests PRIVATE ${VDBAKE_WARNINGS})
+target_link_libraries(expr_tests PRIVATE vdbake_core GTest::gtest_main)
+gtest_discover_tests(expr_tests DISCOVERY_TIMEOUT 60)
 
 # The bake, files and slices.
 add_executable(bake_tests bake_test.cpp)
@@ -25,3 +30,7 @@ add_test(NAME cli_bundled_recipes COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_recipes.
 add_test(NAME blender_render_marble COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_marble.sh
   $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
 set_tests_properties(blender_render_marble PROPERTIES TIMEOUT 900 LABELS blender)
+
+# docs/nodes.md is generated from the registry; it must not go stale.
+add_test(NAME docs_nodes_current COMMAND sh -c
+  "$<TARGET_FILE:vdbake> list --markdown | diff -u ${CMAKE_SOURCE_DIR}/docs/nodes.md -")

@@ -1,1 +1,270 @@
-// pending
+// The bake end to end in memory and through files: determinism, sparsity, transforms, the NaN
+// policy, far-from-origin precision, round trips and slices.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "bake/baker.h"
+#include "io/atomic_file.h"
+#include "io/bake_output.h"
+#include "io/slice.h"
+#include "io/vdb_file.h"
+
+namespace vdbake {
+namespace {
+
+class Bake : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { openvdb::initialize(); }
+};
+
+const char* kMarble = R"toml(
+name = "m"
+seed = 3
+[domain]
+min = [-1, -1, -1]
+max = [1, 1, 1]
+voxel_size = 0.04
+[fields.turb]
+type = "turbulence"
+frequency = 2.0
+octaves = 5
+[fields.veins]
+type = "expr"
+expr = "(1 + sin(6*x + turb/0.3)) / 2"
+[grids.density]
+field = "veins"
+threshold = 0.3
+[grids.color]
+field = "veins"
+ramp = [[0.0, "#000000"], [1.0, "#ffffff"]]
+)toml";
+
+openvdb::FloatGrid::ConstPtr floatGrid(const BakeResult& r, const std::string& name) {
+  for (const auto& g : r.grids)
+    if (g->getName() == name) return openvdb::gridConstPtrCast<openvdb::FloatGrid>(g);
+  return nullptr;
+}
+
+/// Voxel-for-voxel equality of values and active states over both trees.
+template <typename GridT>
+bool sameVoxels(const GridT& a, const GridT& b) {
+  if (a.activeVoxelCount() != b.activeVoxelCount()) return false;
+  auto acc = b.getConstAccessor();
+  for (auto it = a.cbeginValueOn(); it; ++it) {
+    if (!acc.isValueOn(it.getCoord()) || acc.getValue(it.getCoord()) != *it) return false;
+  }
+  return true;
+}
+
+TEST_F(Bake, SameVoxelsAtAnyThreadCount) {
+  const Recipe r = parseRecipe(kMarble, "m.toml", {});
+  BakeOptions one, two, four;
+  one.threads = 1;
+  two.threads = 2;
+  four.threads = 4;
+  const BakeResult a = bake(r, one), b = bake(r, two), c = bake(r, four);
+  ASSERT_EQ(a.grids.size(), 2u);
+  for (size_t g = 0; g < a.grids.size(); ++g) {
+    if (auto fa = openvdb::gridConstPtrCast<openvdb::FloatGrid>(a.grids[g])) {
+      EXPECT_TRUE(sameVoxels(*fa, *openvdb::gridConstPtrCast<openvdb::FloatGrid>(b.grids[g])));
+      EXPECT_TRUE(sameVoxels(*fa, *openvdb::gridConstPtrCast<openvdb::FloatGrid>(c.grids[g])));
+    } else {
+      auto ca = openvdb::gridConstPtrCast<openvdb::Vec3SGrid>(a.grids[g]);
+      EXPECT_TRUE(sameVoxels(*ca, *openvdb::gridConstPtrCast<openvdb::Vec3SGrid>(b.grids[g])));
+      EXPECT_TRUE(sameVoxels(*ca, *openvdb::gridConstPtrCast<openvdb::Vec3SGrid>(c.grids[g])));
+    }
+  }
+}
+
+TEST_F(Bake, BelowThresholdIsInactiveAndEmptyLeavesAreNotStored) {
+  const Recipe r = parseRecipe(kMarble, "m.toml", {});
+  const BakeResult res = bake(r, {});
+  const auto d = floatGrid(res, "density");
+  ASSERT_TRUE(d);
+  EXPECT_GT(d->activeVoxelCount(), 0u);
+  EXPECT_LT(d->activeVoxelCount(), r.domain.voxelCount());
+  for (auto it = d->cbeginValueOn(); it; ++it) ASSERT_GE(*it, 0.3f);
+  for (auto it = d->cbeginValueOff(); it; ++it) ASSERT_EQ(*it, 0.0f);
+  for (auto leaf = d->tree().cbeginLeaf(); leaf; ++leaf) ASSERT_FALSE(leaf->isEmpty());
+  // Color follows density's active voxels.
+  auto c = openvdb::gridConstPtrCast<openvdb::Vec3SGrid>(res.grids[0]->getName() == "color" ? res.grids[0] : res.grids[1]);
+  EXPECT_EQ(c->activeVoxelCount(), d->activeVoxelCount());
+  EXPECT_EQ(d->getGridClass(), openvdb::GRID_FOG_VOLUME);
+}
+
+TEST_F(Bake, ConstantRegionsBecomeTiles) {
+  const Recipe r = parseRecipe(R"toml(
+[domain]
+min = [0, 0, 0]
+max = [1, 1, 1]
+resolution = 128
+[fields.one]
+type = "constant"
+value = 1.0
+[grids.density]
+field = "one"
+)toml", "c.toml", {});
+  const BakeResult res = bake(r, {});
+  const auto d = floatGrid(res, "density");
+  EXPECT_EQ(d->activeVoxelCount(), 128u * 128u * 128u);
+  EXPECT_EQ(d->tree().leafCount(), 0u);  // all collapsed into tiles
+}
+
+TEST_F(Bake, TransformPutsVoxelCentresInsideTheDomain) {
+  const Recipe r = parseRecipe(kMarble, "m.toml", {"grids.density.threshold=-1"});
+  const BakeResult res = bake(r, {});
+  const auto d = floatGrid(res, "density");
+  const openvdb::CoordBBox box = d->evalActiveVoxelBoundingBox();
+  EXPECT_EQ(box.min(), openvdb::Coord(0, 0, 0));
+  EXPECT_EQ(box.max(), openvdb::Coord(49, 49, 49));
+  const openvdb::Vec3d first = d->indexToWorld(openvdb::Coord(0, 0, 0));
+  EXPECT_NEAR(first.x(), -1.0 + 0.02, 1e-12);
+  const openvdb::Vec3d outer = d->indexToWorld(box.max().asVec3d() + openvdb::Vec3d(0.5));
+  EXPECT_NEAR(outer.z(), 1.0, 1e-12);
+}
+
+TEST_F(Bake, NonFiniteValuesNeverReachAGrid) {
+  const Recipe r = parseRecipe(R"toml(
+[domain]
+min = [-1, -1, -1]
+max = [1, 1, 1]
+resolution = 16
+[fields.bad]
+type = "expr"
+expr = "x > 0 ? sqrt(-1) : 1/(x - x)"
+[grids.density]
+field = "bad"
+)toml", "n.toml", {});
+  const BakeResult res = bake(r, {});
+  EXPECT_EQ(res.stats.nonFinite, 16u * 16u * 16u);
+  const auto d = floatGrid(res, "density");
+  for (auto it = d->cbeginValueAll(); it; ++it) ASSERT_TRUE(std::isfinite(*it));
+}
+
+/// Mean, deviation and the fraction of equal x-neighbours of a bake's density.
+struct Stats {
+  double mean = 0, dev = 0, equalNeighbours = 0;
+};
+
+Stats densityStats(const BakeResult& res) {
+  const auto d = floatGrid(res, "density");
+  auto acc = d->getConstAccessor();
+  double n = 0, s = 0, s2 = 0, eq = 0;
+  for (auto it = d->cbeginValueOn(); it; ++it) {
+    n += 1;
+    s += *it;
+    s2 += double(*it) * *it;
+    eq += acc.getValue(it.getCoord().offsetBy(1, 0, 0)) == *it;
+  }
+  Stats st;
+  st.mean = s / n;
+  st.dev = std::sqrt(s2 / n - st.mean * st.mean);
+  st.equalNeighbours = eq / n;
+  return st;
+}
+
+TEST_F(Bake, FarFromOriginLooksLikeTheOrigin) {
+  const char* recipe = R"toml(
+[domain]
+min = [-0.5, -0.5, -0.5]
+max = [0.5, 0.5, 0.5]
+resolution = 48
+[fields.n]
+type = "fbm"
+frequency = 6.0
+octaves = 4
+[grids.density]
+field = "n"
+)toml";
+  const Stats home = densityStats(bake(parseRecipe(recipe, "f.toml", {}), {}));
+  for (const char* far : {"domain.min=[1e9, -0.5, -0.5]", "domain.min=[-1e12, -0.5, -0.5]"}) {
+    std::string max = std::string(far).find("1e12") != std::string::npos ? "domain.max=[-999999999999, 0.5, 0.5]"
+                                                                          : "domain.max=[1000000001, 0.5, 0.5]";
+    const Recipe r = parseRecipe(recipe, "f.toml", {far, max});
+    const Stats away = densityStats(bake(r, {}));
+    EXPECT_NEAR(away.dev, home.dev, 0.25 * home.dev) << far;
+    EXPECT_NEAR(away.mean, home.mean, 0.5 * home.dev) << far;
+    EXPECT_LT(away.equalNeighbours, 0.01) << far << ": blocky";
+  }
+}
+
+TEST_F(Bake, FileRoundTripKeepsVoxelsAndMetadata) {
+  const Recipe r = parseRecipe(kMarble, "m.toml", {});
+  const BakeResult res = bake(r, {});
+  const auto dir = std::filesystem::temp_directory_path() / "vdbake_roundtrip";
+  std::filesystem::create_directories(dir);
+  const OutputPaths paths = outputPaths(r, dir.string());
+  const std::string key = bakeKey(r, false);
+  writeBakeOutputs(r, res, paths, key, false);
+  EXPECT_TRUE(outputsUpToDate(paths, key));
+  EXPECT_FALSE(outputsUpToDate(paths, bakeKey(r, true)));
+  const VdbContents back = readVdb(paths.vdb);
+  EXPECT_EQ(back.meta->metaValue<std::string>(meta::kRecipe), r.text);
+  for (const auto& g : back.grids) {
+    if (auto f = openvdb::gridConstPtrCast<openvdb::FloatGrid>(g)) {
+      EXPECT_TRUE(sameVoxels(*f, *floatGrid(res, "density")));
+    }
+  }
+  for (const auto& p : paths.previews) EXPECT_TRUE(std::filesystem::exists(p));
+  std::filesystem::remove_all(dir);
+}
+
+TEST_F(Bake, HalfFloatsHalveTheFile) {
+  const Recipe r = parseRecipe(kMarble, "m.toml", {"grids.density.threshold=-1"});
+  const auto dir = std::filesystem::temp_directory_path() / "vdbake_half";
+  std::filesystem::create_directories(dir);
+  BakeOptions full, half;
+  half.half = true;
+  const auto fullRes = bake(r, full), halfRes = bake(r, half);
+  openvdb::GridPtrVec onlyDensity = {floatGrid(fullRes, "density")->deepCopyGrid()};
+  openvdb::GridPtrVec onlyDensityHalf = {floatGrid(halfRes, "density")->deepCopyGrid()};
+  writeVdb((dir / "full.vdb").string(), onlyDensity, openvdb::MetaMap());
+  writeVdb((dir / "half.vdb").string(), onlyDensityHalf, openvdb::MetaMap());
+  const double ratio = double(std::filesystem::file_size(dir / "half.vdb")) / std::filesystem::file_size(dir / "full.vdb");
+  EXPECT_LT(ratio, 0.7);
+  const auto back = openvdb::gridPtrCast<openvdb::FloatGrid>(readVdb((dir / "half.vdb").string()).grids[0]);
+  auto acc = floatGrid(fullRes, "density")->getConstAccessor();
+  for (auto it = back->cbeginValueOn(); it; ++it) ASSERT_NEAR(*it, acc.getValue(it.getCoord()), 1e-3);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_F(Bake, FailedWriteKeepsTheEarlierFile) {
+  const auto dir = std::filesystem::temp_directory_path() / "vdbake_atomic";
+  std::filesystem::create_directories(dir);
+  const std::string target = (dir / "a.vdb").string();
+  { std::ofstream(target) << "good"; }
+  {
+    AtomicFile f(target);
+    std::ofstream(f.tempPath()) << "half-written";
+    // Destroyed without commit, as when a write throws.
+  }
+  std::ifstream in(target);
+  std::string content;
+  in >> content;
+  EXPECT_EQ(content, "good");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1);
+  EXPECT_THROW(writeVdb((dir / "no" / "such" / "dir.vdb").string(), {}, openvdb::MetaMap()), std::runtime_error);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_F(Bake, SliceSamplesTheGridPlane) {
+  const Recipe r = parseRecipe(kMarble, "m.toml", {});
+  const BakeResult res = bake(r, {});
+  const SliceImage img = sliceGrids(res.grids, domainIndexBox(r.domain), 2, 0.1);
+  EXPECT_EQ(img.width, 50);
+  EXPECT_EQ(img.height, 50);
+  ASSERT_EQ(img.channels.size(), 4u);
+  const auto d = floatGrid(res, "density");
+  // z = 0.1 is voxel k = round((0.1 - (-1)) / 0.04 - 0.5) = 27; top row is y = 49.
+  const size_t yChannel = img.channels[0] == "Y" ? 0 : 3;
+  EXPECT_EQ(img.data[yChannel][0 * 50 + 7], d->tree().getValue(openvdb::Coord(7, 49, 27)));
+  EXPECT_EQ(img.data[yChannel][10 * 50 + 3], d->tree().getValue(openvdb::Coord(3, 39, 27)));
+}
+
+}  // namespace
+}  // namespace vdbake

@@ -109,13 +109,14 @@ TEST(Expr, MatchesDirectComputation) {
   expectLanes("noise", [&](size_t n) { return b.fields[1][n]; });
   expectLanes("p.y + p.z", [&](size_t n) { return b.y(n) + b.z(n); });
   // Many temporaries live at once: registers must be reused only after their last reader.
-  expectLanes("(sin(x) + cos(y)) * (sin(z) - cos(x)) / (1 + (x*y - z*f) * (y + noise)) - sin(x)",
-              [&](size_t n) {
-                const double x = b.x(n), y = b.y(n), z = b.z(n);
-                return (std::sin(x) + std::cos(y)) * (std::sin(z) - std::cos(x)) /
-                           (1 + (x * y - z * b.f(n)) * (y + b.fields[1][n])) -
-                       std::sin(x);
-              });
+  // No cancelling sums, so the reference stays within 4 ulp even if FMA-contracted.
+  expectLanes(
+      "(sin(x) + cos(y)) * (sin(z) - cos(x)) / (1 + (x*x + z*z) * (y*y + f*f)) * (2 + sin(x))",
+      [&](size_t n) {
+        const double x = b.x(n), y = b.y(n), z = b.z(n), f = b.f(n);
+        return (std::sin(x) + std::cos(y)) * (std::sin(z) - std::cos(x)) /
+               (1 + (x * x + z * z) * (y * y + f * f)) * (2 + std::sin(x));
+      });
 }
 
 TEST(Expr, NumberLiterals) {

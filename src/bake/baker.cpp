@@ -2,6 +2,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -63,11 +64,17 @@ class Baker {
       if (bad) nonFinite.fetch_add(bad, std::memory_order_relaxed);
     };
     const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+    // Lifts TBB's default cap of one thread per core, so --threads 4 on 2 cores means 4.
+    tbb::global_control allowed(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
     tbb::task_arena arena(threads);
     arena.execute([&] { tbb::parallel_for(tbb::blocked_range<uint64_t>(0, leaves, 16), body); });
 
+    const auto evaluated = std::chrono::steady_clock::now();
     BakeResult result = assemble(slots, options);
-    result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto end = std::chrono::steady_clock::now();
+    result.stats.seconds = std::chrono::duration<double>(end - start).count();
+    result.stats.evaluateSeconds = std::chrono::duration<double>(evaluated - start).count();
+    result.stats.assembleSeconds = std::chrono::duration<double>(end - evaluated).count();
     result.stats.voxelsEvaluated = mDomain.voxelCount();
     result.stats.leavesEvaluated = leaves;
     result.stats.nonFinite = nonFinite.load();

@@ -19,6 +19,8 @@ struct BakeOptions {
 
 struct BakeStats {
   double seconds = 0;            ///< evaluation and assembly, no file output
+  double evaluateSeconds = 0;    ///< the parallel leaf loop: fields, thresholds, leaf buffers
+  double assembleSeconds = 0;    ///< attaching leaves to trees and pruning
   uint64_t voxelsEvaluated = 0;  ///< domain voxels the program ran on
   uint64_t leavesEvaluated = 0;
   uint64_t nonFinite = 0;        ///< NaN/Inf field values replaced by 0 (policy: never in a grid)

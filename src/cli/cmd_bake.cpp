@@ -48,6 +48,7 @@ void printSummary(const Recipe& recipe, const BakeResult& result, const OutputPa
               static_cast<long long>(recipe.domain.dims[1]), static_cast<long long>(recipe.domain.dims[2]),
               recipe.domain.voxelSize, s.seconds,
               s.seconds > 0 ? static_cast<double>(s.voxelsEvaluated) / s.seconds * 1e-6 : 0.0);
+  std::printf("  time: %.3f s evaluating leaves, %.3f s assembling trees\n", s.evaluateSeconds, s.assembleSeconds);
   for (const auto& g : result.grids)
     std::printf("  grid %-12s %-6s %12llu active voxels  %10s in memory\n", g->getName().c_str(),
                 g->valueType().c_str(), static_cast<unsigned long long>(g->activeVoxelCount()),

@@ -291,8 +291,8 @@ Program buildProgram(const ValueGraph& g, int root) {
       program.instrs.push_back(apply);
     }
   }
-  // A root that is a position, field or constant has no op writing the output yet.
-  if (program.instrs.empty() || program.instrs.back().dst != Instr::kOutput) {
+  // A root that is a position, field or constant needs no op, only a copy into the output.
+  if (program.instrs.empty()) {
     Instr copy{Instr::Kind::kCopy};
     copy.args[0] = operandOf(root);
     program.instrs.push_back(copy);

@@ -154,7 +154,9 @@ AstPtr makeBuiltinVariable(std::string_view name) {
   if (name == "x") return makeIndexed(Ast::Kind::kPosition, 0);
   if (name == "y") return makeIndexed(Ast::Kind::kPosition, 1);
   if (name == "z") return makeIndexed(Ast::Kind::kPosition, 2);
-  if (name == "r") return makeNode(Ast::Kind::kLength, ExprType::kNumber, argList(makePositionVector()));
+  if (name == "r") {
+    return makeNode(Ast::Kind::kLength, ExprType::kNumber, argList(makePositionVector()));
+  }
   if (name == "t") return makeNode(Ast::Kind::kTime, ExprType::kNumber);
   if (name == "p") return makePositionVector();
   if (name == "pi") return makeConstant(kPi);
@@ -257,7 +259,9 @@ class Parser {
       }
       const std::string swizzle = "`." + std::string(name.text) + "`";
       const int axis = name.text == "x" ? 0 : name.text == "y" ? 1 : name.text == "z" ? 2 : -1;
-      if (axis < 0) throw ExprError(dot.offset, "unknown component " + swizzle + "; use .x, .y or .z");
+      if (axis < 0) {
+        throw ExprError(dot.offset, "unknown component " + swizzle + "; use .x, .y or .z");
+      }
       if (value->type != ExprType::kVector) {
         throw ExprError(dot.offset, swizzle + " needs a vector; got a number");
       }

@@ -47,18 +47,24 @@ class StripesNode final : public FieldNode {
   bool mSmooth;
 };
 
-/// 1 where floor(x/s) + floor(y/s) [+ floor(z/s)] is even, else 0. Parity is taken with fmod on
-/// exact integer doubles, so it is right for any coordinate a double can place in a cell.
+/// 0 or 1: the parity of floor(v). floor(v) - 2 floor(v / 2) is exact for every integer a double
+/// holds (and several times cheaper than fmod), so far cells get the right color too.
+inline double parity(double v) {
+  const double f = std::floor(v);
+  return f - 2.0 * std::floor(f * 0.5);
+}
+
+/// 1 where floor(x/s) + floor(y/s) [+ floor(z/s)] is even, else 0.
 class CheckerNode final : public FieldNode {
  public:
   CheckerNode(int dims, double size) : mDims(dims), mInvSize(1.0 / size) {}
   void evaluate(const BlockContext& ctx, double* out) const override {
     const BlockPositions& p = ctx.positions();
     for (size_t i = 0; i < kBlockSize; ++i) {
-      // Each floor is reduced mod 2 first, so the sum never leaves the exact-integer range.
-      double sum = std::fmod(std::floor(p.x[i] * mInvSize), 2.0) + std::fmod(std::floor(p.y[i] * mInvSize), 2.0);
-      if (mDims == 3) sum += std::fmod(std::floor(p.z[i] * mInvSize), 2.0);
-      out[i] = std::fmod(std::fabs(sum), 2.0) == 0.0 ? 1.0 : 0.0;
+      // Each floor is reduced to its parity first, so the sum stays a small exact integer.
+      double sum = parity(p.x[i] * mInvSize) + parity(p.y[i] * mInvSize);
+      if (mDims == 3) sum += parity(p.z[i] * mInvSize);
+      out[i] = sum == 0.0 || sum == 2.0 ? 1.0 : 0.0;
     }
   }
 

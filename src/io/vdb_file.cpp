@@ -22,7 +22,7 @@ void writeVdb(const std::string& path, const openvdb::GridPtrVec& grids, const o
 VdbContents readVdb(const std::string& path) {
   try {
     openvdb::io::File file(path);
-    file.open();
+    file.open(/*delayLoad=*/false);  // info reports real memory, slices touch every leaf anyway
     VdbContents c;
     c.meta = file.getMetadata();
     c.grids = *file.getGrids();

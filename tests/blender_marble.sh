@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# End to end through Blender: bake the marble recipe, render it with Cycles and check the
+# picture shows a visible, colored volume (scripts/blender_render.py --check).
+#   tests/blender_marble.sh VDBAKE_BINARY SOURCE_DIR
+# Proves the .vdb is readable by a real consumer with the grid names, types and
+# transform Blender expects, which the C++ tests cannot.
+set -euo pipefail
+
+if [[ $# -ne 2 ]]; then
+  echo "usage: $0 VDBAKE_BINARY SOURCE_DIR" >&2
+  exit 2
+fi
+vdbake=$1
+src=$2
+
+# Blender is big and only this test needs it, so it is installed on demand rather than
+# being a build dependency.
+if ! command -v blender >/dev/null 2>&1; then
+  if [[ $(id -u) -ne 0 ]]; then
+    echo "blender_marble: blender is not installed and installing it needs root" >&2
+    exit 1
+  fi
+  echo "blender_marble: installing blender with apt-get"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update
+  apt-get install -y --no-install-recommends blender
+fi
+
+work=$(mktemp -d)
+# Keep the bake and the picture when the test fails: the PNG is the first thing to look at.
+trap 'rc=$?; if [[ $rc -eq 0 ]]; then rm -rf "$work"; else echo "blender_marble: files kept in $work" >&2; fi' EXIT
+
+# Coarse voxels (80^3) keep bake and render to seconds; the check does not need detail.
+"$vdbake" bake "$src/recipes/marble.toml" -o "$work" --set domain.voxel_size=0.025
+
+# 160 px at 12 samples renders in a few seconds on 2 cores and is plenty for the check.
+# --python-exit-code backs up the script's own sys.exit(1) on an uncaught exception.
+start=$(date +%s)
+blender -b --factory-startup --python-exit-code 1 -P "$src/scripts/blender_render.py" -- \
+  --vdb "$work/marble.vdb" --out "$work/marble.png" --resolution 160 --samples 12 --check
+echo "blender_marble: blender took $(( $(date +%s) - start )) s"
