@@ -46,6 +46,7 @@ add_library(vdbake_core STATIC
   src/recipe/overrides.cpp
   src/recipe/recipe.cpp
   src/recipe/suggest.cpp
+  src/recipe/string_location.cpp
   src/recipe/hash.cpp
 )
 target_include_directories(vdbake_core PUBLIC src)

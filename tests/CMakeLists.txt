@@ -34,3 +34,13 @@ set_tests_properties(blender_render_marble PROPERTIES TIMEOUT 900 LABELS blender
 # docs/nodes.md is generated from the registry; it must not go stale.
 add_test(NAME docs_nodes_current COMMAND sh -c
   "$<TARGET_FILE:vdbake> list --markdown | diff -u ${CMAKE_SOURCE_DIR}/docs/nodes.md -")
+
+# Benchmarks (Google Benchmark): every node kind per SIMD target, and the bake pipeline. Not a
+# ctest test; scripts/bench and docs/bench.md use it.
+if(VDBAKE_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_nodes bench/bench_nodes.cpp)
+  target_compile_options(bench_nodes PRIVATE ${VDBAKE_WARNINGS})
+  target_compile_definitions(bench_nodes PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_link_libraries(bench_nodes PRIVATE vdbake_vdb benchmark::benchmark)
+endif()

@@ -22,8 +22,10 @@ if ! command -v blender >/dev/null 2>&1; then
   fi
   echo "blender_marble: installing blender with apt-get"
   export DEBIAN_FRONTEND=noninteractive
-  apt-get update
-  apt-get install -y --no-install-recommends blender
+  # Wait for the dpkg lock rather than fail: other jobs on the machine may be installing.
+  apt-get -o DPkg::Lock::Timeout=600 update
+  apt-get -o DPkg::Lock::Timeout=600 install -y --no-install-recommends blender
+  command -v blender >/dev/null || { echo "blender_marble: blender still not on PATH" >&2; exit 1; }
 fi
 
 work=$(mktemp -d)

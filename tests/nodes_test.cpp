@@ -72,7 +72,9 @@ TEST(Nodes, FractalsStayWithinGainSumBound) {
       for (uint64_t s = 0; s < 40; ++s)
         for (double v : run(*node, randomBlock(0, 10, s))) {
           ASSERT_LE(std::fabs(v), bound) << kind;
-          if (std::string(kind) == "turbulence") ASSERT_GE(v, 0.0);
+          if (std::string(kind) == "turbulence") {
+            ASSERT_GE(v, 0.0);
+          }
           peak = std::max(peak, std::fabs(v));
         }
       EXPECT_GT(peak, 0.2 * bound) << kind << " gain " << gain;

@@ -6,6 +6,8 @@
 #include <hwy/targets.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <string>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -182,11 +184,18 @@ TEST(Noise, EverySimdTargetAgrees) {
   const Points pts(2048);
   NoiseTransform xf;
   std::vector<std::vector<float>> results;
+  std::vector<std::string> names;
   for (int64_t target : hwy::SupportedAndGeneratedTargets()) {
     hwy::SetSupportedTargetsForTest(target);
+    names.push_back(activeTarget());
+    EXPECT_EQ(names.back(), hwy::TargetName(target));  // the dispatcher really switched
     for (Basis b : kAllBases) results.push_back(pts.eval(b, xf));
   }
   hwy::SetSupportedTargetsForTest(0);
+  std::string all;
+  for (const auto& n : names) all += n + " ";
+  RecordProperty("targets", all);
+  std::printf("targets compared: %s\n", all.c_str());
   const size_t perTarget = std::size(kAllBases);
   ASSERT_GE(results.size(), perTarget);
   for (size_t r = perTarget; r < results.size(); ++r)

@@ -7,7 +7,7 @@
 
 namespace vdbake::cli {
 
-/// Reads `path`; a missing file is bad input (UsageError), an unreadable one a runtime error.
+/// Reads `path`; a missing or unreadable file is bad input (UsageError).
 VdbContents openVdbArgument(const std::string& path);
 
 }  // namespace vdbake::cli

@@ -27,7 +27,13 @@ Program::Program(std::vector<std::string> names, std::vector<FieldNodePtr> nodes
     mark[i] = Mark::kBlack;
     mOrder.push_back(i);
   };
+  // Every field is checked for cycles (a cycle is a recipe error even where no grid reads it),
+  // but only those the outputs reach are evaluated.
+  std::vector<int> reached;
   for (int o : outputs) visit(o);
+  reached.swap(mOrder);
+  for (int i = 0; i < static_cast<int>(mNodes.size()); ++i) visit(i);
+  mOrder.swap(reached);
 }
 
 const double* const* Program::evaluate(const BlockPositions& positions,

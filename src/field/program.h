@@ -19,7 +19,7 @@ class Program {
  public:
   /// `nodes[i]` is the field with index i (as FieldLookup resolved it), `names[i]` its name.
   /// `outputs` are the indices the grids read; only fields they reach are evaluated.
-  /// Throws CycleError when dependencies form a cycle.
+  /// Throws CycleError when dependencies form a cycle anywhere among the nodes.
   Program(std::vector<std::string> names, std::vector<FieldNodePtr> nodes, std::vector<int> outputs);
 
   size_t fieldCount() const { return mNodes.size(); }

@@ -67,13 +67,21 @@ openvdb::MetaMap fileMetadata(const Recipe& recipe, const std::string& key, bool
 WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
                             const std::string& key, bool half) {
   const auto start = std::chrono::steady_clock::now();
-  writeVdb(paths.vdb, result.grids, fileMetadata(recipe, key, half));
+  // A directory where a file should go would only fail at the final rename; refuse before
+  // anything is written.
+  std::vector<std::string> targets = paths.previews;
+  targets.push_back(paths.vdb);
+  for (const auto& t : targets)
+    if (std::filesystem::is_directory(t)) throw std::runtime_error("cannot write " + t + ": it is a directory");
+  // Previews first, the .vdb last: the .vdb's bake key is what marks the outputs as current, so
+  // a failure part-way leaves the old key and the next run bakes again.
   const openvdb::CoordBBox box = domainIndexBox(recipe.domain);
   for (size_t i = 0; i < recipe.previews.size(); ++i) {
     const SliceImage img = sliceGrids(result.grids, box, recipe.previews[i].axis, recipe.previews[i].at);
     writeExr(paths.previews[2 * i], img);
     writePng(paths.previews[2 * i + 1], img.width, img.height, tonemap(img));
   }
+  writeVdb(paths.vdb, result.grids, fileMetadata(recipe, key, half));
   WriteStats s;
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   s.vdbBytes = std::filesystem::file_size(paths.vdb);

@@ -8,8 +8,10 @@ namespace vdbake::noise {
 
 // Odd multipliers per axis for the low and high 32-bit halves of a lattice index. Large primes
 // with well-spread bits (from the FastNoise / Teschner family) so neighbouring cells decorrelate.
-constexpr uint32_t kPrimeLo[3] = {0x8da6b343u, 0xd8163841u, 0xcb1ab31fu};
-constexpr uint32_t kPrimeHi[3] = {0x9e3779b1u, 0x85ebca77u, 0xc2b2ae3du};
+// The fourth axis (4D noise: time / loops) takes xxHash's PRIME32_5 and PRIME32_4; the first
+// three are unchanged, so 3D noise keeps its bits.
+constexpr uint32_t kPrimeLo[4] = {0x8da6b343u, 0xd8163841u, 0xcb1ab31fu, 0x165667b1u};
+constexpr uint32_t kPrimeHi[4] = {0x9e3779b1u, 0x85ebca77u, 0xc2b2ae3du, 0x27d4eb2fu};
 
 /// Lowbias32 finaliser (Wellons): two multiply-xorshift rounds, full avalanche in 32 bits.
 constexpr uint32_t mix32(uint32_t h) {
@@ -43,6 +45,22 @@ constexpr uint32_t axisKey(int axis, LatticeIndex c) {
   return static_cast<uint32_t>(c.lo) * kPrimeLo[axis] ^ static_cast<uint32_t>(c.hi) * kPrimeHi[axis];
 }
 
+/// The lattice index of an integer cell |c| <= 2^53, computed in integer arithmetic (the SIMD
+/// kernels get the same halves from double arithmetic; tests compare the two).
+constexpr LatticeIndex latticeIndexOf(int64_t c) {
+  // Arithmetic shift = floor division by 2^32 (g++ guarantees it; C++20 requires it).
+  const int64_t hi = c >> 32;
+  // Low 32 bits minus 2^31 (mod 2^32) is the low word with its top bit flipped.
+  const uint32_t lo = static_cast<uint32_t>(static_cast<uint64_t>(c)) ^ 0x80000000u;
+  return {static_cast<int32_t>(lo), static_cast<int32_t>(hi)};
+}
+
+/// c modulo period (> 0), in [0, period) also for negative c.
+constexpr int64_t wrapPeriod(int64_t c, uint32_t period) {
+  const int64_t r = c % static_cast<int64_t>(period);
+  return r < 0 ? r + period : r;
+}
+
 /// Moves a lattice index by d cells (|d| small), carrying into the high half.
 inline LatticeIndex stepLattice(LatticeIndex c, int32_t d) {
   const int32_t lo = static_cast<int32_t>(static_cast<uint32_t>(c.lo) + static_cast<uint32_t>(d));
@@ -65,6 +83,30 @@ inline T gradientDot(uint32_t h, T x, T y, T z) {
   const T u = g < 8 ? x : y;
   const T v = g < 4 ? y : (g == 12 || g == 14 ? x : z);
   return ((g & 1) ? -u : u) + ((g & 2) ? -v : v);
+}
+
+/// The gradient vector gradientDot() dots with: g[a] in {-1, 0, 1}, two of them non-zero.
+template <typename T>
+inline void gradientVector(uint32_t h, T g[3]) {
+  const uint32_t k = h >> 28;
+  const T su = (k & 1) ? T(-1) : T(1), sv = (k & 2) ? T(-1) : T(1);
+  const bool vx = k == 12 || k == 14;
+  g[0] = (k < 8 ? su : T(0)) + (vx ? sv : T(0));
+  g[1] = (k < 8 ? T(0) : su) + (k < 4 ? sv : T(0));
+  g[2] = (k >= 4 && !vx) ? sv : T(0);
+}
+
+/// 4D gradient noise: one of the 32 edge gradients of the 4D hypercube (one axis 0, the other
+/// three +-1), dotted with (x, y, z, w). The top two hash bits pick the zero axis, bits 26..29 the
+/// signs (the zero axis' sign bit is unused, so each of the 32 gradients is equally likely).
+template <typename T>
+inline T gradientDot4(uint32_t h, T x, T y, T z, T w) {
+  const uint32_t zero = h >> 30;
+  const T c[4] = {x, y, z, w};
+  T t[4];
+  for (uint32_t a = 0; a < 4; ++a)
+    t[a] = zero == a ? T(0) : (((h >> (26 + a)) & 1) ? -c[a] : c[a]);
+  return ((t[0] + t[1]) + t[2]) + t[3];
 }
 
 }  // namespace vdbake::noise

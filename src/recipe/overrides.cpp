@@ -53,7 +53,9 @@ void applyOverrides(toml::table& root, const std::vector<std::string>& overrides
           throw RecipeError(origin + ": the recipe has no `" + part + "`" + didYouMean(part, keysOf(*t)));
         here = next;
       } else if (auto* a = here->as_array()) {
-        const bool numeric = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+        // At most 9 digits, so the index always fits and stoul cannot throw.
+        const bool numeric = !part.empty() && part.size() <= 9 &&
+                             part.find_first_not_of("0123456789") == std::string::npos;
         if (!numeric || std::stoul(part) >= a->size())
           throw RecipeError(origin + ": `" + part + "` is not an index of an array of " +
                             std::to_string(a->size()));
@@ -66,7 +68,7 @@ void applyOverrides(toml::table& root, const std::vector<std::string>& overrides
     if (!table) throw RecipeError(origin + ": can only set keys of tables");
     toml::table parsed = parseValue(arg.substr(eq + 1));
     table->insert_or_assign(path.back(), std::move(*parsed.get("v")));
-    sources.markOverride(table->get(path.back()), origin);
+    sources.markOverride(*table->get(path.back()), origin);
   }
 }
 

@@ -15,6 +15,7 @@
 #include "field/registry.h"
 #include "recipe/hash.h"
 #include "recipe/overrides.h"
+#include "recipe/string_location.h"
 #include "recipe/suggest.h"
 #include "recipe/toml_util.h"
 
@@ -49,32 +50,12 @@ std::string stemOf(const std::string& path) {
   return dot == std::string::npos || dot == 0 ? base : base.substr(0, dot);
 }
 
-/// Maps a byte offset inside a TOML string value back to line:col in the recipe text.
+/// file:line:col of byte `offset` inside the string value `node`.
 std::string locateInString(const std::string& text, const SourceMap& sources, const toml::node& node,
                            size_t offset) {
-  const toml::source_region& r = node.source();
-  if (r.begin.line == 0) return sources.where(node);
-  size_t pos = 0;
-  for (uint32_t line = 1; line < r.begin.line && pos != std::string::npos; ++line)
-    pos = text.find('\n', pos) == std::string::npos ? std::string::npos : text.find('\n', pos) + 1;
-  if (pos == std::string::npos) return sources.where(node);
-  pos += r.begin.column - 1;
-  // Skip the opening quote(s), and the newline TOML trims after a triple quote.
-  const bool triple = text.compare(pos, 3, "\"\"\"") == 0 || text.compare(pos, 3, "'''") == 0;
-  pos += triple ? 3 : 1;
-  if (triple && pos < text.size() && text[pos] == '\n') ++pos;
-  uint32_t line = r.begin.line, col = 1;
-  size_t lineStart = text.rfind('\n', pos == 0 ? 0 : pos - 1);
-  lineStart = lineStart == std::string::npos ? 0 : lineStart + 1;
-  for (size_t i = lineStart; i < pos + offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      col = 1;
-    } else {
-      ++col;
-    }
-  }
-  return sources.path() + ":" + std::to_string(line) + ":" + std::to_string(col);
+  const TextPosition p = locateInTomlString(text, node.source().begin.line, node.source().begin.column, offset);
+  if (p.line == 0 || sources.isOverride(node)) return sources.where(node);
+  return sources.path() + ":" + std::to_string(p.line) + ":" + std::to_string(p.column);
 }
 
 class RecipeBuilder {

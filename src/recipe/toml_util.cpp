@@ -12,6 +12,14 @@ std::string SourceMap::where(const toml::source_region& region) const {
   return mPath + ":" + std::to_string(region.begin.line) + ":" + std::to_string(region.begin.column);
 }
 
+void SourceMap::markOverride(const toml::node& node, const std::string& origin) {
+  mOverrides[&node] = origin;
+  if (const auto* t = node.as_table())
+    for (const auto& [k, v] : *t) markOverride(v, origin);
+  if (const auto* a = node.as_array())
+    for (const auto& v : *a) markOverride(v, origin);
+}
+
 std::string SourceMap::where(const toml::node& node) const {
   const auto it = mOverrides.find(&node);
   if (it != mOverrides.end()) return it->second;
@@ -54,8 +62,8 @@ void TomlReader::checkKeys(const toml::table& table, const std::vector<std::stri
     for (const auto& a : allowed) known = known || a == name;
     if (!known) {
       const std::string msg = "unknown key `" + name + "` in " + context + didYouMean(name, allowed);
-      // A key inserted by --set has no position of its own; its value does.
-      if (key.source().begin.line == 0) fail(value, msg);
+      // A key that came with --set has no position in the recipe; its value knows its origin.
+      if (key.source().begin.line == 0 || mSources.isOverride(value)) fail(value, msg);
       fail(key, msg);
     }
   }

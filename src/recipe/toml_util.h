@@ -14,7 +14,9 @@ namespace vdbake {
 class SourceMap {
  public:
   explicit SourceMap(std::string path) : mPath(std::move(path)) {}
-  void markOverride(const toml::node* node, std::string origin) { mOverrides[node] = std::move(origin); }
+  /// Marks `node` and everything inside it as coming from a --set argument.
+  void markOverride(const toml::node& node, const std::string& origin);
+  bool isOverride(const toml::node& node) const { return mOverrides.count(&node) != 0; }
   /// "file:line:col" or "--set key=value".
   std::string where(const toml::node& node) const;
   std::string where(const toml::key& key) const;

@@ -1,0 +1,161 @@
+// Micro-benchmarks: every node kind of the registry on one 8^3 block, once per SIMD target the
+// CPU supports and Highway compiled, plus the bake pipeline (vdbake::bake, no file output) on
+// recipes/bench/fbm8.toml at small sizes. Not a ctest test; docs/bench.md explains the numbers.
+//
+//   build/tests/bench_nodes                              all benchmarks
+//   build/tests/bench_nodes --benchmark_filter=node/fbm  one kind, every target
+//   build/tests/bench_nodes --vdbake-target              print the dispatched SIMD target, exit
+//
+// Names: node/KIND/TARGET (samples/s = voxels evaluated per second, one block = 512 samples),
+// bake/fbm8/RES/threads:N (Mvox/s of the bake without file output).
+
+#include <benchmark/benchmark.h>
+#include <hwy/targets.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bake/baker.h"
+#include "field/registry.h"
+#include "noise/noise.h"
+#include "recipe/recipe.h"
+
+#ifndef VDBAKE_SOURCE_DIR
+#error "VDBAKE_SOURCE_DIR must name the source tree (for recipes/bench/fbm8.toml)"
+#endif
+
+namespace vdbake {
+namespace {
+
+using field::BlockPositions;
+using field::kBlockSize;
+
+/// The expression benchmarked for kind `expr`: trigonometry, a sqrt (r), a power, a select and a
+/// smoothstep, about what the bundled recipes glue with.
+constexpr const char* kExpr = "(1 + sin(6*x + 3*y*z)) / 2 * smoothstep(0.2, 0.9, r) + (z > 0.5 ? pow(x, 2) : 0)";
+
+/// One leaf of the fbm8 domain (unit cube at 256^3), the block starting at voxel (128, 64, 32).
+BlockPositions benchBlock() {
+  BlockPositions p;
+  const double h = 1.0 / 256.0;
+  for (size_t i = 0; i < kBlockSize; ++i) {
+    p.x[i] = (128 + static_cast<double>(i >> 6) + 0.5) * h;
+    p.y[i] = (64 + static_cast<double>((i >> 3) & 7) + 0.5) * h;
+    p.z[i] = (32 + static_cast<double>(i & 7) + 0.5) * h;
+  }
+  return p;
+}
+
+field::FieldNodePtr makeDefaultNode(const field::NodeKind& kind) {
+  field::ParamValues values;
+  for (const auto& p : kind.params) {
+    if (p.type == field::ParamType::kString && kind.name == "expr")
+      values.set(p.name, std::string(kExpr));
+    else
+      values.set(p.name, p.defaultValue);
+  }
+  field::BuildContext ctx;
+  ctx.lookup.find = [](std::string_view) { return std::optional<int>(); };  // no other fields
+  return kind.factory(values, ctx);
+}
+
+void nodeBenchmark(benchmark::State& state, const field::NodeKind* kind, int64_t target) {
+  hwy::SetSupportedTargetsForTest(target);
+  if (std::string(noise::activeTarget()) != hwy::TargetName(target)) {
+    state.SkipWithError("could not force the SIMD target");
+    hwy::SetSupportedTargetsForTest(0);
+    return;
+  }
+  field::FieldNodePtr node;
+  try {
+    node = makeDefaultNode(*kind);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    hwy::SetSupportedTargetsForTest(0);
+    return;
+  }
+  const BlockPositions pos = benchBlock();
+  const field::BlockContext ctx(pos, nullptr);
+  alignas(64) double out[kBlockSize];
+  for (auto _ : state) {
+    node->evaluate(ctx, out);
+    benchmark::DoNotOptimize(out);
+    benchmark::ClobberMemory();
+  }
+  const double samples = static_cast<double>(state.iterations()) * kBlockSize;
+  state.SetItemsProcessed(static_cast<int64_t>(samples));
+  state.counters["samples/s"] = benchmark::Counter(samples, benchmark::Counter::kIsRate);
+  state.counters["ns/sample"] =
+      benchmark::Counter(samples, benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
+                         benchmark::Counter::kIs1000);
+  state.SetLabel(noise::activeTarget());
+  hwy::SetSupportedTargetsForTest(0);
+}
+
+void bakeBenchmark(benchmark::State& state, int resolution, int threads) {
+  const std::string path = std::string(VDBAKE_SOURCE_DIR) + "/recipes/bench/fbm8.toml";
+  Recipe recipe;
+  try {
+    recipe = loadRecipe(path, {"domain.resolution=" + std::to_string(resolution)});
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  BakeOptions options;
+  options.threads = threads;
+  double evaluate = 0, assemble = 0;
+  for (auto _ : state) {
+    BakeResult r = bake(recipe, options);
+    evaluate += r.stats.evaluateSeconds;
+    assemble += r.stats.assembleSeconds;
+    benchmark::DoNotOptimize(r.grids.data());
+  }
+  const double n = static_cast<double>(state.iterations());
+  const double voxels = n * static_cast<double>(recipe.domain.voxelCount());
+  state.SetItemsProcessed(static_cast<int64_t>(voxels));
+  state.counters["Mvox/s"] = benchmark::Counter(voxels * 1e-6, benchmark::Counter::kIsRate);
+  state.counters["evaluate_ms"] = evaluate / n * 1e3;
+  state.counters["assemble_ms"] = assemble / n * 1e3;
+  state.SetLabel(noise::activeTarget());
+}
+
+void registerAll() {
+  std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  for (const field::NodeKind& kind : field::registry())
+    for (int64_t target : targets)
+      benchmark::RegisterBenchmark(("node/" + kind.name + "/" + hwy::TargetName(target)).c_str(),
+                                   nodeBenchmark, &kind, target);
+  for (int resolution : {64, 128})
+    for (int threads : {1, 2})
+      benchmark::RegisterBenchmark(("bake/fbm8/" + std::to_string(resolution) + "/threads:" +
+                                    std::to_string(threads)).c_str(),
+                                   bakeBenchmark, resolution, threads)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+}
+
+}  // namespace
+}  // namespace vdbake
+
+int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--vdbake-target") == 0) {
+      std::printf("%s\n", vdbake::noise::activeTarget());
+      return 0;
+    }
+  openvdb::initialize();
+  std::string targets;
+  for (int64_t t : hwy::SupportedAndGeneratedTargets()) targets += std::string(hwy::TargetName(t)) + " ";
+  benchmark::AddCustomContext("vdbake_simd_dispatched", vdbake::noise::activeTarget());
+  benchmark::AddCustomContext("vdbake_simd_benchmarked", targets);
+  vdbake::registerAll();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,318 @@
+#!/usr/bin/env bash
+# End-to-end checks of the vdbake binary on bad input and failing I/O.
+#
+#   tests/cli_bad_input.sh VDBAKE_BINARY
+#
+# Every failing case asserts: the exit status (2 bad input, 1 I/O or runtime failure), that it is
+# not a crash (status < 128), that stderr has exactly one `error:` line and that it names the
+# problem, and that nothing was written (no .vdb, no previews, no temporary files). A good bake
+# must survive failed bakes of the same name byte for byte. Prints one line per case; exits 1
+# when any case failed.
+set -u
+
+if [ $# -ne 1 ] || [ ! -x "$1" ]; then
+  echo "usage: $0 VDBAKE_BINARY" >&2
+  exit 2
+fi
+VDBAKE=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+SRC=$(cd "$(dirname "$0")/.." && pwd)
+MARBLE=$SRC/recipes/marble.toml
+[ -f "$MARBLE" ] || { echo "missing $MARBLE" >&2; exit 2; }
+
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/vdbake_cli.XXXXXX")
+trap 'rm -rf "$WORK"' EXIT
+INPUTS=$WORK/inputs
+mkdir -p "$INPUTS"
+
+PASSED=0
+FAILED=0
+CASE_ERRORS=()
+
+pass() { PASSED=$((PASSED + 1)); echo "PASS $1"; }
+fail_case() {
+  FAILED=$((FAILED + 1))
+  local name=$1; shift
+  echo "FAIL $name: $*"
+}
+
+# Runs the binary in directory $1 with the remaining arguments; sets STATUS, OUT, ERR, SECONDS_TAKEN.
+run_in() {
+  local dir=$1; shift
+  local t0 t1
+  t0=$(date +%s.%N)
+  (cd "$dir" && timeout 120 "$VDBAKE" "$@" >"$WORK/stdout" 2>"$WORK/stderr")
+  STATUS=$?
+  t1=$(date +%s.%N)
+  SECONDS_TAKEN=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }')
+  OUT=$(cat "$WORK/stdout")
+  ERR=$(cat "$WORK/stderr")
+}
+
+# Lists every file under $1 with its checksum, so "nothing written" can be checked.
+snapshot() {
+  (cd "$1" && find . -mindepth 1 -printf '%p %y\n' | sort && find . -type f -exec md5sum {} + | sort)
+}
+
+# Checks the common properties of a failed run; appends problems to CASE_ERRORS.
+#   check_failure EXPECTED_STATUS ERROR_REGEX
+check_failure() {
+  local expected=$1 regex=$2
+  if [ "$STATUS" -ge 128 ]; then CASE_ERRORS+=("crashed or timed out (status $STATUS)"); fi
+  if [ "$STATUS" -ne "$expected" ]; then CASE_ERRORS+=("exit status $STATUS, expected $expected"); fi
+  local count
+  count=$(printf '%s\n' "$ERR" | grep -c 'error:')
+  if [ "$count" -ne 1 ]; then
+    CASE_ERRORS+=("stderr has $count \`error:\` lines, expected 1; stderr: $(printf '%s' "$ERR" | tr '\n' '|')")
+  elif ! printf '%s\n' "$ERR" | grep 'error:' | grep -Eq -- "$regex"; then
+    CASE_ERRORS+=("error line does not match /$regex/: $(printf '%s\n' "$ERR" | grep 'error:')")
+  fi
+  if printf '%s\n' "$OUT" | grep -q '^baked '; then CASE_ERRORS+=("stdout claims a bake: $OUT"); fi
+}
+
+finish_case() {
+  local name=$1
+  if [ ${#CASE_ERRORS[@]} -eq 0 ]; then
+    pass "$name"
+  else
+    local joined
+    joined=$(printf '%s; ' "${CASE_ERRORS[@]}")
+    fail_case "$name" "${joined%; }"
+  fi
+  CASE_ERRORS=()
+}
+
+# A case that must fail with nothing written in its (fresh) working directory.
+#   bad_case NAME EXPECTED_STATUS ERROR_REGEX [--setup 'shell commands'] -- ARGS...
+bad_case() {
+  local name=$1 expected=$2 regex=$3; shift 3
+  local setup=""
+  if [ "${1:-}" = "--setup" ]; then setup=$2; shift 2; fi
+  [ "${1:-}" = "--" ] && shift
+  local dir=$WORK/case_$name
+  mkdir -p "$dir"
+  if [ -n "$setup" ]; then (cd "$dir" && eval "$setup"); fi
+  local before after
+  before=$(snapshot "$dir")
+  run_in "$dir" "$@"
+  after=$(snapshot "$dir")
+  check_failure "$expected" "$regex"
+  if [ "$before" != "$after" ]; then
+    CASE_ERRORS+=("files changed in the working directory: $(diff <(echo "$before") <(echo "$after") | grep '^[<>]' | tr '\n' '|')")
+  fi
+  finish_case "$name"
+}
+
+# ---- recipes ------------------------------------------------------------------------------------
+
+# A small valid recipe; the tests edit copies of it. Line 13 is `octaves = 3`, its value at col 11.
+cat >"$INPUTS/good.toml" <<'EOF'
+name = "cube"
+seed = 1
+
+[domain]
+min = [0, 0, 0]
+max = [1, 1, 1]
+voxel_size = 0.125
+
+[fields.turb]
+type = "turbulence"
+basis = "perlin"
+frequency = 2.0
+octaves = 3
+
+[grids.density]
+field = "turb"
+threshold = 0.1
+
+[[preview]]
+axis = "z"
+EOF
+
+sed 's/^octaves = 3$/octaves = 0/' "$INPUTS/good.toml" >"$INPUTS/bad_octaves.toml"
+sed 's/^octaves = 3$/octave = 3/' "$INPUTS/good.toml" >"$INPUTS/bad_key.toml"
+sed 's/^max = \[1, 1, 1\]$/max = [1, 1, 1/' "$INPUTS/good.toml" >"$INPUTS/bad_syntax.toml"
+sed 's/^type = "turbulence"$/type = "turbulance"/' "$INPUTS/good.toml" >"$INPUTS/bad_type.toml"
+sed 's/^voxel_size = 0.125$/voxel_size = 1e-5/' "$INPUTS/good.toml" >"$INPUTS/huge.toml"
+sed 's/^voxel_size = 0.125$/voxel_size = nan/' "$INPUTS/good.toml" >"$INPUTS/bad_nan.toml"
+printf 'name = "marble"\nseed = = 7\n' >"$INPUTS/marble_broken.toml"
+
+# ---- bad input: exit 2 -------------------------------------------------------------------------
+
+bad_case recipe_out_of_range 2 'bad_octaves\.toml:13:11: fields\.turb\.octaves = 0 is out of range \[1, 30\]' \
+  -- bake "$INPUTS/bad_octaves.toml" -o out
+bad_case recipe_unknown_key 2 "bad_key\.toml:13:1: unknown key \`octave\` .*did you mean \`octaves\`" \
+  -- bake "$INPUTS/bad_key.toml" -o out
+bad_case recipe_toml_syntax 2 'bad_syntax\.toml:[0-9]+:[0-9]+: ' \
+  -- bake "$INPUTS/bad_syntax.toml" -o out
+bad_case recipe_unknown_type 2 "bad_type\.toml:10:8: unknown field type \`turbulance\` \(did you mean \`turbulence\`\?\)" \
+  -- bake "$INPUTS/bad_type.toml" -o out
+bad_case recipe_nan 2 'bad_nan\.toml:7:14: domain\.voxel_size must be finite' \
+  -- bake "$INPUTS/bad_nan.toml" -o out
+bad_case set_unknown_key 2 "--set domain\.voxel_sise=0\.1: unknown key \`voxel_sise\` in \[domain\] \(did you mean \`voxel_size\`\?\)" \
+  -- bake "$INPUTS/good.toml" -o out --set domain.voxel_sise=0.1
+bad_case set_missing_table 2 "--set domian\.voxel_size=0\.1: the recipe has no \`domian\` \(did you mean \`domain\`\?\)" \
+  -- bake "$INPUTS/good.toml" -o out --set domian.voxel_size=0.1
+bad_case set_bad_value 2 '--set fields\.turb\.octaves=31: fields\.turb\.octaves = 31 is out of range' \
+  -- bake "$INPUTS/good.toml" -o out --set fields.turb.octaves=31
+bad_case set_without_equals 2 '--set domain\.voxel_size: expected key=value' \
+  -- bake "$INPUTS/good.toml" -o out --set domain.voxel_size
+bad_case set_huge_array_index 2 '--set preview\.99999999999999999999\.at=0: ' \
+  -- bake "$INPUTS/good.toml" -o out --set preview.99999999999999999999.at=0
+bad_case missing_recipe 2 'no_such\.toml: cannot read the recipe file \(No such file or directory\)' \
+  -- bake no_such.toml -o out
+bad_case bad_flag 2 '--bogus' \
+  -- bake "$INPUTS/good.toml" -o out --bogus
+bad_case bad_threads 2 'threads' \
+  -- bake "$INPUTS/good.toml" -o out --threads -1
+bad_case no_subcommand 2 'subcommand' \
+  --
+bad_case bad_max_memory 2 '--max-memory lots: expected a size like' \
+  -- bake "$INPUTS/good.toml" -o out --max-memory lots
+bad_case max_memory_too_small 2 'this bake may need up to .*the memory limit is 1\.0 KiB.*--max-memory' \
+  -- bake "$INPUTS/good.toml" -o out --max-memory 1K
+bad_case info_missing_file 2 'missing\.vdb: no such file' \
+  -- info missing.vdb
+
+# Too large for memory: refused from the estimate, quickly, before anything is allocated or written.
+bad_case domain_too_large 2 'huge\.toml:4:1: this bake may need up to [0-9.]+ [KMGTPE]iB \(100000 x 100000 x 100000 voxels, 1 grids\) but the memory limit is .*--max-memory' \
+  -- bake "$INPUTS/huge.toml" -o out
+if awk -v s="$SECONDS_TAKEN" 'BEGIN { exit !(s < 5) }'; then
+  pass domain_too_large_is_quick
+else
+  fail_case domain_too_large_is_quick "took $SECONDS_TAKEN s to refuse"
+fi
+
+# ---- I/O failures: exit 1 ----------------------------------------------------------------------
+
+bad_case out_dir_in_proc 1 'cannot create directory /proc/forbidden' \
+  -- bake "$INPUTS/good.toml" -o /proc/forbidden
+bad_case out_dir_under_a_file 1 'cannot create directory a_file/sub: Not a directory' \
+  --setup 'echo hello > a_file' \
+  -- bake "$INPUTS/good.toml" -o a_file/sub
+# The .vdb target is a directory: the rename fails, and the temporary file must not be left.
+bad_case vdb_target_is_a_directory 1 'cannot write .*cube\.vdb: it is a directory' \
+  --setup 'mkdir -p out/cube.vdb' \
+  -- bake "$INPUTS/good.toml" -o out
+
+# ---- good runs ---------------------------------------------------------------------------------
+
+HELPDIR=$WORK/help
+mkdir -p "$HELPDIR"
+for sub in "" bake list info slice; do
+  name=help${sub:+_$sub}
+  if [ -z "$sub" ]; then run_in "$HELPDIR" --help; else run_in "$HELPDIR" "$sub" --help; fi
+  if [ "$STATUS" -ne 0 ]; then CASE_ERRORS+=("exit status $STATUS"); fi
+  if ! printf '%s\n' "$OUT" | grep -qi 'usage'; then CASE_ERRORS+=("no usage text on stdout"); fi
+  if [ -n "$sub" ] && ! printf '%s\n' "$OUT" | grep -q -- "$sub"; then CASE_ERRORS+=("usage does not name $sub"); fi
+  if printf '%s\n' "$ERR" | grep -q 'error:'; then CASE_ERRORS+=("stderr has an error: $ERR"); fi
+  finish_case "$name"
+done
+if [ -n "$(ls -A "$HELPDIR")" ]; then fail_case help_writes_nothing "$(ls -A "$HELPDIR")"; else pass help_writes_nothing; fi
+
+run_in "$HELPDIR" list
+if [ "$STATUS" -ne 0 ]; then CASE_ERRORS+=("exit status $STATUS"); fi
+for kind in perlin fbm turbulence marble wood expr constant; do
+  printf '%s\n' "$OUT" | grep -qx "$kind" || CASE_ERRORS+=("no line \`$kind\`")
+done
+printf '%s\n' "$OUT" | grep -Eq '^ +octaves +int ' || CASE_ERRORS+=("no octaves parameter listed")
+finish_case list
+
+# A good bake, then failing bakes of the same name into the same directory: the .vdb (and its
+# previews) must stay byte-identical, and no temporary file may appear.
+KEEP=$WORK/keep
+mkdir -p "$KEEP"
+run_in "$KEEP" bake "$MARBLE" --set domain.voxel_size=0.1 -o out
+if [ "$STATUS" -ne 0 ] || [ ! -s "$KEEP/out/marble.vdb" ]; then
+  fail_case good_bake "status $STATUS, stderr: $ERR"
+else
+  [ -f "$KEEP/out/marble_slice0_z.exr" ] && [ -f "$KEEP/out/marble_slice0_z.png" ] &&
+    [ -f "$KEEP/out/marble_slice1_x.exr" ] && [ -f "$KEEP/out/marble_slice1_x.png" ] ||
+    CASE_ERRORS+=("previews missing: $(ls "$KEEP/out" | tr '\n' ' ')")
+  printf '%s\n' "$OUT" | grep -q '^baked marble: 20 x 20 x 20 voxels' || CASE_ERRORS+=("summary: $OUT")
+  finish_case good_bake
+fi
+GOOD=$(snapshot "$KEEP")
+cp "$KEEP/out/marble.vdb" "$WORK/marble.vdb.good"
+
+keep_case() {  # keep_case NAME EXPECTED_STATUS REGEX ARGS...
+  local name=$1 expected=$2 regex=$3; shift 3
+  run_in "$KEEP" "$@"
+  check_failure "$expected" "$regex"
+  cmp -s "$KEEP/out/marble.vdb" "$WORK/marble.vdb.good" || CASE_ERRORS+=("out/marble.vdb changed")
+  local now
+  now=$(snapshot "$KEEP")
+  if [ "$now" != "$GOOD" ]; then
+    CASE_ERRORS+=("files changed: $(diff <(echo "$GOOD") <(echo "$now") | grep '^[<>]' | tr '\n' '|')")
+  fi
+  finish_case "$name"
+}
+keep_case keep_after_bad_set 2 '--set domain\.voxel_size=-0\.1: domain\.voxel_size = -0\.1 is out of range' \
+  bake "$MARBLE" -o out --force --set domain.voxel_size=-0.1
+keep_case keep_after_unknown_set_key 2 "did you mean \`octaves\`" \
+  bake "$MARBLE" -o out --force --set domain.voxel_size=0.1 --set fields.turb.octave=2
+keep_case keep_after_syntax_error 2 'marble_broken\.toml:2:' \
+  bake "$INPUTS/marble_broken.toml" -o out --force
+keep_case keep_after_too_large 2 'may need up to .*--max-memory' \
+  bake "$MARBLE" -o out --force --set domain.voxel_size=1e-5
+
+# A write that fails after the bake (a preview's path is taken by a directory) must not have
+# replaced the good .vdb either; and re-running the same failing command must not claim that the
+# outputs are up to date.
+mv "$KEEP/out/marble_slice1_x.exr" "$WORK/slice1.exr.good"
+mkdir "$KEEP/out/marble_slice1_x.exr"
+run_in "$KEEP" bake "$MARBLE" -o out --set domain.voxel_size=0.1 --set seed=8
+check_failure 1 'marble_slice1_x\.exr'
+cmp -s "$KEEP/out/marble.vdb" "$WORK/marble.vdb.good" || CASE_ERRORS+=("out/marble.vdb was replaced by a bake that failed")
+if ls -A "$KEEP/out" | grep -q '\.tmp'; then CASE_ERRORS+=("temporary files left: $(ls -A "$KEEP/out" | tr '\n' ' ')"); fi
+finish_case keep_after_failed_preview_write
+run_in "$KEEP" bake "$MARBLE" -o out --set domain.voxel_size=0.1 --set seed=8
+if [ "$STATUS" -eq 0 ]; then
+  CASE_ERRORS+=("status 0 (\"$OUT\") although the preview out/marble_slice1_x.exr still cannot be written")
+fi
+finish_case rerun_after_failed_write_is_not_up_to_date
+rmdir "$KEEP/out/marble_slice1_x.exr"
+mv "$WORK/slice1.exr.good" "$KEEP/out/marble_slice1_x.exr"
+cp "$WORK/marble.vdb.good" "$KEEP/out/marble.vdb"
+
+# Up to date: an identical bake does nothing; --force bakes again (a new file is renamed in).
+run_in "$KEEP" bake "$MARBLE" -o out --set domain.voxel_size=0.1
+INODE0=$(stat -c %i "$KEEP/out/marble.vdb")
+run_in "$KEEP" bake "$MARBLE" -o out --set domain.voxel_size=0.1
+INODE1=$(stat -c %i "$KEEP/out/marble.vdb")
+[ "$STATUS" -eq 0 ] || CASE_ERRORS+=("exit status $STATUS: $ERR")
+printf '%s\n' "$OUT" | grep -q 'out/marble.vdb is up to date' || CASE_ERRORS+=("stdout: $OUT")
+printf '%s\n' "$OUT" | grep -q '^baked ' && CASE_ERRORS+=("baked again: $OUT")
+[ "$INODE0" = "$INODE1" ] || CASE_ERRORS+=("out/marble.vdb was rewritten")
+finish_case up_to_date
+run_in "$KEEP" bake "$MARBLE" -o out --set domain.voxel_size=0.1 --force
+INODE2=$(stat -c %i "$KEEP/out/marble.vdb")
+[ "$STATUS" -eq 0 ] || CASE_ERRORS+=("exit status $STATUS: $ERR")
+printf '%s\n' "$OUT" | grep -q '^baked marble: ' || CASE_ERRORS+=("stdout: $OUT")
+printf '%s\n' "$OUT" | grep -q 'up to date' && CASE_ERRORS+=("said up to date with --force")
+[ "$INODE1" != "$INODE2" ] || CASE_ERRORS+=("out/marble.vdb was not rewritten")
+# Not byte-identical (OpenVDB writes a fresh file UUID), but the same grids: the same size.
+[ "$(stat -c %s "$KEEP/out/marble.vdb")" = "$(stat -c %s "$WORK/marble.vdb.good")" ] ||
+  CASE_ERRORS+=("re-bake has a different size from the first bake")
+finish_case force_rebakes
+# A different override is a different bake.
+run_in "$KEEP" bake "$MARBLE" -o out --set domain.voxel_size=0.1 --set seed=9
+[ "$STATUS" -eq 0 ] && printf '%s\n' "$OUT" | grep -q '^baked marble: ' || CASE_ERRORS+=("status $STATUS, stdout: $OUT")
+finish_case changed_set_rebakes
+
+# slice and info on the good file.
+VDB=$KEEP/out/marble.vdb
+bad_case slice_unknown_grid 2 "has no grid \`densty\` \(did you mean \`density\`\?\)" \
+  -- slice "$VDB" --grid densty -o s.exr
+bad_case slice_bad_axis 2 'axis' \
+  -- slice "$VDB" --grid density --axis w -o s.exr
+bad_case slice_at_outside 2 '--at .* lies outside the grid along z' \
+  -- slice "$VDB" --grid density --at 5 -o s.exr
+bad_case slice_missing_file 2 'missing\.vdb: no such file' \
+  -- slice missing.vdb --grid density -o s.exr
+run_in "$KEEP" info "$VDB" --no-recipe
+[ "$STATUS" -eq 0 ] || CASE_ERRORS+=("exit status $STATUS: $ERR")
+printf '%s\n' "$OUT" | grep -q '^grid density: float' || CASE_ERRORS+=("stdout: $OUT")
+finish_case info_good_file
+
+echo "$PASSED passed, $FAILED failed"
+[ "$FAILED" -eq 0 ]
