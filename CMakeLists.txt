@@ -34,14 +34,28 @@ endif()
 add_library(vdbake_core STATIC
   src/noise/noise_simd.cpp
   src/noise/noise_reference.cpp
+  src/noise/worley.cpp
+  src/noise/worley_simd.cpp
+  src/field/nodes_cellular.cpp
+  src/noise/noise_batch.cpp
+  src/noise/simplex_simd.cpp
+  src/noise/simplex_reference.cpp
+  src/noise/noise4_simd.cpp
+  src/noise/noise4_reference.cpp
+  src/noise/gradient_simd.cpp
+  src/noise/gradient_reference.cpp
   src/field/expr_lexer.cpp
   src/field/expr_parser.cpp
   src/field/expr_node.cpp
   src/field/nodes_noise.cpp
+  src/field/fractal.cpp
+  src/field/nodes_warp.cpp
+  src/field/nodes_flame.cpp
   src/field/nodes_pattern.cpp
   src/field/registry.cpp
   src/field/program.cpp
   src/field/color_ramp.cpp
+  src/field/blackbody.cpp
   src/recipe/toml_util.cpp
   src/recipe/overrides.cpp
   src/recipe/recipe.cpp

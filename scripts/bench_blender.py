@@ -5,7 +5,7 @@
 
 A geometry-nodes modifier with a Volume Cube node over the unit cube whose density is a Noise
 Texture (Blender's Perlin fBm: scale 4, detail 7 = 8 octaves, roughness 0.5, lacunarity fixed at
-2 in 3.4, distortion 0). Only the depsgraph evaluation of that modifier is timed, not Blender's
+2 in 3.4, distortion 0), or with --texture voronoi a Voronoi Texture (F1, Euclidean, randomness 1). Only the depsgraph evaluation of that modifier is timed, not Blender's
 start-up: the first evaluation, then each repeat after a change to an input that does not alter
 the work (the Noise node's W, unused in 3D), which makes the depsgraph evaluate the tree again.
 
@@ -27,6 +27,8 @@ def parse_args():
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--scale", type=float, default=4.0)
     ap.add_argument("--detail", type=float, default=7.0)
+    ap.add_argument("--texture", choices=["noise", "voronoi"], default="noise",
+                    help="noise: Noise Texture fBm (Fac); voronoi: Voronoi Texture F1 distance")
     return ap.parse_args(argv)
 
 
@@ -52,14 +54,23 @@ def build_scene(args):
         cube = nodes.new("GeometryNodeVolumeCube")
     except RuntimeError:
         fail("this Blender has no Volume Cube geometry node (needs Blender >= 3.3)")
-    noise = nodes.new("ShaderNodeTexNoise")
     out = nodes.new("NodeGroupOutput")
-    noise.noise_dimensions = "3D"
-    noise.inputs["Scale"].default_value = args.scale
-    noise.inputs["Detail"].default_value = args.detail
-    noise.inputs["Roughness"].default_value = 0.5
-    noise.inputs["Distortion"].default_value = 0.0
-    links.new(noise.outputs["Fac"], cube.inputs["Density"])
+    if args.texture == "noise":
+        noise = nodes.new("ShaderNodeTexNoise")
+        noise.noise_dimensions = "3D"
+        noise.inputs["Scale"].default_value = args.scale
+        noise.inputs["Detail"].default_value = args.detail
+        noise.inputs["Roughness"].default_value = 0.5
+        noise.inputs["Distortion"].default_value = 0.0
+        links.new(noise.outputs["Fac"], cube.inputs["Density"])
+    else:
+        noise = nodes.new("ShaderNodeTexVoronoi")
+        noise.voronoi_dimensions = "3D"
+        noise.feature = "F1"
+        noise.distance = "EUCLIDEAN"
+        noise.inputs["Scale"].default_value = args.scale
+        noise.inputs["Randomness"].default_value = 1.0
+        links.new(noise.outputs["Distance"], cube.inputs["Density"])
     cube.inputs["Background"].default_value = 0.0
     cube.inputs["Min"].default_value = (0.0, 0.0, 0.0)
     cube.inputs["Max"].default_value = (1.0, 1.0, 1.0)

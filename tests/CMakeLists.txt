@@ -4,8 +4,11 @@ include(GoogleTest)
 # Unit tests of the kernels, recipe and expr layers (no OpenVDB: fast to compile).
 add_executable(core_tests
   noise_test.cpp
+  noise4_test.cpp
   recipe_test.cpp
   nodes_test.cpp
+  fractal_test.cpp
+  worley_test.cpp
 )
 target_compile_options(core_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(core_tests PRIVATE vdbake_core GTest::gtest_main)

@@ -198,9 +198,9 @@ TEST_F(Bake, FileRoundTripKeepsVoxelsAndMetadata) {
   const BakeResult res = bake(r, {});
   const auto dir = std::filesystem::temp_directory_path() / "vdbake_roundtrip";
   std::filesystem::create_directories(dir);
-  const OutputPaths paths = outputPaths(r, dir.string());
+  const OutputPaths paths = outputPaths(r, dir.string(), 0);
   const std::string key = bakeKey(r, false);
-  writeBakeOutputs(r, res, paths, key, false);
+  writeBakeOutputs(r, res, paths, key, false, 0);
   EXPECT_TRUE(outputsUpToDate(paths, key));
   EXPECT_FALSE(outputsUpToDate(paths, bakeKey(r, true)));
   const VdbContents back = readVdb(paths.vdb);
@@ -250,6 +250,48 @@ TEST_F(Bake, FailedWriteKeepsTheEarlierFile) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1);
   EXPECT_THROW(writeVdb((dir / "no" / "such" / "dir.vdb").string(), {}, openvdb::MetaMap()), std::runtime_error);
   std::filesystem::remove_all(dir);
+}
+
+TEST_F(Bake, SeamlessLoopFrameAfterTheLastIsTheFirst) {
+  const char* recipe = R"toml(
+[animation]
+frames = [1, 6]
+fps = 12
+loop = true
+[domain]
+min = [-1, -1, -1]
+max = [1, 1, 1]
+resolution = 24
+[fields.n]
+type = "fbm"
+velocity = [0, 0, 0.7]
+[grids.density]
+field = "n"
+)toml";
+  const Recipe looped = parseRecipe(recipe, "l.toml", {});
+  const Recipe plain = parseRecipe(recipe, "l.toml", {"animation.loop=false"});
+  auto at = [](const Recipe& r, int64_t frame) {
+    BakeOptions o;
+    o.frame = frame;
+    return bake(r, o);
+  };
+  const auto first = floatGrid(at(looped, 1), "density");
+  const auto second = floatGrid(at(looped, 2), "density");
+  const auto wrapped = floatGrid(at(looped, 7), "density");
+  EXPECT_TRUE(sameVoxels(*first, *wrapped));
+  EXPECT_FALSE(sameVoxels(*first, *second));  // it does move
+  // Without the loop the pattern just keeps moving.
+  EXPECT_FALSE(sameVoxels(*floatGrid(at(plain, 1), "density"), *floatGrid(at(plain, 7), "density")));
+  // Neighbouring frames differ by a small step everywhere, across the wrap as at any frame.
+  auto maxStep = [](const openvdb::FloatGrid& a, const openvdb::FloatGrid& b) {
+    float worst = 0;
+    auto acc = b.getConstAccessor();
+    for (auto it = a.cbeginValueOn(); it; ++it) worst = std::max(worst, std::fabs(*it - acc.getValue(it.getCoord())));
+    return worst;
+  };
+  const float step12 = maxStep(*first, *second);
+  const float step67 = maxStep(*floatGrid(at(looped, 6), "density"), *wrapped);
+  EXPECT_LT(step67, 3.0f * step12);
 }
 
 TEST_F(Bake, SliceSamplesTheGridPlane) {

@@ -128,7 +128,7 @@ threshold = 0.1
 axis = "z"
 EOF
 
-sed 's/^octaves = 3$/octaves = 0/' "$INPUTS/good.toml" >"$INPUTS/bad_octaves.toml"
+sed 's/^octaves = 3$/octaves = 31/' "$INPUTS/good.toml" >"$INPUTS/bad_octaves.toml"
 sed 's/^octaves = 3$/octave = 3/' "$INPUTS/good.toml" >"$INPUTS/bad_key.toml"
 sed 's/^max = \[1, 1, 1\]$/max = [1, 1, 1/' "$INPUTS/good.toml" >"$INPUTS/bad_syntax.toml"
 sed 's/^type = "turbulence"$/type = "turbulance"/' "$INPUTS/good.toml" >"$INPUTS/bad_type.toml"
@@ -138,7 +138,7 @@ printf 'name = "marble"\nseed = = 7\n' >"$INPUTS/marble_broken.toml"
 
 # ---- bad input: exit 2 -------------------------------------------------------------------------
 
-bad_case recipe_out_of_range 2 'bad_octaves\.toml:13:11: fields\.turb\.octaves = 0 is out of range \[1, 30\]' \
+bad_case recipe_out_of_range 2 'bad_octaves\.toml:13:11: fields\.turb\.octaves = 31 is out of range \[0, 30\]' \
   -- bake "$INPUTS/bad_octaves.toml" -o out
 bad_case recipe_unknown_key 2 "bad_key\.toml:13:1: unknown key \`octave\` .*did you mean \`octaves\`" \
   -- bake "$INPUTS/bad_key.toml" -o out

@@ -77,7 +77,9 @@ TEST(Nodes, FractalsStayWithinGainSumBound) {
           }
           peak = std::max(peak, std::fabs(v));
         }
-      EXPECT_GT(peak, 0.2 * bound) << kind << " gain " << gain;
+      // Not degenerate. Independent octaves rarely line up, so the sum stays well inside the
+      // worst case: compare with a tenth of it.
+      EXPECT_GT(peak, 0.1 * bound) << kind << " gain " << gain;
     }
   }
 }

@@ -365,10 +365,10 @@ TEST(RecipeErrors, StringForANumber) {
 }
 
 TEST(RecipeErrors, FloatForAnInteger) {
-  expectErrorAt(kMinimalHead + "[fields.f]\ntype = \"fbm\"\noctaves = @@4.0\n[grids.density]\nfield = \"f\"\n",
-                {"fields.f.octaves must be an integer", "without the decimal point"});
-  expectErrorAt(kMinimalHead + "[fields.f]\ntype = \"fbm\"\noctaves = @@4.5\n[grids.density]\nfield = \"f\"\n",
-                {"fields.f.octaves must be an integer, not a number"});
+  expectErrorAt(kMinimalHead + "[fields.f]\ntype = \"checker\"\ndims = @@3.0\n[grids.density]\nfield = \"f\"\n",
+                {"fields.f.dims must be an integer", "without the decimal point"});
+  expectErrorAt(kMinimalHead + "[fields.f]\ntype = \"checker\"\ndims = @@2.5\n[grids.density]\nfield = \"f\"\n",
+                {"fields.f.dims must be an integer, not a number"});
   expectErrorAt("seed = @@1.5\n" + kMinimalHead, {"seed must be an integer"});
   expectErrorAt("[domain]\nmin = [0, 0, 0]\nmax = [1, 1, 1]\nresolution = @@64.0\n",
                 {"domain.resolution must be an integer"});
@@ -381,7 +381,7 @@ TEST(RecipeErrors, OtherWrongTypes) {
   expectErrorAt(kMinimalHead + "[fields.c]\ntype = @@3\n[grids.density]\nfield = \"c\"\n",
                 {"type must be a string, not an integer"});
   expectErrorAt(kMinimalHead + "[fields.c]\ntype = \"fbm\"\nbasis = @@\"perlinn\"\n[grids.density]\nfield = \"c\"\n",
-                {"fields.c.basis = \"perlinn\" is not one of: perlin, value_cell", "(did you mean `perlin`?)"});
+                {"fields.c.basis = \"perlinn\" is not one of: perlin, simplex, value_cell", "(did you mean `perlin`?)"});
 }
 
 TEST(RecipeErrors, ArrayOfTwoForAVec3) {
@@ -397,7 +397,7 @@ TEST(RecipeErrors, ArrayOfTwoForAVec3) {
 }
 
 TEST(RecipeParse, Vec3AcceptsOneNumberForParameters) {
-  const std::string text = kMinimalHead + "[fields.n]\ntype = \"perlin\"\nfrequency = 3\noffset = [1, 2, 3]\n"
+  const std::string text = kMinimalHead + "[fields.n]\ntype = \"perlin\"\nfrequency = 3\nshift = [1, 2, 3]\n"
                                           "[grids.density]\nfield = \"n\"\n";
   EXPECT_NO_THROW(parseRecipe(text, "r.toml", {}));
   // But the domain corners must be arrays.
@@ -408,11 +408,14 @@ TEST(RecipeParse, Vec3AcceptsOneNumberForParameters) {
 
 TEST(RecipeErrors, OctavesOutOfRange) {
   const std::string templ = kMinimalHead + "[fields.f]\ntype = \"turbulence\"\noctaves = @@{}\n[grids.density]\nfield = \"f\"\n";
-  expectErrorAt(fill(templ, "0"), {"fields.f.octaves = 0 is out of range [1, 30]"});
-  expectErrorAt(fill(templ, "31"), {"fields.f.octaves = 31 is out of range [1, 30]"});
+  expectErrorAt(fill(templ, "-0.5"), {"fields.f.octaves = -0.5 is out of range [0, 30]"});
+  expectErrorAt(fill(templ, "31"), {"fields.f.octaves = 31 is out of range [0, 30]"});
   expectErrorAt(fill(templ, "-1"), {"out of range"});
   EXPECT_EQ(errorOf(mark(fill(templ, "30")).text), "<parsed without error>");
-  EXPECT_EQ(errorOf(mark(fill(templ, "1")).text), "<parsed without error>");
+  EXPECT_EQ(errorOf(mark(fill(templ, "2.5")).text), "<parsed without error>");  // fractional octaves
+  // The multifractals need at least one whole octave.
+  const std::string multi = kMinimalHead + "[fields.f]\ntype = \"ridged_multifractal\"\noctaves = @@{}\n[grids.density]\nfield = \"f\"\n";
+  expectErrorAt(fill(multi, "0.5"), {"fields.f.octaves = 0.5 is out of range [1, 30]"});
 }
 
 TEST(RecipeErrors, VoxelSizeNotPositive) {
@@ -427,8 +430,8 @@ TEST(RecipeErrors, VoxelSizeNotPositive) {
 TEST(RecipeErrors, LacunarityAndOtherFloatRanges) {
   expectErrorAt(kMinimalHead + "[fields.f]\ntype = \"fbm\"\nlacunarity = @@0.5\n[grids.density]\nfield = \"f\"\n",
                 {"fields.f.lacunarity = 0.5 is out of range [1, 16]"});
-  expectErrorAt(kMinimalHead + "[fields.f]\ntype = \"fbm\"\ngain = @@1.5\n[grids.density]\nfield = \"f\"\n",
-                {"fields.f.gain = 1.5 is out of range [0, 1]"});
+  expectErrorAt(kMinimalHead + "[fields.f]\ntype = \"fbm\"\ngain = @@2.5\n[grids.density]\nfield = \"f\"\n",
+                {"fields.f.gain = 2.5 is out of range [0, 2]"});
   expectErrorAt(kMinimalHead + "[fields.c]\ntype = \"checker\"\ndims = @@4\n[grids.density]\nfield = \"c\"\n",
                 {"fields.c.dims = 4 is out of range [2, 3]"});
   expectErrorAt(kMinimalHead + "[fields.n]\ntype = \"perlin\"\nfrequency = [1, @@-2, 1]\n[grids.density]\nfield = \"n\"\n",
@@ -454,7 +457,7 @@ k1 = %K1%
 w = %W%
 lacunarity = %LAC%
 frequency = %FREQ%
-offset = [0, %OFF%, 0]
+shift = [0, %OFF%, 0]
 octaves = %OCT%
 [fields.c]
 type = "constant"
@@ -481,7 +484,7 @@ at = %AT%
       {"%MAX%", "1", "domain.max[1]"},   {"%VS%", "0.25", "domain.voxel_size"},
       {"%K1%", "8", "fields.f.k1"},      {"%W%", "0.2", "fields.f.w"},
       {"%LAC%", "2", "fields.f.lacunarity"}, {"%FREQ%", "2", "fields.f.frequency"},
-      {"%OFF%", "0", "fields.f.offset[1]"},  {"%OCT%", "2", "fields.f.octaves"},
+      {"%OFF%", "0", "fields.f.shift[1]"},  {"%OCT%", "2", "fields.f.octaves"},
       {"%VALUE%", "1", "fields.c.value"},    {"%TH%", "0.1", "grids.density.threshold"},
       {"%POS%", "0", "ramp position"},       {"%RGB%", "0.5", "ramp color[1]"},
       {"%AT%", "0.5", "preview.at"},
@@ -504,7 +507,7 @@ at = %AT%
   for (const auto& slot : slots) {
     for (const char* bad : {"nan", "+nan", "-nan", "inf", "+inf", "-inf"}) {
       SCOPED_TRACE(std::string(slot.placeholder) + " = " + bad);
-      const bool isInt = std::string(slot.name) == "seed" || std::string(slot.name) == "fields.f.octaves";
+      const bool isInt = std::string(slot.name) == "seed";
       expectErrorAt(substitute(slot.placeholder, bad),
                     {std::string(slot.name) + (isInt ? " must be an integer" : " must be finite")});
     }
@@ -590,10 +593,10 @@ TEST(RecipeErrors, CycleBetweenExprFields) {
   expectErrorAt(kMinimalHead + "@@[fields.a]\ntype = \"expr\"\nexpr = \"b + 1\"\n[fields.b]\ntype = \"expr\"\nexpr = \"a * 2\"\n"
                                "[grids.density]\nfield = \"a\"\n",
                 {"fields depend on each other in a cycle: a -> b -> a"});
-  // Entered from b, the cycle is reported from b.
-  expectErrorAt(kMinimalHead + "[fields.a]\ntype = \"expr\"\nexpr = \"b + 1\"\n@@[fields.b]\ntype = \"expr\"\nexpr = \"a * 2\"\n"
+  // Fields are searched in name order, so the cycle is reported from a whichever grid reads it.
+  expectErrorAt(kMinimalHead + "@@[fields.a]\ntype = \"expr\"\nexpr = \"b + 1\"\n[fields.b]\ntype = \"expr\"\nexpr = \"a * 2\"\n"
                                "[grids.density]\nfield = \"b\"\n",
-                {"cycle: b -> a -> b"});
+                {"cycle: a -> b -> a"});
 }
 
 TEST(RecipeErrors, SelfReference) {
@@ -724,11 +727,11 @@ TEST(RecipeOverrides, OverrideCanSwitchVoxelSizeToResolution) {
 }
 
 TEST(RecipeOverrides, BadValue) {
-  expectSetError(kValid, "fields.turb.octaves=0", {"fields.turb.octaves = 0 is out of range [1, 30]"});
+  expectSetError(kValid, "fields.turb.octaves=-1", {"fields.turb.octaves = -1 is out of range [0, 30]"});
   expectSetError(kValid, "domain.voxel_size=abc", {"domain.voxel_size must be a number, not a string"});
   expectSetError(kValid, "domain.voxel_size=-1", {"out of range"});
   expectSetError(kValid, "domain.voxel_size=nan", {"domain.voxel_size must be finite"});
-  expectSetError(kValid, "fields.turb.octaves=2.0", {"must be an integer"});
+  expectSetError(kValid, "fields.turb.seed=2.0", {"must be an integer"});
   expectSetError(kValid, "fields.noise.type=perln", {"unknown field type `perln`", "(did you mean `perlin`?)"});
   expectSetError(kValid, "grids.density.field=noize", {"refers to no field `noize`", "(did you mean `noise`?)"});
   expectSetError(kValid, "fields.veins.expr=1 + * 2", {"expected an expression"});
@@ -817,7 +820,9 @@ TEST(RecipeSuggest, EditDistance) {
   EXPECT_EQ(vdbake::editDistance("flaw", "lawn"), 2u);
   EXPECT_EQ(vdbake::editDistance("octave", "octaves"), 1u);
   EXPECT_EQ(vdbake::editDistance("perlin", "perln"), 1u);
-  EXPECT_EQ(vdbake::editDistance("ab", "ba"), 2u);  // Levenshtein, not Damerau: a swap is two edits
+  EXPECT_EQ(vdbake::editDistance("ab", "ba"), 1u);  // a swap is one edit
+  EXPECT_EQ(vdbake::editDistance("nosie", "noise"), 1u);
+  EXPECT_EQ(vdbake::didYouMean("trub", {"turb", "noise"}), " (did you mean `turb`?)");
 }
 
 TEST(RecipeSuggest, DidYouMean) {

@@ -24,6 +24,14 @@ using LeafMask = FloatLeaf::NodeMaskType;
 using field::kBlockDim;
 using field::kBlockSize;
 
+/// Per-thread state of the leaf loop.
+struct LeafScratch {
+  field::ProgramScratch now;
+  field::ProgramScratch earlier;  ///< the program one loop period earlier (seamless loops)
+  std::vector<double> blended;    ///< per grid: its field cross-faded over the loop
+  std::vector<const double*> values;  ///< per grid: the buffer it samples this block
+};
+
 /// Leaves by (grid, leaf index): slot g * leafCount + i, null where grid g has nothing active.
 /// Flat arrays so a bake of millions of leaves costs two allocations, not two per leaf.
 struct LeafSlots {
@@ -33,7 +41,15 @@ struct LeafSlots {
 
 class Baker {
  public:
-  Baker(const Recipe& recipe) : mRecipe(recipe), mDomain(recipe.domain) {
+  Baker(const Recipe& recipe, int64_t frame) : mRecipe(recipe), mDomain(recipe.domain) {
+    const Animation& a = recipe.animation;
+    if (a.enabled) {
+      mTime = a.timeOf(frame);
+      if (a.loop) {
+        mLoopPeriod = a.period();
+        mLoopFade = (mTime - a.timeOf(a.first)) / mLoopPeriod;
+      }
+    }
     for (int a = 0; a < 3; ++a) mLeafDims[a] = (mDomain.dims[a] + kBlockDim - 1) / kBlockDim;
     // Grids that others mask by go first, so their active masks exist when the others need them.
     for (int pass = 0; pass < 2; ++pass)
@@ -53,9 +69,9 @@ class Baker {
     slots.scalar.resize(leaves * mRecipe.grids.size());
     slots.color.resize(leaves * mRecipe.grids.size());
     std::atomic<uint64_t> nonFinite{0};
-    tbb::enumerable_thread_specific<field::ProgramScratch> scratch;
+    tbb::enumerable_thread_specific<LeafScratch> scratch;
     auto body = [&](const tbb::blocked_range<uint64_t>& range) {
-      field::ProgramScratch& s = scratch.local();
+      LeafScratch& s = scratch.local();
       uint64_t bad = 0;
       for (uint64_t i = range.begin(); i != range.end(); ++i) {
         bakeLeaf(i, s, bad, slots);
@@ -82,7 +98,28 @@ class Baker {
   }
 
  private:
-  void bakeLeaf(uint64_t index, field::ProgramScratch& scratch, uint64_t& nonFinite,
+  /// The value buffer each grid samples, cross-faded over the loop period for seamless loops.
+  const std::vector<const double*>& gridValues(field::BlockPositions& pos, LeafScratch& scratch) const {
+    const size_t n = mRecipe.grids.size();
+    std::vector<const double*>& values = scratch.values;
+    values.resize(n);
+    pos.time = mTime;
+    const double* const* now = mRecipe.program->evaluate(pos, scratch.now);
+    for (size_t g = 0; g < n; ++g) values[g] = now[mRecipe.grids[g].field];
+    if (mLoopPeriod <= 0) return values;
+    pos.time = mTime - mLoopPeriod;
+    const double* const* earlier = mRecipe.program->evaluate(pos, scratch.earlier);
+    scratch.blended.resize(n * kBlockSize);
+    for (size_t g = 0; g < n; ++g) {
+      const int f = mRecipe.grids[g].field;
+      double* out = &scratch.blended[g * kBlockSize];
+      for (size_t i = 0; i < kBlockSize; ++i) out[i] = now[f][i] * (1.0 - mLoopFade) + earlier[f][i] * mLoopFade;
+      values[g] = out;
+    }
+    return values;
+  }
+
+  void bakeLeaf(uint64_t index, LeafScratch& scratch, uint64_t& nonFinite,
                 LeafSlots& slots) const {
     const int64_t lx = static_cast<int64_t>(index % static_cast<uint64_t>(mLeafDims[0]));
     const int64_t ly = static_cast<int64_t>(index / static_cast<uint64_t>(mLeafDims[0]) % static_cast<uint64_t>(mLeafDims[1]));
@@ -100,7 +137,7 @@ class Baker {
       pos.z[i] = mDomain.min[2] + (static_cast<double>(iz) + 0.5) * mDomain.voxelSize;
       if (ix < mDomain.dims[0] && iy < mDomain.dims[1] && iz < mDomain.dims[2]) inside.setOn(static_cast<openvdb::Index>(i));
     }
-    const double* const* fields = mRecipe.program->evaluate(pos, scratch);
+    const std::vector<const double*>& gridValue = gridValues(pos, scratch);
 
     const size_t n = mRecipe.grids.size();
     const uint64_t leaves = leafCount();
@@ -108,7 +145,7 @@ class Baker {
     alignas(64) float values[kBlockSize];
     for (int g : mGridOrder) {
       const GridSpec& spec = mRecipe.grids[g];
-      const double* v = fields[spec.field];
+      const double* v = gridValue[g];
       LeafMask& mask = active[g];
       mask = spec.mask >= 0 ? active[spec.mask] : inside;
       for (size_t i = 0; i < kBlockSize; ++i) {
@@ -181,6 +218,9 @@ class Baker {
   const Domain& mDomain;
   int64_t mLeafDims[3];
   std::vector<int> mGridOrder;
+  double mTime = 0;        ///< seconds
+  double mLoopPeriod = 0;  ///< > 0 for seamless loops
+  double mLoopFade = 0;    ///< weight of the earlier period, (t - t_first) / period
 };
 
 }  // namespace
@@ -194,7 +234,7 @@ openvdb::math::Transform::Ptr domainTransform(const Domain& domain) {
 }
 
 BakeResult bake(const Recipe& recipe, const BakeOptions& options) {
-  Baker baker(recipe);
+  Baker baker(recipe, options.frame);
   return baker.run(options);
 }
 

@@ -14,6 +14,7 @@ class Progress;
 struct BakeOptions {
   int threads = 0;       ///< 0: all cores
   bool half = false;     ///< mark float grids to be saved as half
+  int64_t frame = 0;     ///< frame of an animated recipe (its time is frame / fps)
   Progress* progress = nullptr;
 };
 

@@ -23,6 +23,7 @@ struct BakeArgs {
   bool half = false;
   bool force = false;
   std::string maxMemory;
+  std::string frames;
 };
 
 void refuseIfTooLarge(const Recipe& recipe, const BakeArgs& args) {
@@ -61,29 +62,58 @@ void printSummary(const Recipe& recipe, const BakeResult& result, const OutputPa
                  static_cast<unsigned long long>(s.nonFinite));
 }
 
+/// The frames to bake: the recipe's, or the --frames subset of them ("12" or "10-20").
+std::vector<int64_t> framesToBake(const Recipe& recipe, const std::string& arg) {
+  const Animation& a = recipe.animation;
+  if (!a.enabled) {
+    if (!arg.empty()) throw UsageError("--frames " + arg + ": " + recipe.path + " has no [animation]");
+    return {0};
+  }
+  int64_t first = a.first, last = a.last;
+  if (!arg.empty()) {
+    long long lo = 0, hi = 0;
+    char tail = 0;
+    const int n = std::sscanf(arg.c_str(), "%lld-%lld%c", &lo, &hi, &tail);
+    if (n == 1 && arg.find('-') == std::string::npos) hi = lo;
+    else if (n != 2) throw UsageError("--frames " + arg + ": expected a frame (12) or a range (10-20)");
+    if (lo > hi || lo < a.first || hi > a.last)
+      throw UsageError("--frames " + arg + ": the recipe's frames are " + std::to_string(a.first) + "-" +
+                       std::to_string(a.last));
+    first = lo;
+    last = hi;
+  }
+  std::vector<int64_t> frames;
+  for (int64_t f = first; f <= last; ++f) frames.push_back(f);
+  return frames;
+}
+
 int runBake(const BakeArgs& args) {
   const Recipe recipe = loadRecipe(args.recipe, args.sets);
+  const std::vector<int64_t> frames = framesToBake(recipe, args.frames);
   refuseIfTooLarge(recipe, args);
   makeDirectories(args.outDir);
   const bool half = args.half || recipe.half;
-  const OutputPaths paths = outputPaths(recipe, args.outDir);
   const std::string key = bakeKey(recipe, half);
-  if (!args.force && outputsUpToDate(paths, key)) {
-    std::printf("%s is up to date (same recipe, settings and version); --force bakes it again\n", paths.vdb.c_str());
-    return kExitOk;
-  }
-  BakeOptions options;
-  options.threads = args.threads;
-  options.half = half;
   const uint64_t leaves = static_cast<uint64_t>((recipe.domain.dims[0] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[1] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[2] + 7) / 8);
-  Progress progress("baking " + recipe.name, leaves);
-  options.progress = &progress;
-  const BakeResult result = bake(recipe, options);
-  progress.finish();
-  const WriteStats written = writeBakeOutputs(recipe, result, paths, key, half);
-  printSummary(recipe, result, paths, written);
+  for (int64_t frame : frames) {
+    const OutputPaths paths = outputPaths(recipe, args.outDir, frame);
+    if (!args.force && outputsUpToDate(paths, key)) {
+      std::printf("%s is up to date (same recipe, settings and version); --force bakes it again\n", paths.vdb.c_str());
+      continue;
+    }
+    BakeOptions options;
+    options.threads = args.threads;
+    options.half = half;
+    options.frame = frame;
+    Progress progress("baking " + recipe.name, leaves);
+    options.progress = &progress;
+    const BakeResult result = bake(recipe, options);
+    progress.finish();
+    const WriteStats written = writeBakeOutputs(recipe, result, paths, key, half, frame);
+    printSummary(recipe, result, paths, written);
+  }
   return kExitOk;
 }
 
@@ -98,6 +128,7 @@ Command addBakeCommand(CLI::App& app) {
   cmd->add_option("--set", args->sets, "Override a recipe value: --set fields.turb.octaves=4 (repeatable)");
   cmd->add_flag("--half", args->half, "Store float grids as half floats (half the file; Cycles renders half anyway)");
   cmd->add_flag("--force", args->force, "Bake even when the outputs are up to date");
+  cmd->add_option("--frames", args->frames, "Bake these frames of an animated recipe: 12 or 10-20");
   cmd->add_option("--max-memory", args->maxMemory, "Memory the bake may use (default 80% of RAM), e.g. 16G");
   return {cmd, [args]() { return runBake(*args); }};
 }

@@ -12,6 +12,7 @@ namespace {
 
 std::string defaultText(const field::ParamSpec& p) {
   if (p.required) return "(required)";
+  if (p.optional) return "(unset)";
   return std::visit(
       [](const auto& v) -> std::string {
         using T = std::decay_t<decltype(v)>;

@@ -8,6 +8,8 @@
 
 namespace vdbake::field {
 
+class Program;
+
 class FieldNode {
  public:
   virtual ~FieldNode() = default;
@@ -16,9 +18,15 @@ class FieldNode {
   virtual void evaluate(const BlockContext& ctx, double* out) const = 0;
   /// Program indices of the fields this node reads through BlockContext::field().
   const std::vector<int>& dependencies() const { return mDependencies; }
+  /// Fields this node evaluates at positions of its own through Program::evaluateField (a
+  /// domain warp samples its source elsewhere); they count for cycles, not for the block order.
+  const std::vector<int>& remoteDependencies() const { return mRemoteDependencies; }
+  /// Called once, when the Program holding every node exists (and stays where it is).
+  virtual void link(const Program&) {}
 
  protected:
   std::vector<int> mDependencies;
+  std::vector<int> mRemoteDependencies;
 };
 
 using FieldNodePtr = std::unique_ptr<FieldNode>;

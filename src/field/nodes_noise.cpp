@@ -1,115 +1,49 @@
-// Noise-based kinds: value noise, Perlin, fBm, turbulence, marble, wood. Each calls the batch
-// kernels in noise/noise.h once per octave per block.
+// Noise-based kinds: value noise, Perlin, fBm, turbulence, the multifractals, marble and wood.
+// The sums themselves live in fractal.cpp; this file declares the kinds and their parameters.
 
 #include <cmath>
+#include <cstdio>
 
+#include "field/fractal.h"
 #include "field/param_builders.h"
 #include "field/registry.h"
-#include "noise/noise.h"
 
 namespace vdbake::field {
 namespace {
 
 using noise::Basis;
 
-/// How a single noise value is presented: raw, remapped to [0, 1], or folded by abs().
-enum class NoiseMode { kSigned, kUnsigned, kAbs };
-
-NoiseMode parseMode(const std::string& s) {
-  return s == "unsigned" ? NoiseMode::kUnsigned : s == "abs" ? NoiseMode::kAbs : NoiseMode::kSigned;
-}
-
-/// Octave i is shifted by i times this (lattice units of that octave). With lacunarity exactly
-/// 2 every octave's lattice would otherwise coincide, and Perlin fBm would be exactly 0 at every
-/// integer point; irrational-ratio shifts decorrelate them.
-constexpr double kOctaveShift[3] = {17.6651254, 23.4012836, 19.1577731};
-/// Per-octave seed step (golden-ratio increment) so octaves also draw different lattice values.
-constexpr uint32_t kOctaveSeedStep = 0x9e3779b9u;
-
-struct FractalParams {
-  Basis basis = Basis::kPerlin;
-  Vec3 frequency{4, 4, 4};
-  Vec3 offset{0, 0, 0};
-  int octaves = 4;
-  double lacunarity = 2.0;
-  double gain = 0.5;
-  uint32_t seed = 0;
-};
-
-/// out = sum_i gain^i * basis(p * frequency * lacunarity^i + shift_i), with |basis| if `absolute`.
-void fractalSum(const FractalParams& f, const BlockPositions& p, bool absolute, double* out) {
-  alignas(64) float octave[kBlockSize];
-  for (size_t i = 0; i < kBlockSize; ++i) out[i] = 0.0;
-  double scale = 1.0, weight = 1.0;
-  for (int o = 0; o < f.octaves; ++o) {
-    noise::NoiseTransform xf;
-    for (int a = 0; a < 3; ++a) {
-      xf.scale[a] = f.frequency[a] * scale;
-      xf.offset[a] = f.offset[a] * scale + kOctaveShift[a] * o;
-    }
-    xf.seed = f.seed + kOctaveSeedStep * static_cast<uint32_t>(o);
-    noise::evaluate(f.basis, p.x, p.y, p.z, kBlockSize, xf, octave);
-    if (absolute) {
-      for (size_t i = 0; i < kBlockSize; ++i) out[i] += weight * std::fabs(octave[i]);
-    } else {
-      for (size_t i = 0; i < kBlockSize; ++i) out[i] += weight * octave[i];
-    }
-    scale *= f.lacunarity;
-    weight *= f.gain;
-  }
-}
-
-/// Sum of gain^i over the octaves: the factor on the basis bound.
-double weightSum(const FractalParams& f) {
-  double sum = 0.0, w = 1.0;
-  for (int o = 0; o < f.octaves; ++o, w *= f.gain) sum += w;
-  return sum;
-}
-
-class NoiseNode final : public FieldNode {
- public:
-  NoiseNode(FractalParams f, NoiseMode mode) : mParams(f), mMode(mode) { mParams.octaves = 1; }
-  void evaluate(const BlockContext& ctx, double* out) const override {
-    fractalSum(mParams, ctx.positions(), mMode == NoiseMode::kAbs, out);
-    if (mMode == NoiseMode::kUnsigned)
-      for (size_t i = 0; i < kBlockSize; ++i) out[i] = 0.5 * (out[i] + 1.0);
-  }
-
- private:
-  FractalParams mParams;
-  NoiseMode mMode;
-};
-
+/// One fractal kind (or a single octave) with a fixed spec, scaled and offset on the way out.
 class FractalNode final : public FieldNode {
  public:
-  FractalNode(FractalParams f, bool turbulence, bool normalize)
-      : mParams(f), mTurbulence(turbulence), mScale(normalize ? 1.0 / weightSum(f) : 1.0) {}
+  FractalNode(FractalKind kind, FractalSpec spec, double scale = 1.0, double bias = 0.0)
+      : mKind(kind), mSpec(spec), mScale(scale), mBias(bias) {}
   void evaluate(const BlockContext& ctx, double* out) const override {
-    fractalSum(mParams, ctx.positions(), mTurbulence, out);
-    if (mScale != 1.0)
-      for (size_t i = 0; i < kBlockSize; ++i) out[i] *= mScale;
+    evaluateFractal(mKind, mSpec, ctx.positions(), out);
+    if (mScale != 1.0 || mBias != 0.0)
+      for (size_t i = 0; i < kBlockSize; ++i) out[i] = out[i] * mScale + mBias;
   }
 
  private:
-  FractalParams mParams;
-  bool mTurbulence;
-  double mScale;
+  FractalKind mKind;
+  FractalSpec mSpec;
+  double mScale, mBias;
 };
 
 /// Marble: (1 + sin(k1 * x + turbulence(k2 * p) / w)) / 2.
 class MarbleNode final : public FieldNode {
  public:
-  MarbleNode(FractalParams f, int axis, double k1, double w)
-      : mParams(f), mAxis(axis), mK1(k1), mInvW(1.0 / w) {}
+  MarbleNode(FractalSpec turbulence, int axis, double k1, double w)
+      : mSpec(turbulence), mAxis(axis), mK1(k1), mInvW(1.0 / w) {}
   void evaluate(const BlockContext& ctx, double* out) const override {
     const BlockPositions& p = ctx.positions();
-    fractalSum(mParams, p, true, out);
+    evaluateFractal(FractalKind::kFbm, mSpec, p, out);
     const double* c = mAxis == 0 ? p.x : mAxis == 1 ? p.y : p.z;
     for (size_t i = 0; i < kBlockSize; ++i) out[i] = 0.5 * (1.0 + std::sin(mK1 * c[i] + out[i] * mInvW));
   }
 
  private:
-  FractalParams mParams;
+  FractalSpec mSpec;
   int mAxis;
   double mK1, mInvW;
 };
@@ -118,11 +52,11 @@ class MarbleNode final : public FieldNode {
 /// `center` (u, v the two other axes).
 class WoodNode final : public FieldNode {
  public:
-  WoodNode(FractalParams f, int axis, Vec3 center, double ringFrequency, double amplitude)
-      : mParams(f), mAxis(axis), mCenter(center), mRing(ringFrequency), mAmplitude(amplitude) {}
+  WoodNode(FractalSpec fbm, int axis, Vec3 center, double ringFrequency, double amplitude)
+      : mSpec(fbm), mAxis(axis), mCenter(center), mRing(ringFrequency), mAmplitude(amplitude) {}
   void evaluate(const BlockContext& ctx, double* out) const override {
     const BlockPositions& p = ctx.positions();
-    fractalSum(mParams, p, false, out);
+    evaluateFractal(FractalKind::kFbm, mSpec, p, out);
     const double* axes[3] = {p.x, p.y, p.z};
     const int a = (mAxis + 1) % 3, b = (mAxis + 2) % 3;
     for (size_t i = 0; i < kBlockSize; ++i) {
@@ -132,67 +66,146 @@ class WoodNode final : public FieldNode {
   }
 
  private:
-  FractalParams mParams;
+  FractalSpec mSpec;
   int mAxis;
   Vec3 mCenter;
   double mRing, mAmplitude;
 };
 
-// ---- registration ---------------------------------------------------------------------------
+// ---- parameters -------------------------------------------------------------------------------
 
-std::vector<std::string> basisChoices() {
-  return {"perlin", "value_cell", "value_linear", "value_cubic"};
+BasisShape parseShape(const std::string& s) {
+  return s == "abs" ? BasisShape::kAbs : s == "ridge" ? BasisShape::kRidge : BasisShape::kSigned;
 }
 
 /// Parameters every noise kind shares.
 std::vector<ParamSpec> latticeParams(double defaultFrequency) {
   return {vec3Param("frequency", {defaultFrequency, defaultFrequency, defaultFrequency}, 0.0, 1e12,
                     "lattice cells per world unit; one number or [fx, fy, fz]"),
-          vec3Param("offset", {0, 0, 0}, -1e15, 1e15, "shift in noise space (lattice units)"),
+          vec3Param("shift", {0, 0, 0}, -1e15, 1e15, "translation in noise space (lattice units)"),
+          vec3Param("velocity", {0, 0, 0}, -1e9, 1e9, "world units per second the pattern moves (uses time t)"),
           intParam("seed", 0, 0, 4294967295, "added to the recipe seed")};
 }
 
-/// Parameters of the fractal sum (fbm, turbulence, marble, wood).
-std::vector<ParamSpec> fractalParams(double defaultFrequency, int defaultOctaves) {
-  std::vector<ParamSpec> p = latticeParams(defaultFrequency);
-  p.insert(p.begin(), choiceParam("basis", "perlin", basisChoices(), "noise summed per octave"));
-  p.push_back(intParam("octaves", defaultOctaves, 1, 30, "number of octaves"));
-  p.push_back(floatParam("lacunarity", 2.0, 1.0, 16.0,
-                         "frequency ratio between octaves (octaves are shifted, so 2 is safe)"));
-  p.push_back(floatParam("gain", 0.5, 0.0, 1.0, "amplitude ratio between octaves"));
-  return p;
+ParamSpec basisParam() { return choiceParam("basis", "perlin", fractalBasisNames(), "noise summed per octave"); }
+ParamSpec shapeParam() {
+  return choiceParam("basis_mode", "signed", {"signed", "abs", "ridge"},
+                     "each octave's basis as n, |n| or 1 - |n| (ridges, slickrock)");
+}
+ParamSpec octavesParam(double def, double min) {
+  return floatParam("octaves", def, min, 30, "number of octaves; a fraction fades the last one in");
+}
+ParamSpec lacunarityParam() {
+  return floatParam("lacunarity", 2.0, 1.0, 16.0, "frequency ratio between octaves (octaves are shifted, so 2 is safe)");
+}
+ParamSpec hParam(double def) {
+  return floatParam("H", def, -2.0, 4.0, "fractal increment: octave i has amplitude lacunarity^(-H i)");
+}
+ParamSpec offsetParam(double def) { return floatParam("offset", def, -10.0, 10.0, "Musgrave's offset"); }
+
+/// The spec shared by every kind; `ctx` supplies the recipe seed.
+FractalSpec readSpec(const ParamValues& v, const BuildContext& ctx) {
+  FractalSpec s;
+  if (v.has("basis")) parseFractalBasis(v.string("basis"), &s);
+  if (v.has("basis_mode")) s.shape = parseShape(v.string("basis_mode"));
+  s.frequency = v.vec3("frequency");
+  s.shift = v.vec3("shift");
+  s.velocity = v.vec3("velocity");
+  s.seed = ctx.recipeSeed + static_cast<uint32_t>(v.integer("seed"));
+  if (v.has("octaves")) s.octaves = v.number("octaves");
+  if (v.has("lacunarity")) s.lacunarity = v.number("lacunarity");
+  if (v.has("gain")) s.gain = v.number("gain");
+  if (v.has("H")) s.H = v.number("H");
+  if (v.has("offset")) s.offset = v.number("offset");
+  return s;
 }
 
-FractalParams readFractal(const ParamValues& v, const BuildContext& ctx, bool withOctaves) {
-  FractalParams f;
-  if (withOctaves) {
-    noise::parseBasis(v.string("basis"), &f.basis);
-    f.octaves = static_cast<int>(v.integer("octaves"));
-    f.lacunarity = v.number("lacunarity");
-    f.gain = v.number("gain");
-  }
-  f.frequency = v.vec3("frequency");
-  f.offset = v.vec3("offset");
-  f.seed = ctx.recipeSeed + static_cast<uint32_t>(v.integer("seed"));
-  return f;
+std::string rangeText(Interval r) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "[%.6g, %.6g]", r.lo, r.hi);
+  return buf;
 }
 
-ParamSpec modeParam() {
-  return choiceParam("mode", "signed", {"signed", "unsigned", "abs"},
-                     "signed: raw noise; unsigned: (noise + 1) / 2; abs: |noise|");
-}
+// ---- kinds ------------------------------------------------------------------------------------
 
-NodeKind noiseKind(std::string name, Basis basis, std::string doc, std::string range) {
+NodeKind singleNoiseKind(std::string name, std::string doc, std::string range,
+                         std::vector<ParamSpec> extra, std::function<Basis(const ParamValues&)> basis) {
   NodeKind k;
   k.name = std::move(name);
   k.doc = std::move(doc);
   k.range = std::move(range);
-  k.params = latticeParams(4.0);
-  k.params.push_back(modeParam());
+  k.params = std::move(extra);
+  for (auto& p : latticeParams(4.0)) k.params.push_back(p);
+  k.params.push_back(choiceParam("mode", "signed", {"signed", "unsigned", "abs"},
+                                 "signed: raw noise; unsigned: (noise + 1) / 2; abs: |noise|"));
   k.factory = [basis](const ParamValues& v, const BuildContext& ctx) {
-    FractalParams f = readFractal(v, ctx, false);
-    f.basis = basis;
-    return std::make_unique<NoiseNode>(f, parseMode(v.string("mode")));
+    FractalSpec s = readSpec(v, ctx);
+    s.basis = basis(v);
+    s.octaves = 1;
+    const std::string& mode = v.string("mode");
+    s.shape = mode == "abs" ? BasisShape::kAbs : BasisShape::kSigned;
+    return std::make_unique<FractalNode>(FractalKind::kFbm, s, mode == "unsigned" ? 0.5 : 1.0,
+                                         mode == "unsigned" ? 0.5 : 0.0);
+  };
+  return k;
+}
+
+NodeKind fbmKind(bool turbulence) {
+  NodeKind k;
+  k.name = turbulence ? "turbulence" : "fbm";
+  k.doc = turbulence ? "Turbulence: sum of w_i |basis(p * frequency * lacunarity^i)|, w_i = gain^i (or lacunarity^(-H i))."
+                     : "fBm: sum of w_i basis(p * frequency * lacunarity^i), w_i = gain^i (or lacunarity^(-H i)).";
+  k.range = turbulence ? "[0, B sum(w_i)], B the basis bound (perlin 1.0364); normalize: [0, B]"
+                       : "[-B sum(w_i), B sum(w_i)], B the basis bound; normalize: [-B, B]";
+  k.params = {basisParam()};
+  if (!turbulence) k.params.push_back(shapeParam());
+  for (auto& p : latticeParams(4.0)) k.params.push_back(p);
+  k.params.push_back(octavesParam(4, 0));
+  k.params.push_back(lacunarityParam());
+  k.params.push_back(floatParam("gain", 0.5, 0.0, 2.0, "amplitude ratio between octaves"));
+  k.params.push_back(optionalParam(hParam(1.0)));
+  k.params.back().doc = "instead of gain: octave i has amplitude lacunarity^(-H i)";
+  k.params.push_back(boolParam("normalize", false, "divide by sum(w_i), keeping the basis range"));
+  k.factory = [turbulence](const ParamValues& v, const BuildContext& ctx) {
+    FractalSpec s = readSpec(v, ctx);
+    if (turbulence) s.shape = BasisShape::kAbs;
+    s.useH = v.has("H");
+    double scale = 1.0;
+    if (v.boolean("normalize")) {
+      FractalSpec unit = s;
+      unit.shape = BasisShape::kAbs;
+      const Interval r = fractalRange(FractalKind::kFbm, unit);
+      const double sum = r.hi / shapedBasisRange(unit).hi;
+      scale = sum > 0 ? 1.0 / sum : 1.0;
+    }
+    return std::make_unique<FractalNode>(FractalKind::kFbm, s, scale);
+  };
+  return k;
+}
+
+NodeKind multifractalKind(const char* name, FractalKind kind, const char* doc, double defH,
+                          double defOffset, bool withGain, double defGain, bool withShape) {
+  NodeKind k;
+  k.name = name;
+  k.doc = doc;
+  // The default-parameter range, as interval arithmetic gives it; `vdbake list` shows it.
+  FractalSpec def;
+  def.H = defH;
+  def.offset = defOffset;
+  def.gain = defGain;
+  def.octaves = 6;
+  k.range = "grows with octaves (unbounded in principle); e.g. perlin, 6 octaves, defaults: " +
+            rangeText(fractalRange(kind, def)) + "; clamp with expr if needed";
+  k.params = {basisParam()};
+  if (withShape) k.params.push_back(shapeParam());
+  for (auto& p : latticeParams(4.0)) k.params.push_back(p);
+  k.params.push_back(octavesParam(6, 1));
+  k.params.push_back(lacunarityParam());
+  k.params.push_back(hParam(defH));
+  k.params.push_back(offsetParam(defOffset));
+  if (withGain) k.params.push_back(floatParam("gain", defGain, 0.0, 10.0, "Musgrave's gain: how strongly a rough octave roughens the next"));
+  k.factory = [kind](const ParamValues& v, const BuildContext& ctx) {
+    return std::make_unique<FractalNode>(kind, readSpec(v, ctx));
   };
   return k;
 }
@@ -200,56 +213,51 @@ NodeKind noiseKind(std::string name, Basis basis, std::string doc, std::string r
 }  // namespace
 
 void registerNoiseKinds(std::vector<NodeKind>& kinds) {
-  {
-    NodeKind k;
-    k.name = "value_noise";
-    k.doc = "Value noise: hashed lattice values, nearest (cell), trilinear or tricubic.";
-    k.range = "signed: [-1, 1] (cell, linear), [-1.953125, 1.953125] (cubic overshoot)";
-    k.params = latticeParams(4.0);
-    k.params.insert(k.params.begin(), choiceParam("interpolation", "linear",
-                                                  {"cell", "linear", "cubic"},
-                                                  "cell: nearest lattice value; linear; cubic"));
-    k.params.push_back(modeParam());
-    k.factory = [](const ParamValues& v, const BuildContext& ctx) {
-      FractalParams f = readFractal(v, ctx, false);
-      const std::string& interp = v.string("interpolation");
-      f.basis = interp == "cell"    ? Basis::kValueCell
-                : interp == "cubic" ? Basis::kValueCubic
-                                    : Basis::kValueLinear;
-      return std::make_unique<NoiseNode>(f, parseMode(v.string("mode")));
-    };
-    kinds.push_back(std::move(k));
-  }
-  kinds.push_back(noiseKind("perlin", Basis::kPerlin,
-                            "Perlin gradient noise (12 edge gradients, quintic fade).",
-                            "signed: [-1.0364, 1.0364]"));
-  for (bool turbulence : {false, true}) {
-    NodeKind k;
-    k.name = turbulence ? "turbulence" : "fbm";
-    k.doc = turbulence ? "Turbulence: sum of gain^i * |basis(p * frequency * lacunarity^i)|."
-                       : "fBm: sum of gain^i * basis(p * frequency * lacunarity^i).";
-    k.range = turbulence ? "[0, B * sum(gain^i)], B the basis bound (perlin 1.0364)"
-                         : "[-B * sum(gain^i), B * sum(gain^i)], B the basis bound";
-    k.params = fractalParams(4.0, 4);
-    k.params.push_back(boolParam("normalize", false, "divide by sum(gain^i), keeping the basis range"));
-    k.factory = [turbulence](const ParamValues& v, const BuildContext& ctx) {
-      return std::make_unique<FractalNode>(readFractal(v, ctx, true), turbulence,
-                                           v.boolean("normalize"));
-    };
-    kinds.push_back(std::move(k));
-  }
+  kinds.push_back(singleNoiseKind(
+      "value_noise", "Value noise: hashed lattice values, nearest (cell), trilinear or tricubic.",
+      "signed: [-1, 1] (cell, linear), [-1.953125, 1.953125] (cubic overshoot)",
+      {choiceParam("interpolation", "linear", {"cell", "linear", "cubic"}, "cell: nearest lattice value; linear; cubic")},
+      [](const ParamValues& v) {
+        const std::string& i = v.string("interpolation");
+        return i == "cell" ? Basis::kValueCell : i == "cubic" ? Basis::kValueCubic : Basis::kValueLinear;
+      }));
+  kinds.push_back(singleNoiseKind("perlin", "Perlin gradient noise (12 edge gradients, quintic fade).",
+                                  "signed: [-1.0364, 1.0364]", {},
+                                  [](const ParamValues&) { return Basis::kPerlin; }));
+  kinds.push_back(singleNoiseKind("simplex", "Simplex noise (4 corners, (0.5 - d^2)^4 falloff), cheaper and less axis-aligned than Perlin.",
+                                  "signed: [-0.999, 0.999]", {},
+                                  [](const ParamValues&) { return Basis::kSimplex; }));
+  kinds.push_back(fbmKind(false));
+  kinds.push_back(fbmKind(true));
+  kinds.push_back(multifractalKind("multifractal", FractalKind::kMultifractal,
+                                   "Musgrave's multiplicative multifractal: product of (offset + w_i basis_i).",
+                                   1.0, 1.0, false, 1.0, true));
+  kinds.push_back(multifractalKind("hetero_terrain", FractalKind::kHeteroTerrain,
+                                   "Heterogeneous terrain: each octave scaled by the value so far (smooth lows, rough highs).",
+                                   1.0, 0.5, false, 1.0, true));
+  kinds.push_back(multifractalKind("hybrid_multifractal", FractalKind::kHybrid,
+                                   "Hybrid multifractal: additive octaves weighted by the previous ones (alpine hills; with basis_mode ridge: ridges).",
+                                   0.25, 0.7, true, 1.0, true));
+  kinds.push_back(multifractalKind("ridged_multifractal", FractalKind::kRidged,
+                                   "Ridged multifractal: octaves of (offset - |n|)^2 weighted by the previous octave.",
+                                   1.0, 1.0, true, 2.0, false));
   {
     NodeKind k;
     k.name = "marble";
     k.doc = "Marble: (1 + sin(k1 * x + turbulence(k2 * p) / w)) / 2 (k2 is `frequency`).";
     k.range = "[0, 1]";
-    k.params = fractalParams(4.0, 6);
+    k.params = {basisParam()};
+    for (auto& p : latticeParams(4.0)) k.params.push_back(p);
+    k.params.push_back(octavesParam(6, 0));
+    k.params.push_back(lacunarityParam());
+    k.params.push_back(floatParam("gain", 0.5, 0.0, 2.0, "amplitude ratio between octaves"));
     k.params.push_back(choiceParam("axis", "x", {"x", "y", "z"}, "axis the veins run across"));
     k.params.push_back(floatParam("k1", 8.0, -1e12, 1e12, "stripe frequency (radians per world unit)"));
     k.params.push_back(floatParam("w", 0.2, 1e-9, 1e12, "turbulence divisor: smaller, wilder veins"));
     k.factory = [](const ParamValues& v, const BuildContext& ctx) {
-      return std::make_unique<MarbleNode>(readFractal(v, ctx, true), axisIndex(v.string("axis")),
-                                          v.number("k1"), v.number("w"));
+      FractalSpec s = readSpec(v, ctx);
+      s.shape = BasisShape::kAbs;
+      return std::make_unique<MarbleNode>(s, axisIndex(v.string("axis")), v.number("k1"), v.number("w"));
     };
     kinds.push_back(std::move(k));
   }
@@ -258,15 +266,18 @@ void registerNoiseKinds(std::vector<NodeKind>& kinds) {
     k.name = "wood";
     k.doc = "Wood: (1 + sin(ring_frequency * sqrt(u^2 + v^2) + amplitude * fBm(p))) / 2, rings around an axis.";
     k.range = "[0, 1]";
-    k.params = fractalParams(2.0, 4);
+    k.params = {basisParam()};
+    for (auto& p : latticeParams(2.0)) k.params.push_back(p);
+    k.params.push_back(octavesParam(4, 0));
+    k.params.push_back(lacunarityParam());
+    k.params.push_back(floatParam("gain", 0.5, 0.0, 2.0, "amplitude ratio between octaves"));
     k.params.push_back(choiceParam("axis", "z", {"x", "y", "z"}, "axis of the trunk"));
     k.params.push_back(vec3Param("center", {0, 0, 0}, -1e15, 1e15, "a point on the trunk axis"));
     k.params.push_back(floatParam("ring_frequency", 60.0, -1e12, 1e12, "radians per world unit of radius"));
     k.params.push_back(floatParam("amplitude", 1.0, -1e12, 1e12, "weight of the fBm distortion (radians)"));
     k.factory = [](const ParamValues& v, const BuildContext& ctx) {
-      return std::make_unique<WoodNode>(readFractal(v, ctx, true), axisIndex(v.string("axis")),
-                                        v.vec3("center"), v.number("ring_frequency"),
-                                        v.number("amplitude"));
+      return std::make_unique<WoodNode>(readSpec(v, ctx), axisIndex(v.string("axis")), v.vec3("center"),
+                                        v.number("ring_frequency"), v.number("amplitude"));
     };
     kinds.push_back(std::move(k));
   }

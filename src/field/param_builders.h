@@ -50,6 +50,12 @@ inline ParamSpec vec3Param(std::string name, Vec3 def, double min, double max, s
   return p;
 }
 
+/// A parameter with no default: present only when the recipe sets it.
+inline ParamSpec optionalParam(ParamSpec p) {
+  p.optional = true;
+  return p;
+}
+
 /// "x" -> 0, "y" -> 1, "z" -> 2.
 inline int axisIndex(const std::string& axis) { return axis == "x" ? 0 : axis == "y" ? 1 : 2; }
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <variant>
 #include <vector>
@@ -31,6 +32,14 @@ struct ParamSpec {
   std::vector<std::string> choices;
   std::string doc;
   bool required = false;
+  bool optional = false;  ///< no default: absent unless the recipe sets it (ParamValues::has)
+};
+
+/// A factory's objection to a parameter's value (in the context of the others); the recipe
+/// reports it at that parameter.
+struct ParamError : std::runtime_error {
+  std::string param;
+  ParamError(std::string p, const std::string& message) : std::runtime_error(message), param(std::move(p)) {}
 };
 
 const char* paramTypeName(ParamType type);
@@ -39,6 +48,7 @@ const char* paramTypeName(ParamType type);
 class ParamValues {
  public:
   void set(const std::string& name, ParamValue value) { mValues[name] = std::move(value); }
+  bool has(const std::string& name) const { return mValues.count(name) != 0; }
   double number(const std::string& name) const { return std::get<double>(mValues.at(name)); }
   int64_t integer(const std::string& name) const {
     return static_cast<int64_t>(std::get<double>(mValues.at(name)));

@@ -5,47 +5,82 @@
 
 namespace vdbake::field {
 
-Program::Program(std::vector<std::string> names, std::vector<FieldNodePtr> nodes,
-                 std::vector<int> outputs)
-    : mNames(std::move(names)), mNodes(std::move(nodes)) {
-  // Depth-first post-order from the outputs; grey marks the current path, so meeting a grey
-  // node again is a cycle.
+namespace {
+
+/// Dependency-ordered evaluation lists, with cycle detection over direct and remote edges.
+class Orderer {
+ public:
+  explicit Orderer(const std::vector<FieldNodePtr>& nodes) : mNodes(nodes), mMark(nodes.size(), Mark::kWhite) {}
+
+  /// Throws CycleError if any cycle exists (through direct or remote dependencies).
+  void checkCycles() {
+    for (int i = 0; i < static_cast<int>(mNodes.size()); ++i) visit(i, true, nullptr);
+  }
+  /// The roots and their direct dependencies, each after what it reads.
+  std::vector<int> order(const std::vector<int>& roots) {
+    std::fill(mMark.begin(), mMark.end(), Mark::kWhite);
+    std::vector<int> out;
+    for (int r : roots) visit(r, false, &out);
+    return out;
+  }
+
+ private:
   enum class Mark { kWhite, kGrey, kBlack };
-  std::vector<Mark> mark(mNodes.size(), Mark::kWhite);
-  std::vector<int> path;
-  std::function<void(int)> visit = [&](int i) {
-    if (mark[i] == Mark::kBlack) return;
-    if (mark[i] == Mark::kGrey) {
-      std::vector<int> cycle(std::find(path.begin(), path.end(), i), path.end());
+  // Grey marks the current path, so meeting a grey node again closes a cycle.
+  void visit(int i, bool remote, std::vector<int>* out) {
+    if (mMark[i] == Mark::kBlack) return;
+    if (mMark[i] == Mark::kGrey) {
+      std::vector<int> cycle(std::find(mPath.begin(), mPath.end(), i), mPath.end());
       cycle.push_back(i);
       throw CycleError(std::move(cycle));
     }
-    mark[i] = Mark::kGrey;
-    path.push_back(i);
-    for (int d : mNodes[i]->dependencies()) visit(d);
-    path.pop_back();
-    mark[i] = Mark::kBlack;
-    mOrder.push_back(i);
-  };
-  // Every field is checked for cycles (a cycle is a recipe error even where no grid reads it),
-  // but only those the outputs reach are evaluated.
-  std::vector<int> reached;
-  for (int o : outputs) visit(o);
-  reached.swap(mOrder);
-  for (int i = 0; i < static_cast<int>(mNodes.size()); ++i) visit(i);
-  mOrder.swap(reached);
+    mMark[i] = Mark::kGrey;
+    mPath.push_back(i);
+    for (int d : mNodes[i]->dependencies()) visit(d, remote, out);
+    if (remote)
+      for (int d : mNodes[i]->remoteDependencies()) visit(d, remote, out);
+    mPath.pop_back();
+    mMark[i] = Mark::kBlack;
+    if (out) out->push_back(i);
+  }
+
+  const std::vector<FieldNodePtr>& mNodes;
+  std::vector<Mark> mMark;
+  std::vector<int> mPath;
+};
+
+void prepare(ProgramScratch& scratch, size_t fields) {
+  if (scratch.buffers.size() == fields * kBlockSize) return;
+  scratch.buffers.assign(fields * kBlockSize, 0.0);
+  scratch.pointers.resize(fields);
+  for (size_t i = 0; i < fields; ++i) scratch.pointers[i] = &scratch.buffers[i * kBlockSize];
 }
 
-const double* const* Program::evaluate(const BlockPositions& positions,
-                                       ProgramScratch& scratch) const {
-  if (scratch.buffers.size() != mNodes.size() * kBlockSize) {
-    scratch.buffers.assign(mNodes.size() * kBlockSize, 0.0);
-    scratch.pointers.resize(mNodes.size());
-    for (size_t i = 0; i < mNodes.size(); ++i) scratch.pointers[i] = &scratch.buffers[i * kBlockSize];
-  }
+}  // namespace
+
+Program::Program(std::vector<std::string> names, std::vector<FieldNodePtr> nodes, std::vector<int> outputs)
+    : mNames(std::move(names)), mNodes(std::move(nodes)) {
+  // Every field is checked for cycles (a cycle is a recipe error even where no grid reads it),
+  // but only those the outputs reach are evaluated.
+  Orderer orderer(mNodes);
+  orderer.checkCycles();
+  mOrder = orderer.order(outputs);
+  for (int i = 0; i < static_cast<int>(mNodes.size()); ++i) mRootOrder.push_back(orderer.order({i}));
+  for (auto& n : mNodes) n->link(*this);
+}
+
+const double* const* Program::evaluate(const BlockPositions& positions, ProgramScratch& scratch) const {
+  prepare(scratch, mNodes.size());
   const BlockContext ctx(positions, scratch.pointers.data());
   for (int i : mOrder) mNodes[i]->evaluate(ctx, &scratch.buffers[i * kBlockSize]);
   return scratch.pointers.data();
+}
+
+void Program::evaluateField(int root, const BlockPositions& positions, ProgramScratch& scratch,
+                            double* out) const {
+  prepare(scratch, mNodes.size());
+  const BlockContext ctx(positions, scratch.pointers.data());
+  for (int i : mRootOrder[root]) mNodes[i]->evaluate(ctx, i == root ? out : &scratch.buffers[i * kBlockSize]);
 }
 
 }  // namespace vdbake::field

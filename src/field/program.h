@@ -21,6 +21,8 @@ class Program {
   /// `outputs` are the indices the grids read; only fields they reach are evaluated.
   /// Throws CycleError when dependencies form a cycle anywhere among the nodes.
   Program(std::vector<std::string> names, std::vector<FieldNodePtr> nodes, std::vector<int> outputs);
+  Program(const Program&) = delete;  // nodes keep a pointer to their Program
+  Program& operator=(const Program&) = delete;
 
   size_t fieldCount() const { return mNodes.size(); }
   const std::string& name(int index) const { return mNames[index]; }
@@ -29,10 +31,15 @@ class Program {
   /// valid until the next call with the same scratch.
   const double* const* evaluate(const BlockPositions& positions, ProgramScratch& scratch) const;
 
+  /// Evaluates field `root` and what it reads at `positions` into out[kBlockSize], using
+  /// `scratch` for the intermediate fields. For nodes that sample another field elsewhere.
+  void evaluateField(int root, const BlockPositions& positions, ProgramScratch& scratch, double* out) const;
+
  private:
   std::vector<std::string> mNames;
   std::vector<FieldNodePtr> mNodes;
-  std::vector<int> mOrder;  ///< needed fields, each after its dependencies
+  std::vector<int> mOrder;                  ///< needed fields, each after its dependencies
+  std::vector<std::vector<int>> mRootOrder;  ///< per field: it and its dependencies, in order
 };
 
 /// A dependency cycle; `cycle` lists field indices along it, first repeated at the end.

@@ -44,6 +44,9 @@ std::vector<NodeKind> buildRegistry() {
   std::vector<NodeKind> kinds;
   registerPatternKinds(kinds);
   registerNoiseKinds(kinds);
+  registerCellularKinds(kinds);
+  registerWarpKinds(kinds);
+  registerFlameKinds(kinds);
   registerExprKind(kinds);
   return kinds;
 }

@@ -41,5 +41,8 @@ std::vector<std::string> kindNames();
 // Registration hooks, one per family file.
 void registerPatternKinds(std::vector<NodeKind>& kinds);
 void registerNoiseKinds(std::vector<NodeKind>& kinds);
+void registerCellularKinds(std::vector<NodeKind>& kinds);
+void registerWarpKinds(std::vector<NodeKind>& kinds);
+void registerFlameKinds(std::vector<NodeKind>& kinds);
 
 }  // namespace vdbake::field

@@ -1,6 +1,7 @@
 #include "io/bake_output.h"
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 
 #include "io/image_writers.h"
@@ -10,12 +11,18 @@
 
 namespace vdbake {
 
-OutputPaths outputPaths(const Recipe& recipe, const std::string& outDir) {
+OutputPaths outputPaths(const Recipe& recipe, const std::string& outDir, int64_t frame) {
   const std::filesystem::path dir(outDir);
+  std::string base = recipe.name;
+  if (recipe.animation.enabled) {
+    char number[32];
+    std::snprintf(number, sizeof number, "_%04lld", static_cast<long long>(frame));
+    base += number;
+  }
   OutputPaths p;
-  p.vdb = (dir / (recipe.name + ".vdb")).string();
+  p.vdb = (dir / (base + ".vdb")).string();
   for (size_t i = 0; i < recipe.previews.size(); ++i) {
-    const std::string stem = recipe.name + "_slice" + std::to_string(i) + "_" + "xyz"[recipe.previews[i].axis];
+    const std::string stem = base + "_slice" + std::to_string(i) + "_" + "xyz"[recipe.previews[i].axis];
     p.previews.push_back((dir / (stem + ".exr")).string());
     p.previews.push_back((dir / (stem + ".png")).string());
   }
@@ -42,7 +49,7 @@ openvdb::CoordBBox domainIndexBox(const Domain& d) {
 
 namespace {
 
-openvdb::MetaMap fileMetadata(const Recipe& recipe, const std::string& key, bool half) {
+openvdb::MetaMap fileMetadata(const Recipe& recipe, const std::string& key, bool half, int64_t frame) {
   openvdb::MetaMap m;
   std::string overrides;
   for (const auto& o : recipe.overrides) overrides += o + "\n";
@@ -59,13 +66,18 @@ openvdb::MetaMap fileMetadata(const Recipe& recipe, const std::string& key, bool
   m.insertMeta(meta::kVoxelSize, openvdb::DoubleMetadata(d.voxelSize));
   m.insertMeta(meta::kQuality, openvdb::StringMetadata("point samples at voxel centres, float kernels"));
   m.insertMeta(meta::kHalf, openvdb::BoolMetadata(half));
+  if (recipe.animation.enabled) {
+    m.insertMeta(meta::kFrame, openvdb::Int64Metadata(frame));
+    m.insertMeta(meta::kTime, openvdb::DoubleMetadata(recipe.animation.timeOf(frame)));
+    m.insertMeta(meta::kFps, openvdb::DoubleMetadata(recipe.animation.fps));
+  }
   return m;
 }
 
 }  // namespace
 
 WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
-                            const std::string& key, bool half) {
+                            const std::string& key, bool half, int64_t frame) {
   const auto start = std::chrono::steady_clock::now();
   // A directory where a file should go would only fail at the final rename; refuse before
   // anything is written.
@@ -81,7 +93,7 @@ WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, cons
     writeExr(paths.previews[2 * i], img);
     writePng(paths.previews[2 * i + 1], img.width, img.height, tonemap(img));
   }
-  writeVdb(paths.vdb, result.grids, fileMetadata(recipe, key, half));
+  writeVdb(paths.vdb, result.grids, fileMetadata(recipe, key, half, frame));
   WriteStats s;
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   s.vdbBytes = std::filesystem::file_size(paths.vdb);

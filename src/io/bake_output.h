@@ -14,8 +14,9 @@ struct OutputPaths {
   std::vector<std::string> previews;  ///< EXR and PNG of each preview, in recipe order
 };
 
-/// Where a bake of `recipe` into `outDir` writes its files.
-OutputPaths outputPaths(const Recipe& recipe, const std::string& outDir);
+/// Where a bake of `recipe` into `outDir` writes its files; animated recipes get the frame
+/// number, zero-padded to 4 digits (`flame_0001.vdb`), which Blender and Houdini read as a sequence.
+OutputPaths outputPaths(const Recipe& recipe, const std::string& outDir, int64_t frame);
 
 /// Identifies what a bake produces: recipe, overrides, options and program version. Two bakes
 /// with the same key produce the same file.
@@ -31,7 +32,7 @@ struct WriteStats {
 
 /// Writes the .vdb (atomically, with the recipe and settings as file metadata) and the previews.
 WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
-                            const std::string& key, bool half);
+                            const std::string& key, bool half, int64_t frame);
 
 /// Index box of a recipe's domain: [0, dims - 1].
 openvdb::CoordBBox domainIndexBox(const Domain& domain);

@@ -87,6 +87,17 @@ std::vector<uint8_t> tonemap(const SliceImage& image) {
     }
     return rgb;
   }
+  // Fire: emission through a black-red-yellow-white palette (v, v^2, v^4), so flame slices
+  // read as flames rather than as grey smoke.
+  if (const std::vector<float>* f = find("flame")) {
+    for (size_t i = 0; i < pixels; ++i) {
+      const float v = std::clamp((*f)[i], 0.0f, 1.0f);
+      rgb[3 * i] = toSrgb8(v);
+      rgb[3 * i + 1] = toSrgb8(v * v);
+      rgb[3 * i + 2] = toSrgb8(v * v * v * v);
+    }
+    return rgb;
+  }
   const std::vector<float>* y = find("Y");
   if (!y && !image.data.empty()) y = &image.data.front();
   if (!y) return rgb;

@@ -22,8 +22,8 @@ struct SliceImage {
 /// become "Y" (or the grid's name), color becomes "R", "G", "B".
 SliceImage sliceGrids(const openvdb::GridPtrVec& grids, const openvdb::CoordBBox& box, int axis, double at);
 
-/// 8-bit sRGB look at a slice: the color where present (dimmed where density is low),
-/// otherwise density normalised by its maximum.
+/// 8-bit sRGB look at a slice: the color grid where present, else the flame grid through a fire
+/// palette, else density normalised by its maximum.
 std::vector<uint8_t> tonemap(const SliceImage& image);
 
 }  // namespace vdbake

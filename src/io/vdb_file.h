@@ -21,6 +21,9 @@ constexpr const char* kDomainMax = "vdbake:domain_max";  ///< vec3d, world
 constexpr const char* kVoxelSize = "vdbake:voxel_size";  ///< double
 constexpr const char* kQuality = "vdbake:quality";
 constexpr const char* kHalf = "vdbake:half";  ///< bool
+constexpr const char* kFrame = "vdbake:frame";  ///< int, animated recipes
+constexpr const char* kTime = "vdbake:time";    ///< double seconds, animated recipes
+constexpr const char* kFps = "vdbake:fps";      ///< double, animated recipes
 }  // namespace meta
 
 /// Writes `grids` with file metadata atomically (temporary file, then rename). Blosc and the

@@ -109,4 +109,11 @@ inline T gradientDot4(uint32_t h, T x, T y, T z, T w) {
   return ((t[0] + t[1]) + t[2]) + t[3];
 }
 
+/// The gradient gradientDot4() dots with: g[a] in {-1, 0, 1}, exactly one of them 0.
+template <typename T>
+inline void gradientVector4(uint32_t h, T g[4]) {
+  for (uint32_t a = 0; a < 4; ++a)
+    g[a] = (h >> 30) == a ? T(0) : (((h >> (26 + a)) & 1) ? T(-1) : T(1));
+}
+
 }  // namespace vdbake::noise

@@ -1,6 +1,6 @@
 // Batch noise kernels: value (cell / linear / cubic), Perlin gradient noise and simplex noise in
 // 3D; Perlin and simplex noise in 4D (the fourth axis is time, or a loop parameter); analytic
-// gradients of the 3D bases.
+// gradients of all smooth bases (3D and 4D).
 //
 // Every kernel maps world positions p to noise space u = p * scale + offset (in double), splits u
 // into an integer lattice cell (64-bit) and a float offset inside the cell, and only then goes
@@ -48,10 +48,12 @@ constexpr double kPerlin4Bound = 1.5366;
 /// Simplex output is sum of (0.5 - |d|^2)^4 * (g . d) over the corners times kSimplexScale. The
 /// falloff radius^2 is 0.5, not Gustavson's 0.6: 0.5 is exactly the distance^2 from a simplex to
 /// the nearest lattice point outside it (in 2D, 3D and 4D), so only the simplex's own corners
-/// contribute and the noise is continuous (C^3). With 0.6 the kernels reach past the 4 corners
-/// and the noise jumps by up to a few percent at simplex faces (seams in gradients and curl).
-/// The raw worst case over all gradient choices is 0.01300716 (at (1/3, 2/3, 1/2) in the cell);
-/// the scale is its inverse rounded down, so the range is just inside [-1, 1].
+/// contribute and the sum over 4 corners equals the sum over the whole lattice: the noise is
+/// C^3. With 0.6 the kernels reach past the 4 corners that are summed, so at simplex faces the
+/// value jumps (up to ~0.006 with Gustavson's scale 32) and the gradient far more (up to ~0.3):
+/// seams in gradient and curl fields. The raw worst case over all
+/// gradient choices is 0.01300716 (near u = (0.333, 0.667, 0.5)); the scale is its inverse
+/// rounded down, so the range is just inside [-1, 1].
 constexpr double kSimplexScale = 76.8;
 /// Worst-case |simplex| = 76.8 * 0.01300716 = 0.998934.
 constexpr double kSimplexBound = 0.9990;
@@ -60,6 +62,17 @@ constexpr double kSimplexBound = 0.9990;
 constexpr double kSimplex4Scale = 62.7;
 /// Worst-case |simplex4| = 62.7 * 0.01592922 = 0.998762.
 constexpr double kSimplex4Bound = 0.9988;
+
+/// Worst-case Lipschitz constants (sup |grad n| over all hash values, noise space), found like the
+/// bounds: at the cell centre for Perlin (3.75 in 3D, 5.625 in 4D) and value cubic (4.6875 =
+/// 3 * 1.25^2 along an axis: at t = 1/2 the Catmull-Rom weights sum to 1.25 in modulus, their
+/// derivatives to 3); 2 sqrt(3) at a lattice corner for value linear; 6.9596 / 6.8984 for simplex.
+constexpr double kPerlinLipschitz = 3.75;
+constexpr double kPerlin4Lipschitz = 5.625;
+constexpr double kValueLinearLipschitz = 3.4642;
+constexpr double kValueCubicLipschitz = 4.6875;
+constexpr double kSimplexLipschitz = 6.9597;
+constexpr double kSimplex4Lipschitz = 6.8985;
 
 /// Largest |u| (in lattice units) the lattice kernels resolve; beyond it u is clamped. 2^52 keeps
 /// the double-to-integer split exact; at that distance a double cannot hold a fraction anyway.
@@ -116,9 +129,10 @@ void evaluate(Basis basis, const double* x, const double* y, const double* z, si
               const NoiseTransform& xf, float* out);
 
 /// Evaluates a 4D basis at n points (x[i], y[i], z[i], w[i]). For noise evolving in time pass
-/// w[i] = t (all equal); for a seamless loop of period T sample a circle,
-/// (z, w) = r * (cos 2 pi t / T, sin 2 pi t / T), with r ~ T / (2 pi) lattice units for the
-/// look of a straight walk. NaN coordinates are treated as 0.
+/// w[i] = t (all equal). For a seamless loop of T frames put (z, w) on a circle,
+/// r * (cos 2 pi f / T, sin 2 pi f / T) at frame f (x, y the point's own coordinates): frame T
+/// is frame 0, and r = v T / (2 pi) moves about v lattice units per frame, like w = v f would.
+/// NaN coordinates are treated as 0.
 void evaluate4(Basis4 basis, const double* x, const double* y, const double* z, const double* w,
                size_t n, const NoiseTransform4& xf, float* out);
 
@@ -129,6 +143,13 @@ void evaluate4(Basis4 basis, const double* x, const double* y, const double* z, 
 /// derivative of the cell holding the point), value cell's is 0. Any n; NaN treated as 0.
 void evaluateGradient(Basis basis, const double* x, const double* y, const double* z, size_t n,
                       const NoiseTransform& xf, float* value, float* dx, float* dy, float* dz);
+
+/// 4D value and analytic gradient: value[i] as `evaluate4` gives it (bit for bit) and the
+/// noise-space derivatives along x, y, z and w (dw: the rate of change in time). Both 4D bases
+/// are C^1. For time-evolving curl noise use dx, dy, dz at w = t.
+void evaluate4Gradient(Basis4 basis, const double* x, const double* y, const double* z,
+                       const double* w, size_t n, const NoiseTransform4& xf, float* value,
+                       float* dx, float* dy, float* dz, float* dw);
 
 /// Double-precision scalar reference of the same functions (same lattice values and gradients),
 /// for tests and the reference evaluator. Not fast.
@@ -143,6 +164,12 @@ struct NoiseSample {
 };
 NoiseSample evaluateGradientReference(Basis basis, double x, double y, double z,
                                       const NoiseTransform& xf);
+struct NoiseSample4 {
+  double value = 0.0;
+  double d[4] = {0.0, 0.0, 0.0, 0.0};
+};
+NoiseSample4 evaluate4GradientReference(Basis4 basis, double x, double y, double z, double w,
+                                        const NoiseTransform4& xf);
 
 /// Name of the SIMD target the dispatcher currently selects (e.g. "AVX3", "AVX2", "SSE4").
 const char* activeTarget();

@@ -1,21 +1,22 @@
-// SIMD implementation of noise.h, compiled once per Highway target and dispatched at run time.
+// SIMD implementation of the 3D lattice bases of noise.h (value cell / linear / cubic, Perlin),
+// compiled once per Highway target and dispatched at run time.
 //
 // Two stages per batch. Stage 1 (double lanes) maps positions into noise space and splits each
 // coordinate into a lattice index (low/high 32-bit halves) and a float fraction. Stage 2 (float
 // lanes, 16 wide on AVX-512) hashes the lattice corners and interpolates. Keeping the split in
 // double is what makes far-from-origin textures exact; keeping the corner work in float is what
 // makes it fast. All arithmetic avoids FMA contraction so every target gives the same bits up to
-// the float rounding of the interpolation, which tests bound.
+// the float rounding of the interpolation, which tests bound. The shared pieces (split, hashing,
+// gradients, periods) live in lattice_simd-inl.h.
 
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "noise/noise_simd.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
-#include <algorithm>
-#include <cstring>
-
+#include "noise/batch_internal.h"
 #include "noise/hash.h"
+#include "noise/lattice_simd-inl.h"
 #include "noise/noise.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -23,108 +24,9 @@ namespace vdbake::noise {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-constexpr size_t kChunk = 512;
+using Batch3 = LatticeBatch<3>;
 
-/// Per-batch lattice split of the three axes.
-struct LatticeBatch {
-  alignas(64) float frac[3][kChunk];
-  alignas(64) int32_t lo[3][kChunk];
-  alignas(64) int32_t hi[3][kChunk];
-};
-
-void SplitStage(const double* const pos[3], size_t n, const NoiseTransform& xf, LatticeBatch& b) {
-  const hn::ScalableTag<double> dd;
-  const hn::Rebind<float, decltype(dd)> df;
-  const hn::Rebind<int32_t, decltype(dd)> di;
-  const auto limit = hn::Set(dd, kMaxLatticeCoord);
-  const auto neg_limit = hn::Set(dd, -kMaxLatticeCoord);
-  const auto two_m32 = hn::Set(dd, 0x1p-32);
-  const auto two_32 = hn::Set(dd, 0x1p32);
-  const auto two_31 = hn::Set(dd, 0x1p31);
-  for (int a = 0; a < 3; ++a) {
-    const auto s = hn::Set(dd, xf.scale[a]);
-    const auto o = hn::Set(dd, xf.offset[a]);
-    for (size_t i = 0; i < n; i += hn::Lanes(dd)) {
-      auto u = hn::Add(hn::Mul(hn::LoadU(dd, pos[a] + i), s), o);
-      u = hn::IfThenElseZero(hn::Eq(u, u), u);  // NaN -> 0
-      u = hn::Min(hn::Max(u, neg_limit), limit);
-      const auto f = hn::Floor(u);
-      const auto hi = hn::Floor(hn::Mul(f, two_m32));
-      const auto lo = hn::Sub(hn::Sub(f, hn::Mul(hi, two_32)), two_31);
-      hn::StoreU(hn::DemoteTo(df, hn::Sub(u, f)), df, b.frac[a] + i);
-      hn::StoreU(hn::DemoteTo(di, lo), di, b.lo[a] + i);
-      hn::StoreU(hn::DemoteTo(di, hi), di, b.hi[a] + i);
-    }
-  }
-}
-
-using DF = hn::ScalableTag<float>;
-using DI = hn::RebindToSigned<DF>;
-using DU = hn::RebindToUnsigned<DF>;
-using VF = hn::Vec<DF>;
-using VI = hn::Vec<DI>;
-using VU = hn::Vec<DU>;
-
-/// Hash key of one axis for lattice index (lo, hi) moved by d cells (carry into hi).
-HWY_INLINE VU AxisKey(int axis, VI lo, VI hi, int32_t d) {
-  const DI di;
-  const DU du;
-  if (d != 0) {
-    const VI moved = hn::Add(lo, hn::Set(di, d));
-    // Signed wrap of the biased low half means a carry (d > 0) or borrow (d < 0).
-    hi = d > 0 ? hn::Sub(hi, hn::VecFromMask(di, hn::Lt(moved, lo)))
-               : hn::Add(hi, hn::VecFromMask(di, hn::Gt(moved, lo)));
-    lo = moved;
-  }
-  return hn::Xor(hn::Mul(hn::BitCast(du, lo), hn::Set(du, kPrimeLo[axis])),
-                 hn::Mul(hn::BitCast(du, hi), hn::Set(du, kPrimeHi[axis])));
-}
-
-HWY_INLINE VU Mix32(VU h) {
-  const DU du;
-  h = hn::Xor(h, hn::ShiftRight<16>(h));
-  h = hn::Mul(h, hn::Set(du, 0x7feb352du));
-  h = hn::Xor(h, hn::ShiftRight<15>(h));
-  h = hn::Mul(h, hn::Set(du, 0x846ca68bu));
-  return hn::Xor(h, hn::ShiftRight<16>(h));
-}
-
-HWY_INLINE VF HashToValue(VU h) {
-  const DF df;
-  const DI di;
-  const VF v = hn::ConvertTo(df, hn::BitCast(di, hn::ShiftRight<8>(h)));
-  return hn::Sub(hn::Mul(v, hn::Set(df, 1.0f / 8388608.0f)), hn::Set(df, 1.0f));
-}
-
-/// Branchless form of gradientDot(): selects instead of a switch, signs by xor of the sign bit.
-HWY_INLINE VF GradientDot(VU h, VF x, VF y, VF z) {
-  const DF df;
-  const DI di;
-  const DU du;
-  const VI g = hn::BitCast(di, hn::ShiftRight<28>(h));
-  const auto lt8 = hn::RebindMask(df, hn::Lt(g, hn::Set(di, 8)));
-  const auto lt4 = hn::RebindMask(df, hn::Lt(g, hn::Set(di, 4)));
-  const auto xsel = hn::RebindMask(
-      df, hn::Or(hn::Eq(g, hn::Set(di, 12)), hn::Eq(g, hn::Set(di, 14))));
-  const VF u = hn::IfThenElse(lt8, x, y);
-  const VF v = hn::IfThenElse(lt4, y, hn::IfThenElse(xsel, x, z));
-  const VU gu = hn::BitCast(du, g);
-  const VU su = hn::ShiftLeft<31>(hn::And(gu, hn::Set(du, 1u)));
-  const VU sv = hn::ShiftLeft<30>(hn::And(gu, hn::Set(du, 2u)));
-  return hn::Add(hn::BitCast(df, hn::Xor(hn::BitCast(du, u), su)),
-                 hn::BitCast(df, hn::Xor(hn::BitCast(du, v), sv)));
-}
-
-HWY_INLINE VF Lerp(VF a, VF b, VF t) { return hn::Add(a, hn::Mul(t, hn::Sub(b, a))); }
-
-HWY_INLINE VF Quintic(VF t) {
-  const DF df;
-  const VF inner = hn::Add(hn::Mul(t, hn::Sub(hn::Mul(t, hn::Set(df, 6.0f)), hn::Set(df, 15.0f))),
-                           hn::Set(df, 10.0f));
-  return hn::Mul(hn::Mul(hn::Mul(t, t), t), inner);
-}
-
-void PerlinStage(const LatticeBatch& b, size_t n, uint32_t seed, float* out) {
+void PerlinStage(const Batch3& b, const AxisWrap wrap[3], size_t n, uint32_t seed, float* out) {
   const DF df;
   const DI di;
   const DU du;
@@ -136,8 +38,7 @@ void PerlinStage(const LatticeBatch& b, size_t n, uint32_t seed, float* out) {
     for (int a = 0; a < 3; ++a) {
       const VI lo = hn::LoadU(di, b.lo[a] + i);
       const VI hi = hn::LoadU(di, b.hi[a] + i);
-      k[a][0] = AxisKey(a, lo, hi, 0);
-      k[a][1] = AxisKey(a, lo, hi, 1);
+      AxisKeys(a, lo, hi, wrap[a], 0, 2, k[a]);
       f[a] = hn::LoadU(df, b.frac[a] + i);
     }
     VF c[2][2][2];
@@ -156,7 +57,8 @@ void PerlinStage(const LatticeBatch& b, size_t n, uint32_t seed, float* out) {
   }
 }
 
-void ValueLinearStage(const LatticeBatch& b, size_t n, uint32_t seed, float* out) {
+void ValueLinearStage(const Batch3& b, const AxisWrap wrap[3], size_t n, uint32_t seed,
+                      float* out) {
   const DF df;
   const DI di;
   const DU du;
@@ -167,8 +69,7 @@ void ValueLinearStage(const LatticeBatch& b, size_t n, uint32_t seed, float* out
     for (int a = 0; a < 3; ++a) {
       const VI lo = hn::LoadU(di, b.lo[a] + i);
       const VI hi = hn::LoadU(di, b.hi[a] + i);
-      k[a][0] = AxisKey(a, lo, hi, 0);
-      k[a][1] = AxisKey(a, lo, hi, 1);
+      AxisKeys(a, lo, hi, wrap[a], 0, 2, k[a]);
       f[a] = hn::LoadU(df, b.frac[a] + i);
     }
     VF c[2][2][2];
@@ -183,7 +84,7 @@ void ValueLinearStage(const LatticeBatch& b, size_t n, uint32_t seed, float* out
   }
 }
 
-void ValueCellStage(const LatticeBatch& b, size_t n, uint32_t seed, float* out) {
+void ValueCellStage(const Batch3& b, const AxisWrap wrap[3], size_t n, uint32_t seed, float* out) {
   const DF df;
   const DI di;
   const DU du;
@@ -196,29 +97,16 @@ void ValueCellStage(const LatticeBatch& b, size_t n, uint32_t seed, float* out) 
       const VI hi = hn::LoadU(di, b.hi[a] + i);
       // Nearest lattice point: the upper corner when the fraction is at least one half.
       const auto up = hn::RebindMask(di, hn::Ge(hn::LoadU(df, b.frac[a] + i), half));
-      h = hn::Xor(h, hn::IfThenElse(hn::RebindMask(du, up), AxisKey(a, lo, hi, 1),
-                                    AxisKey(a, lo, hi, 0)));
+      VU k[2];
+      AxisKeys(a, lo, hi, wrap[a], 0, 2, k);
+      h = hn::Xor(h, hn::IfThenElse(hn::RebindMask(du, up), k[1], k[0]));
     }
     hn::StoreU(HashToValue(Mix32(h)), df, out + i);
   }
 }
 
-/// Catmull-Rom weights for the lattice points at -1, 0, 1, 2 around fraction t.
-HWY_INLINE void CatmullRom(VF t, VF w[4]) {
-  const DF df;
-  const VF half = hn::Set(df, 0.5f);
-  const VF t2 = hn::Mul(t, t);
-  const VF t3 = hn::Mul(t2, t);
-  // w0 = (-t + 2t^2 - t^3)/2, w1 = (2 - 5t^2 + 3t^3)/2, w2 = (t + 4t^2 - 3t^3)/2, w3 = (t^3 - t^2)/2
-  w[0] = hn::Mul(half, hn::Sub(hn::Sub(hn::Add(t2, t2), t), t3));
-  w[1] = hn::Mul(half, hn::Add(hn::Sub(hn::Set(df, 2.0f), hn::Mul(hn::Set(df, 5.0f), t2)),
-                               hn::Mul(hn::Set(df, 3.0f), t3)));
-  w[2] = hn::Mul(half, hn::Sub(hn::Add(t, hn::Mul(hn::Set(df, 4.0f), t2)),
-                               hn::Mul(hn::Set(df, 3.0f), t3)));
-  w[3] = hn::Mul(half, hn::Sub(t3, t2));
-}
-
-void ValueCubicStage(const LatticeBatch& b, size_t n, uint32_t seed, float* out) {
+void ValueCubicStage(const Batch3& b, const AxisWrap wrap[3], size_t n, uint32_t seed,
+                     float* out) {
   const DF df;
   const DI di;
   const DU du;
@@ -229,7 +117,7 @@ void ValueCubicStage(const LatticeBatch& b, size_t n, uint32_t seed, float* out)
     for (int a = 0; a < 3; ++a) {
       const VI lo = hn::LoadU(di, b.lo[a] + i);
       const VI hi = hn::LoadU(di, b.hi[a] + i);
-      for (int d = 0; d < 4; ++d) k[a][d] = AxisKey(a, lo, hi, d - 1);
+      AxisKeys(a, lo, hi, wrap[a], -1, 4, k[a]);
       CatmullRom(hn::LoadU(df, b.frac[a] + i), w[a]);
     }
     VF acc_z = hn::Zero(df);
@@ -251,14 +139,16 @@ void ValueCubicStage(const LatticeBatch& b, size_t n, uint32_t seed, float* out)
 /// One batch of at most kChunk points, n a multiple of 16.
 void EvaluateChunk(Basis basis, const double* const pos[3], size_t n, const NoiseTransform& xf,
                    float* out) {
-  LatticeBatch batch;
-  SplitStage(pos, n, xf, batch);
+  Batch3 batch;
+  SplitLattice<3>(pos, n, xf.scale, xf.offset, xf.period, batch);
+  const AxisWrap wrap[3] = {MakeWrap(xf.period[0]), MakeWrap(xf.period[1]), MakeWrap(xf.period[2])};
   const uint32_t seed = mixSeed(xf.seed);
   switch (basis) {
-    case Basis::kPerlin: PerlinStage(batch, n, seed, out); break;
-    case Basis::kValueLinear: ValueLinearStage(batch, n, seed, out); break;
-    case Basis::kValueCell: ValueCellStage(batch, n, seed, out); break;
-    case Basis::kValueCubic: ValueCubicStage(batch, n, seed, out); break;
+    case Basis::kPerlin: PerlinStage(batch, wrap, n, seed, out); break;
+    case Basis::kValueLinear: ValueLinearStage(batch, wrap, n, seed, out); break;
+    case Basis::kValueCell: ValueCellStage(batch, wrap, n, seed, out); break;
+    case Basis::kValueCubic: ValueCubicStage(batch, wrap, n, seed, out); break;
+    case Basis::kSimplex: break;  // simplex_simd.cpp; noise_batch.cpp never routes it here
   }
 }
 
@@ -269,35 +159,17 @@ const char* TargetName() { return hwy::TargetName(HWY_TARGET); }
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
-namespace vdbake::noise {
+namespace vdbake::noise::detail {
 
 HWY_EXPORT(EvaluateChunk);
 HWY_EXPORT(TargetName);
 
-void evaluate(Basis basis, const double* x, const double* y, const double* z, size_t n,
-              const NoiseTransform& xf, float* out) {
-  constexpr size_t kChunk = 512;
-  constexpr size_t kPad = 16;  // widest float vector: every target's lanes divide it
-  size_t i = 0;
-  for (; i + kChunk <= n; i += kChunk) {
-    const double* pos[3] = {x + i, y + i, z + i};
-    HWY_DYNAMIC_DISPATCH(EvaluateChunk)(basis, pos, kChunk, xf, out + i);
-  }
-  const size_t rest = n - i;
-  if (rest == 0) return;
-  // Tail: pad to a whole number of vectors through scratch arrays.
-  alignas(64) double px[kChunk] = {}, py[kChunk] = {}, pz[kChunk] = {};
-  alignas(64) float po[kChunk];
-  std::copy_n(x + i, rest, px);
-  std::copy_n(y + i, rest, py);
-  std::copy_n(z + i, rest, pz);
-  const size_t padded = (rest + kPad - 1) / kPad * kPad;
-  const double* pos[3] = {px, py, pz};
-  HWY_DYNAMIC_DISPATCH(EvaluateChunk)(basis, pos, padded, xf, po);
-  std::copy_n(po, rest, out + i);
+void latticeChunk(Basis basis, const double* const pos[3], size_t n, const NoiseTransform& xf,
+                  float* out) {
+  HWY_DYNAMIC_DISPATCH(EvaluateChunk)(basis, pos, n, xf, out);
 }
 
-const char* activeTarget() { return HWY_DYNAMIC_DISPATCH(TargetName)(); }
+const char* targetName() { return HWY_DYNAMIC_DISPATCH(TargetName)(); }
 
-}  // namespace vdbake::noise
+}  // namespace vdbake::noise::detail
 #endif  // HWY_ONCE

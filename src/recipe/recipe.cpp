@@ -11,6 +11,7 @@
 #include <optional>
 #include <sstream>
 
+#include "field/blackbody.h"
 #include "field/param_builders.h"
 #include "field/registry.h"
 #include "recipe/hash.h"
@@ -63,7 +64,8 @@ class RecipeBuilder {
   RecipeBuilder(Recipe& recipe, const TomlReader& reader) : mRecipe(recipe), mRead(reader) {}
 
   void build(const toml::table& root) {
-    mRead.checkKeys(root, {"name", "seed", "domain", "fields", "grids", "preview", "output"}, "the recipe");
+    mRead.checkKeys(root, {"name", "seed", "domain", "fields", "grids", "preview", "output", "animation"},
+                    "the recipe");
     mRecipe.name = stemOf(mRecipe.path);
     if (const auto* n = root.get("name")) {
       mRecipe.name = mRead.string(*n, "name");
@@ -78,6 +80,7 @@ class RecipeBuilder {
       mRead.checkKeys(t, {"half"}, "[output]");
       if (const auto* h = t.get("half")) mRecipe.half = mRead.boolean(*h, "output.half");
     }
+    if (const auto* a = root.get("animation")) readAnimation(*a);
     const toml::table* fields = requireTable(root, "fields");
     const toml::table* grids = requireTable(root, "grids");
     std::vector<std::string> names;
@@ -137,6 +140,25 @@ class RecipeBuilder {
       d.dims[a] = std::max<int64_t>(1, static_cast<int64_t>(whole));
       d.max[a] = d.min[a] + static_cast<double>(d.dims[a]) * d.voxelSize;
     }
+  }
+
+  void readAnimation(const toml::node& node) {
+    const auto& t = mRead.table(node, "animation");
+    mRead.checkKeys(t, {"frames", "fps", "loop"}, "[animation]");
+    Animation& a = mRecipe.animation;
+    a.enabled = true;
+    const auto* frames = t.get("frames");
+    if (!frames) mRead.fail(node, "[animation] needs frames = [first, last]");
+    const auto* arr = frames->as_array();
+    if (!arr || arr->size() != 2) mRead.fail(*frames, "animation.frames must be [first, last]");
+    a.first = mRead.integer(*arr->get(0), "animation.frames[0]", 0, 9999999);
+    a.last = mRead.integer(*arr->get(1), "animation.frames[1]", 0, 9999999);
+    if (a.last < a.first) mRead.fail(*arr->get(1), "animation.frames: the last frame comes before the first");
+    if (const auto* f = t.get("fps")) {
+      a.fps = mRead.number(*f, "animation.fps", 0, 1e6);
+      if (!(a.fps > 0)) mRead.fail(*f, "animation.fps must be positive");
+    }
+    if (const auto* l = t.get("loop")) a.loop = mRead.boolean(*l, "animation.loop");
   }
 
   void checkFieldName(const toml::key& k) {
@@ -210,7 +232,12 @@ class RecipeBuilder {
 
   field::ColorRamp readRamp(const toml::table& t, const toml::node& gridNode, const std::string& grid) {
     const auto* r = t.get("ramp");
-    if (!r) mRead.fail(gridNode, "[grids." + grid + "] needs ramp = [[position, \"#rrggbb\"], ...]");
+    if (!r) mRead.fail(gridNode, "[grids." + grid + "] needs ramp = [[position, \"#rrggbb\"], ...] or ramp = \"blackbody\"");
+    if (r->is_string()) {
+      mRead.choice(*r, "ramp", {"blackbody"});
+      if (t.get("interpolation")) mRead.fail(*t.get("interpolation"), "the blackbody ramp has no interpolation to choose");
+      return field::blackbodyRamp();
+    }
     const auto* arr = r->as_array();
     if (!arr || arr->empty()) mRead.fail(*r, "ramp must be a non-empty array of [position, color] pairs");
     std::vector<field::RampStop> stops;
@@ -299,10 +326,14 @@ class RecipeBuilder {
     for (const auto& spec : kind->params) {
       const auto* v = t.get(spec.name);
       if (!v && spec.required) mRead.fail(node, ctxName + " needs `" + spec.name + "` (" + spec.doc + ")");
-      values.set(spec.name, v ? readParam(spec, *v, "fields." + name + "." + spec.name) : spec.defaultValue);
+      if (v) values.set(spec.name, readParam(spec, *v, "fields." + name + "." + spec.name));
+      else if (!spec.optional) values.set(spec.name, spec.defaultValue);
     }
     try {
       return kind->factory(values, ctx);
+    } catch (const field::ParamError& e) {
+      const toml::node* at = t.get(e.param);
+      mRead.fail(at ? *at : node, "fields." + name + "." + e.param + ": " + e.what());
     } catch (const field::ExprError& e) {
       const toml::node& exprNode = *t.get("expr");
       throw RecipeError(locateInString(mRecipe.text, mRead.sources(), exprNode, e.offset) + ": " + e.what());

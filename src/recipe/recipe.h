@@ -47,6 +47,20 @@ struct PreviewSpec {
   double at = 0;  ///< world coordinate along `axis`
 };
 
+/// Frames of an animated recipe; the time a field sees at frame f is t = f / fps seconds, so a
+/// frame's voxels do not depend on which other frames are baked with it.
+struct Animation {
+  bool enabled = false;
+  int64_t first = 0;
+  int64_t last = 0;
+  double fps = 24;
+  /// Seamless loop: frame last + 1 equals frame first. Each field is cross-faded with itself one
+  /// period earlier, f(t) (1 - s) + f(t - T) s with s = (t - t_first) / T and T the loop length.
+  bool loop = false;
+  double timeOf(int64_t frame) const { return static_cast<double>(frame) / fps; }
+  double period() const { return static_cast<double>(last - first + 1) / fps; }
+};
+
 struct Recipe {
   std::string name;  ///< output stem
   std::string path;
@@ -60,6 +74,7 @@ struct Recipe {
   std::vector<GridSpec> grids;
   std::vector<PreviewSpec> previews;
   bool half = false;  ///< [output] half
+  Animation animation;
 };
 
 /// Parses and validates a recipe. Throws RecipeError on any problem.

@@ -7,7 +7,7 @@
 
 namespace vdbake {
 
-/// Levenshtein edit distance.
+/// Edit distance counting a swap of neighbouring letters as one edit (optimal string alignment).
 size_t editDistance(std::string_view a, std::string_view b);
 
 /// Returns " (did you mean `best`?)" when a candidate is close to `word`, else "".

@@ -1,0 +1,258 @@
+#include "field/fractal.h"
+
+#include <cmath>
+
+#include "noise/worley.h"
+
+namespace vdbake::field {
+namespace {
+
+/// Octave i is shifted by i times this (lattice units of that octave). With lacunarity exactly
+/// 2 every octave's lattice would otherwise coincide, and Perlin fBm would be exactly 0 at every
+/// integer point; shifts with irrational-looking ratios decorrelate them.
+constexpr double kOctaveShift[3] = {17.6651254, 23.4012836, 19.1577731};
+/// Per-octave seed step (golden-ratio increment) so octaves also draw different lattice values.
+constexpr uint32_t kOctaveSeedStep = 0x9e3779b9u;
+/// Hybrid multifractal stops adding octaves once the running weight falls below this (Musgrave).
+constexpr double kHybridCutoff = 0.001;
+
+}  // namespace
+
+void evaluateOctave(const FractalSpec& s, int o, const BlockPositions& p, double* n) {
+  const double scale = std::pow(s.lacunarity, o);
+  noise::NoiseTransform xf;
+  for (int a = 0; a < 3; ++a) {
+    xf.scale[a] = s.frequency[a] * scale;
+    xf.offset[a] = (s.shift[a] - s.velocity[a] * p.time * s.frequency[a]) * scale + kOctaveShift[a] * o;
+  }
+  xf.seed = s.seed + kOctaveSeedStep * static_cast<uint32_t>(o);
+  alignas(64) float raw[kBlockSize];
+  if (s.cellular == CellularBasis::kNone) {
+    noise::evaluate(s.basis, p.x, p.y, p.z, kBlockSize, xf, raw);
+  } else {
+    noise::WorleyParams w;
+    w.squared = s.cellular == CellularBasis::kF1Squared;
+    noise::evaluateWorley(w, p.x, p.y, p.z, kBlockSize, xf, raw);
+  }
+  switch (s.shape) {
+    case BasisShape::kSigned:
+      for (size_t i = 0; i < kBlockSize; ++i) n[i] = raw[i];
+      break;
+    case BasisShape::kAbs:
+      for (size_t i = 0; i < kBlockSize; ++i) n[i] = std::fabs(raw[i]);
+      break;
+    case BasisShape::kRidge:
+      for (size_t i = 0; i < kBlockSize; ++i) n[i] = 1.0 - std::fabs(raw[i]);
+      break;
+  }
+}
+
+namespace {
+
+/// Whole octaves and the fraction of the one after them.
+struct OctaveCount {
+  int full;
+  double fraction;
+};
+OctaveCount splitOctaves(double octaves) {
+  const double f = std::floor(octaves);
+  return {static_cast<int>(f), octaves - f};
+}
+
+/// Amplitude of octave o for fBm: gain^o, or lacunarity^(-H o).
+double fbmWeight(const FractalSpec& s, int o) {
+  return s.useH ? std::pow(s.lacunarity, -s.H * o) : std::pow(s.gain, o);
+}
+
+void fbm(const FractalSpec& s, const BlockPositions& p, double* out) {
+  const OctaveCount c = splitOctaves(s.octaves);
+  alignas(64) double n[kBlockSize];
+  for (size_t i = 0; i < kBlockSize; ++i) out[i] = 0.0;
+  for (int o = 0; o < c.full + (c.fraction > 0 ? 1 : 0); ++o) {
+    evaluateOctave(s, o, p, n);
+    const double w = fbmWeight(s, o) * (o == c.full ? c.fraction : 1.0);
+    for (size_t i = 0; i < kBlockSize; ++i) out[i] += w * n[i];
+  }
+}
+
+/// value = prod_i (offset + pwr_i n_i), pwr_i = lacunarity^(-H i); the fractional octave's
+/// factor is faded from 1.
+void multifractal(const FractalSpec& s, const BlockPositions& p, double* out) {
+  const OctaveCount c = splitOctaves(s.octaves);
+  const double pwHL = std::pow(s.lacunarity, -s.H);
+  alignas(64) double n[kBlockSize];
+  for (size_t i = 0; i < kBlockSize; ++i) out[i] = 1.0;
+  double pwr = 1.0;
+  for (int o = 0; o < c.full; ++o, pwr *= pwHL) {
+    evaluateOctave(s, o, p, n);
+    for (size_t i = 0; i < kBlockSize; ++i) out[i] *= pwr * n[i] + s.offset;
+  }
+  if (c.fraction > 0) {
+    evaluateOctave(s, c.full, p, n);
+    for (size_t i = 0; i < kBlockSize; ++i) out[i] *= 1.0 + c.fraction * (pwr * n[i] + s.offset - 1.0);
+  }
+}
+
+/// value = offset + n_0; then value += (n_i + offset) pwr_i value: rough where already high.
+void heteroTerrain(const FractalSpec& s, const BlockPositions& p, double* out) {
+  const OctaveCount c = splitOctaves(s.octaves);
+  const double pwHL = std::pow(s.lacunarity, -s.H);
+  alignas(64) double n[kBlockSize];
+  evaluateOctave(s, 0, p, n);
+  for (size_t i = 0; i < kBlockSize; ++i) out[i] = s.offset + n[i];
+  double pwr = pwHL;
+  for (int o = 1; o < c.full + (c.fraction > 0 ? 1 : 0); ++o, pwr *= pwHL) {
+    evaluateOctave(s, o, p, n);
+    const double fade = o == c.full ? c.fraction : 1.0;
+    for (size_t i = 0; i < kBlockSize; ++i) out[i] += fade * (n[i] + s.offset) * pwr * out[i];
+  }
+}
+
+/// signal_i = (n_i + offset) pwr_i; value += weight signal_i; weight = min(1, weight gain signal_i),
+/// per point stopping for good once the weight drops to kHybridCutoff.
+void hybrid(const FractalSpec& s, const BlockPositions& p, double* out) {
+  const OctaveCount c = splitOctaves(s.octaves);
+  const double pwHL = std::pow(s.lacunarity, -s.H);
+  alignas(64) double n[kBlockSize], weight[kBlockSize];
+  for (size_t i = 0; i < kBlockSize; ++i) {
+    out[i] = 0.0;
+    weight[i] = 1.0;
+  }
+  double pwr = 1.0;
+  for (int o = 0; o < c.full + (c.fraction > 0 ? 1 : 0); ++o, pwr *= pwHL) {
+    evaluateOctave(s, o, p, n);
+    const double fade = o == c.full ? c.fraction : 1.0;
+    for (size_t i = 0; i < kBlockSize; ++i) {
+      if (!(weight[i] > kHybridCutoff)) continue;
+      const double w = std::min(weight[i], 1.0);
+      const double signal = (n[i] + s.offset) * pwr;
+      out[i] += fade * w * signal;
+      weight[i] = w * s.gain * signal;
+    }
+  }
+}
+
+/// signal_i = weight_i (offset - |n_i|)^2 with weight_i = clamp(gain signal_(i-1), 0, 1):
+/// sharp ridges, smoothed in the valleys.
+void ridged(const FractalSpec& s, const BlockPositions& p, double* out) {
+  const OctaveCount c = splitOctaves(s.octaves);
+  const double pwHL = std::pow(s.lacunarity, -s.H);
+  alignas(64) double n[kBlockSize], signal[kBlockSize];
+  evaluateOctave(s, 0, p, n);
+  for (size_t i = 0; i < kBlockSize; ++i) {
+    const double r = s.offset - std::fabs(n[i]);
+    signal[i] = r * r;
+    out[i] = signal[i];
+  }
+  double pwr = pwHL;
+  for (int o = 1; o < c.full + (c.fraction > 0 ? 1 : 0); ++o, pwr *= pwHL) {
+    evaluateOctave(s, o, p, n);
+    const double fade = o == c.full ? c.fraction : 1.0;
+    for (size_t i = 0; i < kBlockSize; ++i) {
+      const double weight = std::clamp(signal[i] * s.gain, 0.0, 1.0);
+      const double r = s.offset - std::fabs(n[i]);
+      signal[i] = r * r * weight;
+      out[i] += fade * signal[i] * pwr;
+    }
+  }
+}
+
+}  // namespace
+
+void evaluateFractal(FractalKind kind, const FractalSpec& spec, const BlockPositions& p, double* out) {
+  switch (kind) {
+    case FractalKind::kFbm: return fbm(spec, p, out);
+    case FractalKind::kMultifractal: return multifractal(spec, p, out);
+    case FractalKind::kHeteroTerrain: return heteroTerrain(spec, p, out);
+    case FractalKind::kHybrid: return hybrid(spec, p, out);
+    case FractalKind::kRidged: return ridged(spec, p, out);
+  }
+}
+
+Interval shapedBasisRange(const FractalSpec& s) {
+  Interval raw;
+  if (s.cellular == CellularBasis::kNone) {
+    const double b = noise::basisBound(s.basis);
+    raw = {-b, b};
+  } else {
+    noise::WorleyParams w;
+    w.squared = s.cellular == CellularBasis::kF1Squared;
+    const noise::WorleyRange r = noise::worleyOutputRange(w);
+    raw = {r.lo, r.hi};
+  }
+  switch (s.shape) {
+    case BasisShape::kSigned: return raw;
+    case BasisShape::kAbs: return absolute(raw);
+    case BasisShape::kRidge: {
+      const Interval a = absolute(raw);
+      return {1 - a.hi, 1 - a.lo};
+    }
+  }
+  return raw;
+}
+
+std::vector<std::string> fractalBasisNames() {
+  std::vector<std::string> names;
+  for (noise::Basis b : {noise::Basis::kPerlin, noise::Basis::kSimplex, noise::Basis::kValueCell,
+                         noise::Basis::kValueLinear, noise::Basis::kValueCubic})
+    names.emplace_back(noise::basisName(b));
+  names.push_back("worley_f1");
+  names.push_back("worley_f1_squared");
+  return names;
+}
+
+bool parseFractalBasis(const std::string& name, FractalSpec* spec) {
+  spec->cellular = name == "worley_f1"           ? CellularBasis::kF1
+                   : name == "worley_f1_squared" ? CellularBasis::kF1Squared
+                                                 : CellularBasis::kNone;
+  return spec->cellular != CellularBasis::kNone || noise::parseBasis(name, &spec->basis);
+}
+
+Interval fractalRange(FractalKind kind, const FractalSpec& s) {
+  const Interval n = shapedBasisRange(s);
+  const OctaveCount c = splitOctaves(s.octaves);
+  const int count = c.full + (c.fraction > 0 ? 1 : 0);
+  const double pwHL = std::pow(s.lacunarity, -s.H);
+  auto fade = [&](int o) { return o == c.full ? c.fraction : 1.0; };
+  switch (kind) {
+    case FractalKind::kFbm: {
+      Interval v = Interval::point(0);
+      for (int o = 0; o < count; ++o) v = v + n * (fbmWeight(s, o) * fade(o));
+      return v;
+    }
+    case FractalKind::kMultifractal: {
+      Interval v = Interval::point(1);
+      double pwr = 1;
+      for (int o = 0; o < c.full; ++o, pwr *= pwHL) v = v * (n * pwr + s.offset);
+      if (c.fraction > 0) v = v * ((n * pwr + (s.offset - 1)) * c.fraction + 1.0);
+      return v;
+    }
+    case FractalKind::kHeteroTerrain: {
+      Interval v = n + s.offset;
+      double pwr = pwHL;
+      for (int o = 1; o < count; ++o, pwr *= pwHL) v = v * ((n + s.offset) * (pwr * fade(o)) + 1.0);
+      return v;
+    }
+    case FractalKind::kHybrid: {
+      // The first weight is 1; later weights lie in [0, 1], so each later term lies between 0
+      // and its signal's extremes.
+      Interval v = Interval::point(0);
+      double pwr = 1;
+      for (int o = 0; o < count; ++o, pwr *= pwHL) {
+        const Interval signal = (n + s.offset) * (pwr * fade(o));
+        v = v + (o == 0 ? signal : hull(signal, Interval::point(0)));
+      }
+      return v;
+    }
+    case FractalKind::kRidged: {
+      const Interval sq = square(Interval{s.offset, s.offset} + (absolute(n) * -1.0));
+      Interval v = sq;
+      double pwr = pwHL;
+      for (int o = 1; o < count; ++o, pwr *= pwHL) v = v + hull(sq * (pwr * fade(o)), Interval::point(0));
+      return v;
+    }
+  }
+  return n;
+}
+
+}  // namespace vdbake::field

@@ -1,0 +1,62 @@
+// Spectral synthesis over a noise basis: fBm, turbulence and Musgrave's multifractals
+// (multifractal, heterogeneous terrain, hybrid multifractal, ridged multifractal), evaluated a
+// block at a time. Formulas follow Musgrave ("Texturing & Modeling", ch. 16) in the form
+// Blender's Musgrave texture uses, with our per-octave decorrelation and fractional octaves.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "field/block.h"
+#include "field/interval.h"
+#include "field/params.h"
+#include "noise/noise.h"
+
+namespace vdbake::field {
+
+/// How each basis sample is shaped before summing: n, |n| or 1 - |n| (the "ridges" basis).
+enum class BasisShape { kSigned, kAbs, kRidge };
+
+enum class FractalKind { kFbm, kMultifractal, kHeteroTerrain, kHybrid, kRidged };
+
+/// Worley bases for fractals (Musgrave's "Voronoi distance" and "distance squared" bases).
+enum class CellularBasis { kNone, kF1, kF1Squared };
+
+struct FractalSpec {
+  noise::Basis basis = noise::Basis::kPerlin;
+  CellularBasis cellular = CellularBasis::kNone;  ///< when set, replaces `basis`
+  BasisShape shape = BasisShape::kSigned;
+  Vec3 frequency{4, 4, 4};
+  Vec3 shift{0, 0, 0};    ///< noise-space translation of the first octave (lattice units)
+  Vec3 velocity{0, 0, 0}; ///< world units per second the pattern moves: sampled at p - velocity t
+  double octaves = 4;     ///< fractional: the last octave is faded in by the fraction
+  double lacunarity = 2;  ///< frequency ratio between octaves
+  double gain = 0.5;      ///< fBm: amplitude ratio; hybrid/ridged: Musgrave's weight gain
+  double H = 1;           ///< amplitude of octave i is lacunarity^(-H i) (multifractals; fBm with useH)
+  bool useH = false;      ///< fBm: weights from H instead of gain
+  double offset = 1;      ///< Musgrave's offset (multifractals)
+  uint32_t seed = 0;
+};
+
+/// Evaluates the fractal on one block into out[kBlockSize].
+void evaluateFractal(FractalKind kind, const FractalSpec& spec, const BlockPositions& p, double* out);
+
+/// Worst-case output interval, by interval arithmetic over the octaves from the basis bound.
+/// Exact for fBm; conservative for the multifractals, whose products of octaves grow
+/// exponentially with the octave count (they are unbounded as octaves grow).
+Interval fractalRange(FractalKind kind, const FractalSpec& spec);
+
+/// The shaped basis of octave `o` (its frequency, shift and seed) at every point of the block;
+/// the building block of every kind above, exposed for tests.
+void evaluateOctave(const FractalSpec& spec, int o, const BlockPositions& p, double* n);
+
+/// Interval of one shaped basis sample of `spec`.
+Interval shapedBasisRange(const FractalSpec& spec);
+
+/// Recipe names of the fractal bases: the lattice noises, worley_f1, worley_f1_squared.
+std::vector<std::string> fractalBasisNames();
+/// Sets spec.basis / spec.cellular from a name; false when unknown.
+bool parseFractalBasis(const std::string& name, FractalSpec* spec);
+
+}  // namespace vdbake::field

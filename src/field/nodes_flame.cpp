@@ -1,0 +1,119 @@
+// Animated flame density, the "noise + distortion + gradient, multiplied and colored" shader
+// construction in 3D: fBm scrolled upward over time, its domain distorted by a second fBm,
+// added to a vertical gradient that tapers with height, sharpened, with an optional rim.
+
+#include <cmath>
+
+#include "field/fractal.h"
+#include "field/param_builders.h"
+#include "field/registry.h"
+
+namespace vdbake::field {
+namespace {
+
+/// Seed steps so the flame noise and the two distortion noises are independent.
+constexpr uint32_t kDistortSeedX = 0x1b873593u;
+constexpr uint32_t kDistortSeedY = 0xcc9e2d51u;
+/// The tutorial's `saturate((Result + Edge) * 10)`: how steeply the rim mask rises.
+constexpr double kRimSteepness = 10.0;
+/// How much the flame narrows from base to tip: radius(h) = radius * (1 - kTaper h).
+constexpr double kTaper = 0.7;
+
+struct FlameParams {
+  Vec3 base;
+  double radius, height, speed, distortion, noiseAmount, sharpness, rim, rimStrength;
+};
+
+class FlameNode final : public FieldNode {
+ public:
+  FlameNode(FlameParams f, FractalSpec noise, FractalSpec distort) : mF(f), mNoise(noise) {
+    // Everything scrolls upward with the flame: positions move down through the noise.
+    mNoise.velocity = {0, 0, f.speed};
+    mDistortX = distort;
+    mDistortX.velocity = {0, 0, f.speed};
+    mDistortX.seed = distort.seed + kDistortSeedX;
+    mDistortY = mDistortX;
+    mDistortY.seed = distort.seed + kDistortSeedY;
+  }
+
+  void evaluate(const BlockContext& ctx, double* out) const override {
+    const BlockPositions& p = ctx.positions();
+    alignas(64) double dx[kBlockSize], dy[kBlockSize];
+    evaluateFractal(FractalKind::kFbm, mDistortX, p, dx);
+    evaluateFractal(FractalKind::kFbm, mDistortY, p, dy);
+    BlockPositions& q = scratchPositions();
+    for (size_t i = 0; i < kBlockSize; ++i) {
+      q.x[i] = p.x[i] + mF.distortion * dx[i];
+      q.y[i] = p.y[i] + mF.distortion * dy[i];
+      q.z[i] = p.z[i];
+    }
+    q.time = p.time;
+    evaluateFractal(FractalKind::kFbm, mNoise, q, out);
+    const double noiseScale = 1.0 / fractalRange(FractalKind::kFbm, mNoise).hi;
+    for (size_t i = 0; i < kBlockSize; ++i) {
+      const double h = (p.z[i] - mF.base[2]) / mF.height;
+      const double r = mF.radius * (1.0 - kTaper * std::clamp(h, 0.0, 1.0));
+      const double ux = p.x[i] - mF.base[0], uy = p.y[i] - mF.base[1];
+      const double radial = (ux * ux + uy * uy) / (r * r);
+      // Gradient (1 at the base, 0 at the tip) times the radial falloff, roughened by noise:
+      // bright at the base of the core, dim and ragged towards the edges and the tip.
+      const double v = (1.0 - h) * (1.0 - radial) + mF.noiseAmount * out[i] * noiseScale;
+      double fire = std::pow(std::clamp(v, 0.0, 1.0), mF.sharpness);
+      if (mF.rim > 0) {
+        const double rim = std::clamp((v + mF.rim) * kRimSteepness, 0.0, 1.0) - fire;
+        fire += mF.rimStrength * std::max(rim, 0.0);
+      }
+      out[i] = (h < 0.0 || h > 1.0) ? 0.0 : std::clamp(fire, 0.0, 1.0);
+    }
+  }
+
+ private:
+  static BlockPositions& scratchPositions() {
+    static thread_local BlockPositions positions;
+    return positions;
+  }
+
+  FlameParams mF;
+  FractalSpec mNoise, mDistortX, mDistortY;
+};
+
+}  // namespace
+
+void registerFlameKinds(std::vector<NodeKind>& kinds) {
+  NodeKind k;
+  k.name = "flame";
+  k.doc = "Animated flame density: fBm scrolled upward at `speed`, distorted by two more fBm, added to a "
+          "tapering vertical gradient, raised to `sharpness`, with an optional rim. Uses time t.";
+  k.range = "[0, 1]";
+  k.params = {
+      vec3Param("base", {0, 0, 0}, -1e15, 1e15, "centre of the burner (world)"),
+      floatParam("radius", 0.35, 1e-9, 1e12, "flame radius at the base (world units)"),
+      floatParam("height", 1.4, 1e-9, 1e12, "height of the tip above the base (world units)"),
+      floatParam("speed", 1.2, -1e6, 1e6, "upward scroll of the noise (world units per second)"),
+      vec3Param("frequency", {3, 3, 1.5}, 0.0, 1e12, "flame noise frequency (stretched upward by default)"),
+      floatParam("octaves", 4, 0, 30, "flame noise octaves"),
+      floatParam("noise_amount", 0.6, 0.0, 100.0, "how far the noise pushes the surface"),
+      floatParam("distortion", 0.3, 0.0, 1e6, "domain distortion amplitude (world units)"),
+      vec3Param("distortion_frequency", {1.5, 1.5, 1.5}, 0.0, 1e12, "frequency of the distortion noise"),
+      floatParam("sharpness", 1.5, 0.01, 100.0, "exponent that tightens the flame's edge"),
+      floatParam("rim", 0.0, 0.0, 10.0, "rim width added around the flame (0: none)"),
+      floatParam("rim_strength", 0.5, 0.0, 10.0, "brightness of the rim"),
+      intParam("seed", 0, 0, 4294967295, "added to the recipe seed"),
+  };
+  k.factory = [](const ParamValues& v, const BuildContext& ctx) {
+    FlameParams f{v.vec3("base"),     v.number("radius"),       v.number("height"),
+                  v.number("speed"),  v.number("distortion"),   v.number("noise_amount"),
+                  v.number("sharpness"), v.number("rim"),       v.number("rim_strength")};
+    FractalSpec noise;
+    noise.frequency = v.vec3("frequency");
+    noise.octaves = v.number("octaves");
+    noise.seed = ctx.recipeSeed + static_cast<uint32_t>(v.integer("seed"));
+    FractalSpec distort = noise;
+    distort.frequency = v.vec3("distortion_frequency");
+    distort.octaves = 3;
+    return std::make_unique<FlameNode>(f, noise, distort);
+  };
+  kinds.push_back(std::move(k));
+}
+
+}  // namespace vdbake::field

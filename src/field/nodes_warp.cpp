@@ -1,0 +1,139 @@
+// Domain distortion: a field sampled at p + amplitude * d(p), where d is three decorrelated
+// fBm (the classic "fBm distorted by fBm") or any three fields. Warps chain: the source may be
+// a warp itself.
+
+#include <memory>
+#include <optional>
+
+#include "field/fractal.h"
+#include "field/param_builders.h"
+#include "field/program.h"
+#include "field/registry.h"
+#include "recipe/suggest.h"
+
+namespace vdbake::field {
+namespace {
+
+/// Per-thread positions and scratch for each level of nested warps, reused across blocks.
+struct WarpLevel {
+  BlockPositions positions;
+  ProgramScratch scratch;
+};
+
+class WarpDepth {
+ public:
+  WarpDepth() {
+    if (tLevels.size() <= tDepth) tLevels.push_back(std::make_unique<WarpLevel>());
+    mLevel = tLevels[tDepth++].get();
+  }
+  ~WarpDepth() { --tDepth; }
+  WarpLevel& level() { return *mLevel; }
+
+ private:
+  static thread_local std::vector<std::unique_ptr<WarpLevel>> tLevels;
+  static thread_local size_t tDepth;
+  WarpLevel* mLevel;
+};
+thread_local std::vector<std::unique_ptr<WarpLevel>> WarpDepth::tLevels;
+thread_local size_t WarpDepth::tDepth = 0;
+
+/// Seed step between the three displacement components so they are independent noises.
+constexpr uint32_t kComponentSeedStep = 0x68e31da4u;
+
+class WarpNode final : public FieldNode {
+ public:
+  /// `vector` holds three field indices, or is empty for the built-in fBm displacement.
+  WarpNode(int source, double amplitude, FractalSpec displacement, std::vector<int> vector)
+      : mSource(source), mAmplitude(amplitude), mVector(std::move(vector)) {
+    for (int a = 0; a < 3; ++a) {
+      mDisplacement[a] = displacement;
+      mDisplacement[a].seed = displacement.seed + kComponentSeedStep * static_cast<uint32_t>(a + 1);
+    }
+    mRemoteDependencies = {source};
+    mDependencies = mVector;
+  }
+  void link(const Program& program) override { mProgram = &program; }
+
+  void evaluate(const BlockContext& ctx, double* out) const override {
+    const BlockPositions& p = ctx.positions();
+    WarpDepth depth;
+    BlockPositions& q = depth.level().positions;
+    const double* from[3] = {p.x, p.y, p.z};
+    double* to[3] = {q.x, q.y, q.z};
+    alignas(64) double d[kBlockSize];
+    for (int a = 0; a < 3; ++a) {
+      const double* da = d;
+      if (mVector.empty()) evaluateFractal(FractalKind::kFbm, mDisplacement[a], p, d);
+      else da = ctx.field(mVector[a]);
+      for (size_t i = 0; i < kBlockSize; ++i) to[a][i] = from[a][i] + mAmplitude * da[i];
+    }
+    q.time = p.time;
+    mProgram->evaluateField(mSource, q, depth.level().scratch, out);
+  }
+
+ private:
+  int mSource;
+  double mAmplitude;
+  FractalSpec mDisplacement[3];
+  std::vector<int> mVector;
+  const Program* mProgram = nullptr;
+};
+
+int resolve(const BuildContext& ctx, const ParamValues& v, const std::string& param) {
+  const std::string& name = v.string(param);
+  const std::optional<int> index = ctx.lookup.find ? ctx.lookup.find(name) : std::nullopt;
+  if (!index) throw ParamError(param, "no field `" + name + "`" + didYouMean(name, ctx.lookup.names));
+  return *index;
+}
+
+}  // namespace
+
+void registerWarpKinds(std::vector<NodeKind>& kinds) {
+  NodeKind k;
+  k.name = "warp";
+  k.doc = "Domain distortion: `source` sampled at p + amplitude * d(p); d is three decorrelated fBm, "
+          "or the fields vector_x, vector_y, vector_z.";
+  k.range = "the range of `source`";
+  ParamSpec source;
+  source.name = "source";
+  source.type = ParamType::kString;
+  source.required = true;
+  source.defaultValue = std::string();
+  source.doc = "the field to distort (may itself be a warp)";
+  k.params.push_back(source);
+  k.params.push_back(floatParam("amplitude", 0.1, -1e7, 1e7, "displacement scale in world units"));
+  for (const char* axis : {"vector_x", "vector_y", "vector_z"}) {
+    ParamSpec c;
+    c.name = axis;
+    c.type = ParamType::kString;
+    c.optional = true;
+    c.doc = "a field giving this displacement component (all three, or none for fBm)";
+    k.params.push_back(c);
+  }
+  k.params.push_back(choiceParam("basis", "perlin", fractalBasisNames(), "basis of the fBm displacement"));
+  k.params.push_back(vec3Param("frequency", {2, 2, 2}, 0.0, 1e12, "fBm displacement frequency"));
+  k.params.push_back(floatParam("octaves", 4, 0, 30, "fBm displacement octaves"));
+  k.params.push_back(floatParam("lacunarity", 2.0, 1.0, 16.0, "fBm displacement lacunarity"));
+  k.params.push_back(floatParam("gain", 0.5, 0.0, 2.0, "fBm displacement gain"));
+  k.params.push_back(intParam("seed", 0, 0, 4294967295, "added to the recipe seed"));
+  k.factory = [](const ParamValues& v, const BuildContext& ctx) -> FieldNodePtr {
+    FractalSpec s;
+    parseFractalBasis(v.string("basis"), &s);
+    s.frequency = v.vec3("frequency");
+    s.octaves = v.number("octaves");
+    s.lacunarity = v.number("lacunarity");
+    s.gain = v.number("gain");
+    s.seed = ctx.recipeSeed + static_cast<uint32_t>(v.integer("seed"));
+    std::vector<int> vector;
+    const int given = v.has("vector_x") + v.has("vector_y") + v.has("vector_z");
+    if (given != 0 && given != 3)
+      throw ParamError(v.has("vector_x") ? "vector_x" : v.has("vector_y") ? "vector_y" : "vector_z",
+                       "give all three of vector_x, vector_y, vector_z, or none");
+    if (given == 3)
+      for (const char* axis : {"vector_x", "vector_y", "vector_z"}) vector.push_back(resolve(ctx, v, axis));
+    return std::make_unique<WarpNode>(resolve(ctx, v, "source"), v.number("amplitude"), s, std::move(vector));
+  };
+  kinds.push_back(std::move(k));
+}
+
+}  // namespace vdbake::field

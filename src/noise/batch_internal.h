@@ -1,0 +1,60 @@
+// Internal to src/noise: the per-chunk entry points of the SIMD translation units (each
+// dispatches to the best Highway target of the CPU) and the chunking that feeds them.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+
+#include "noise/noise.h"
+
+namespace vdbake::noise::detail {
+
+/// Points per SIMD call: one 8x8x8 leaf. The stages keep their scratch on the stack.
+constexpr size_t kChunk = 512;
+/// Widest float vector (AVX-512): every target's lane count divides it, so chunks padded to a
+/// multiple of it need no scalar remainder loop.
+constexpr size_t kPad = 16;
+
+// Each takes n <= kChunk points, n a multiple of kPad; pos[a] are the axis arrays.
+void latticeChunk(Basis basis, const double* const pos[3], size_t n, const NoiseTransform& xf,
+                  float* out);                                          // noise_simd.cpp
+void simplexChunk(const double* const pos[3], size_t n, const NoiseTransform& xf,
+                  float* out);                                          // simplex_simd.cpp
+void simplexGradientChunk(const double* const pos[3], size_t n, const NoiseTransform& xf,
+                          float* const out[4]);                         // simplex_simd.cpp
+void latticeGradientChunk(Basis basis, const double* const pos[3], size_t n,
+                          const NoiseTransform& xf, float* const out[4]);  // gradient_simd.cpp
+void noise4Chunk(Basis4 basis, const double* const pos[4], size_t n, const NoiseTransform4& xf,
+                 float* out);                                           // noise4_simd.cpp
+void noise4GradientChunk(Basis4 basis, const double* const pos[4], size_t n,
+                         const NoiseTransform4& xf, float* const out[5]);  // noise4_simd.cpp
+const char* targetName();                                               // noise_simd.cpp
+
+/// Calls chunk(pos, count, out) over n points with D input axes and O output arrays: whole
+/// chunks in place, the tail through zero-padded scratch (so every call sees a multiple of kPad).
+template <int D, int O, typename Chunk>
+void forEachChunk(const double* const pos[D], size_t n, float* const out[O], Chunk&& chunk) {
+  size_t i = 0;
+  for (; i + kChunk <= n; i += kChunk) {
+    const double* p[D];
+    float* o[O];
+    for (int a = 0; a < D; ++a) p[a] = pos[a] + i;
+    for (int k = 0; k < O; ++k) o[k] = out[k] + i;
+    chunk(p, kChunk, o);
+  }
+  const size_t rest = n - i;
+  if (rest == 0) return;
+  alignas(64) double px[D][kChunk] = {};
+  alignas(64) float po[O][kChunk];
+  const double* p[D];
+  float* o[O];
+  for (int a = 0; a < D; ++a) {
+    std::copy_n(pos[a] + i, rest, px[a]);
+    p[a] = px[a];
+  }
+  for (int k = 0; k < O; ++k) o[k] = po[k];
+  chunk(p, (rest + kPad - 1) / kPad * kPad, o);
+  for (int k = 0; k < O; ++k) std::copy_n(po[k], rest, out[k] + i);
+}
+
+}  // namespace vdbake::noise::detail

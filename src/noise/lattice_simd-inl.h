@@ -1,0 +1,316 @@
+// Highway building blocks shared by the noise SIMD translation units: the double-precision
+// split of positions into lattice cells and fractions (axis-aligned and skewed), corner hashing
+// with optional periods, gradient selection from hash bits, fades.
+//
+// Included once per Highway target (foreach_target re-includes the .cpp); the toggle guard below
+// is Highway's idiom for per-target headers. Everything here mirrors hash.h bit for bit.
+
+#if defined(VDBAKE_NOISE_LATTICE_SIMD_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef VDBAKE_NOISE_LATTICE_SIMD_INL_H_
+#undef VDBAKE_NOISE_LATTICE_SIMD_INL_H_
+#else
+#define VDBAKE_NOISE_LATTICE_SIMD_INL_H_
+#endif
+
+#include <hwy/highway.h>
+
+#include <cstdint>
+
+#include "noise/batch_internal.h"
+#include "noise/hash.h"
+#include "noise/noise.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace vdbake::noise {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using detail::kChunk;
+
+/// Per-batch lattice split of D axes: float fraction in the cell, biased low and high halves of
+/// the cell index (see LatticeIndex).
+template <int D>
+struct LatticeBatch {
+  alignas(64) float frac[D][kChunk];
+  alignas(64) int32_t lo[D][kChunk];
+  alignas(64) int32_t hi[D][kChunk];
+};
+
+/// How one axis wraps: `on` for a periodic axis, `last` = the biased low half of its last cell.
+struct AxisWrap {
+  bool on = false;
+  int32_t last = 0;
+};
+
+inline AxisWrap MakeWrap(uint32_t period) {
+  AxisWrap w;
+  w.on = period != 0;
+  // (period - 1) - 2^31 reinterpreted as int32: the biased index of cell period - 1.
+  w.last = static_cast<int32_t>((period - 1u) ^ 0x80000000u);
+  return w;
+}
+
+/// Stage 1 for one axis: u = p * scale + offset in double, NaN -> 0, clamped; cell = floor(u),
+/// reduced modulo `period` when it is non-zero; fraction u - cell to float.
+inline void SplitAxis(const double* pos, size_t n, double scale, double offset, uint32_t period,
+                      float* frac, int32_t* lo, int32_t* hi) {
+  const hn::ScalableTag<double> dd;
+  const hn::Rebind<float, decltype(dd)> df;
+  const hn::Rebind<int32_t, decltype(dd)> di;
+  const auto limit = hn::Set(dd, kMaxLatticeCoord);
+  const auto neg_limit = hn::Set(dd, -kMaxLatticeCoord);
+  const auto two_m32 = hn::Set(dd, 0x1p-32);
+  const auto two_32 = hn::Set(dd, 0x1p32);
+  const auto two_31 = hn::Set(dd, 0x1p31);
+  const auto s = hn::Set(dd, scale);
+  const auto o = hn::Set(dd, offset);
+  const auto p = hn::Set(dd, static_cast<double>(period));
+  const auto zero = hn::Zero(dd);
+  for (size_t i = 0; i < n; i += hn::Lanes(dd)) {
+    auto u = hn::Add(hn::Mul(hn::LoadU(dd, pos + i), s), o);
+    u = hn::IfThenElseZero(hn::Eq(u, u), u);  // NaN -> 0
+    u = hn::Min(hn::Max(u, neg_limit), limit);
+    const auto f = hn::Floor(u);
+    hn::StoreU(hn::DemoteTo(df, hn::Sub(u, f)), df, frac + i);
+    if (period != 0) {
+      // f - period * floor(f / period): the quotient is off by at most one (one rounding of the
+      // division), and every product and difference is an exact integer below 2^53; one
+      // correction step each way makes the remainder exact.
+      auto r = hn::Sub(f, hn::Mul(hn::Floor(hn::Div(f, p)), p));
+      r = hn::IfThenElse(hn::Lt(r, zero), hn::Add(r, p), r);
+      r = hn::IfThenElse(hn::Ge(r, p), hn::Sub(r, p), r);
+      hn::StoreU(hn::DemoteTo(di, hn::Sub(r, two_31)), di, lo + i);
+      hn::StoreU(hn::DemoteTo(di, zero), di, hi + i);
+    } else {
+      const auto h = hn::Floor(hn::Mul(f, two_m32));
+      hn::StoreU(hn::DemoteTo(di, hn::Sub(hn::Sub(f, hn::Mul(h, two_32)), two_31)), di, lo + i);
+      hn::StoreU(hn::DemoteTo(di, h), di, hi + i);
+    }
+  }
+}
+
+template <int D>
+inline void SplitLattice(const double* const pos[D], size_t n, const double* scale,
+                         const double* offset, const uint32_t* period, LatticeBatch<D>& b) {
+  for (int a = 0; a < D; ++a)
+    SplitAxis(pos[a], n, scale[a], offset[a], period[a], b.frac[a], b.lo[a], b.hi[a]);
+}
+
+/// Stage 1 for simplex noise: u per axis as above (clamped to kMaxSimplexCoord), skewed in double
+/// by s = skew * sum(u), and the skewed coordinate u + s split into cell and fraction. The cell
+/// comes from the double skewed coordinate and the fraction is the exact double difference
+/// xs - floor(xs), so both are consistent and as precise far from the origin as near it (the
+/// only rounding is that of xs itself, a few ulps of |u|). Summation order is fixed
+/// (((u0 + u1) + u2) + u3) and matches the reference.
+template <int D>
+inline void SplitSkewed(const double* const pos[D], size_t n, const double* scale,
+                        const double* offset, double skew, LatticeBatch<D>& b) {
+  const hn::ScalableTag<double> dd;
+  const hn::Rebind<float, decltype(dd)> df;
+  const hn::Rebind<int32_t, decltype(dd)> di;
+  const auto limit = hn::Set(dd, kMaxSimplexCoord);
+  const auto neg_limit = hn::Set(dd, -kMaxSimplexCoord);
+  const auto two_m32 = hn::Set(dd, 0x1p-32);
+  const auto two_32 = hn::Set(dd, 0x1p32);
+  const auto two_31 = hn::Set(dd, 0x1p31);
+  const auto k = hn::Set(dd, skew);
+  for (size_t i = 0; i < n; i += hn::Lanes(dd)) {
+    hn::Vec<decltype(dd)> u[D];
+    for (int a = 0; a < D; ++a) {
+      u[a] = hn::Add(hn::Mul(hn::LoadU(dd, pos[a] + i), hn::Set(dd, scale[a])),
+                     hn::Set(dd, offset[a]));
+      u[a] = hn::IfThenElseZero(hn::Eq(u[a], u[a]), u[a]);  // NaN -> 0
+      u[a] = hn::Min(hn::Max(u[a], neg_limit), limit);
+    }
+    auto sum = u[0];
+    for (int a = 1; a < D; ++a) sum = hn::Add(sum, u[a]);
+    const auto s = hn::Mul(sum, k);
+    for (int a = 0; a < D; ++a) {
+      const auto xs = hn::Add(u[a], s);
+      const auto f = hn::Floor(xs);
+      const auto h = hn::Floor(hn::Mul(f, two_m32));
+      hn::StoreU(hn::DemoteTo(df, hn::Sub(xs, f)), df, b.frac[a] + i);
+      hn::StoreU(hn::DemoteTo(di, hn::Sub(hn::Sub(f, hn::Mul(h, two_32)), two_31)), di,
+                 b.lo[a] + i);
+      hn::StoreU(hn::DemoteTo(di, h), di, b.hi[a] + i);
+    }
+  }
+}
+
+using DF = hn::ScalableTag<float>;
+using DI = hn::RebindToSigned<DF>;
+using DU = hn::RebindToUnsigned<DF>;
+using VF = hn::Vec<DF>;
+using VI = hn::Vec<DI>;
+using VU = hn::Vec<DU>;
+using MF = hn::Mask<DF>;
+
+/// Hash key of one axis for lattice index (lo, hi).
+HWY_INLINE VU Key(int axis, VI lo, VI hi) {
+  const DU du;
+  return hn::Xor(hn::Mul(hn::BitCast(du, lo), hn::Set(du, kPrimeLo[axis])),
+                 hn::Mul(hn::BitCast(du, hi), hn::Set(du, kPrimeHi[axis])));
+}
+
+/// Hash key of one axis for lattice index (lo, hi) moved by d cells (carry into hi).
+HWY_INLINE VU AxisKey(int axis, VI lo, VI hi, int32_t d) {
+  const DI di;
+  if (d != 0) {
+    const VI moved = hn::Add(lo, hn::Set(di, d));
+    // Signed wrap of the biased low half means a carry (d > 0) or borrow (d < 0).
+    hi = d > 0 ? hn::Sub(hi, hn::VecFromMask(di, hn::Lt(moved, lo)))
+               : hn::Add(hi, hn::VecFromMask(di, hn::Gt(moved, lo)));
+    lo = moved;
+  }
+  return Key(axis, lo, hi);
+}
+
+/// Keys of one axis for the cells d0, d0 + 1, ..., d0 + count - 1 from (lo, hi), d0 in {-1, 0}.
+/// A periodic axis holds its reduced index (hi = 0) and steps with wrap-around by selects, never
+/// overflowing: the cell after `last` is 0, the one before 0 is `last`.
+HWY_INLINE void AxisKeys(int axis, VI lo, VI hi, const AxisWrap& wrap, int d0, int count,
+                         VU* keys) {
+  if (!wrap.on) {
+    for (int j = 0; j < count; ++j) keys[j] = AxisKey(axis, lo, hi, d0 + j);
+    return;
+  }
+  const DI di;
+  const VI first = hn::Set(di, INT32_MIN);  // biased index of cell 0
+  const VI last = hn::Set(di, wrap.last);
+  const VI one = hn::Set(di, 1);
+  VI c = d0 < 0 ? hn::IfThenElse(hn::Eq(lo, first), last, hn::Sub(lo, one)) : lo;
+  for (int j = 0; j < count; ++j) {
+    keys[j] = Key(axis, c, hi);
+    c = hn::IfThenElse(hn::Eq(c, last), first, hn::Add(c, one));
+  }
+}
+
+HWY_INLINE VU Mix32(VU h) {
+  const DU du;
+  h = hn::Xor(h, hn::ShiftRight<16>(h));
+  h = hn::Mul(h, hn::Set(du, 0x7feb352du));
+  h = hn::Xor(h, hn::ShiftRight<15>(h));
+  h = hn::Mul(h, hn::Set(du, 0x846ca68bu));
+  return hn::Xor(h, hn::ShiftRight<16>(h));
+}
+
+HWY_INLINE VF HashToValue(VU h) {
+  const DF df;
+  const DI di;
+  const VF v = hn::ConvertTo(df, hn::BitCast(di, hn::ShiftRight<8>(h)));
+  return hn::Sub(hn::Mul(v, hn::Set(df, 1.0f / 8388608.0f)), hn::Set(df, 1.0f));
+}
+
+/// x with its sign flipped where bit 31 of `sign` is set.
+HWY_INLINE VF FlipSign(VF x, VU sign) {
+  const DF df;
+  const DU du;
+  return hn::BitCast(df, hn::Xor(hn::BitCast(du, x), sign));
+}
+
+/// Branchless form of gradientDot(): selects instead of a switch, signs by xor of the sign bit.
+HWY_INLINE VF GradientDot(VU h, VF x, VF y, VF z) {
+  const DF df;
+  const DI di;
+  const DU du;
+  const VI g = hn::BitCast(di, hn::ShiftRight<28>(h));
+  const auto lt8 = hn::RebindMask(df, hn::Lt(g, hn::Set(di, 8)));
+  const auto lt4 = hn::RebindMask(df, hn::Lt(g, hn::Set(di, 4)));
+  const auto xsel = hn::RebindMask(
+      df, hn::Or(hn::Eq(g, hn::Set(di, 12)), hn::Eq(g, hn::Set(di, 14))));
+  const VF u = hn::IfThenElse(lt8, x, y);
+  const VF v = hn::IfThenElse(lt4, y, hn::IfThenElse(xsel, x, z));
+  const VU gu = hn::BitCast(du, g);
+  const VU su = hn::ShiftLeft<31>(hn::And(gu, hn::Set(du, 1u)));
+  const VU sv = hn::ShiftLeft<30>(hn::And(gu, hn::Set(du, 2u)));
+  return hn::Add(FlipSign(u, su), FlipSign(v, sv));
+}
+
+/// The gradient GradientDot() uses, as a vector (gradientVector() in hash.h).
+HWY_INLINE void GradientVector(VU h, VF g[3]) {
+  const DF df;
+  const DI di;
+  const DU du;
+  const VI k = hn::BitCast(di, hn::ShiftRight<28>(h));
+  const auto lt8 = hn::RebindMask(df, hn::Lt(k, hn::Set(di, 8)));
+  const auto lt4 = hn::RebindMask(df, hn::Lt(k, hn::Set(di, 4)));
+  const auto vx = hn::RebindMask(df, hn::Or(hn::Eq(k, hn::Set(di, 12)), hn::Eq(k, hn::Set(di, 14))));
+  const VU ku = hn::BitCast(du, k);
+  const VF one = hn::Set(df, 1.0f);
+  const VF su = FlipSign(one, hn::ShiftLeft<31>(hn::And(ku, hn::Set(du, 1u))));
+  const VF sv = FlipSign(one, hn::ShiftLeft<30>(hn::And(ku, hn::Set(du, 2u))));
+  g[0] = hn::Add(hn::IfThenElseZero(lt8, su), hn::IfThenElseZero(vx, sv));
+  g[1] = hn::Add(hn::IfThenZeroElse(lt8, su), hn::IfThenElseZero(lt4, sv));
+  g[2] = hn::IfThenZeroElse(hn::Or(lt4, vx), sv);
+}
+
+/// Branchless gradientDot4(): the zero axis from the top two bits, the sign of axis a from bit
+/// 26 + a (moved to bit 31).
+HWY_INLINE VF GradientDot4(VU h, VF x, VF y, VF z, VF w) {
+  const DF df;
+  const DI di;
+  const DU du;
+  const VI zero = hn::BitCast(di, hn::ShiftRight<30>(h));
+  const VU top = hn::Set(du, 0x80000000u);
+  auto term = [&](int a, VF c, VU signBit) {
+    return hn::IfThenZeroElse(hn::RebindMask(df, hn::Eq(zero, hn::Set(di, a))),
+                              FlipSign(c, hn::And(signBit, top)));
+  };
+  const VF t0 = term(0, x, hn::ShiftLeft<5>(h));
+  const VF t1 = term(1, y, hn::ShiftLeft<4>(h));
+  const VF t2 = term(2, z, hn::ShiftLeft<3>(h));
+  const VF t3 = term(3, w, hn::ShiftLeft<2>(h));
+  return hn::Add(hn::Add(hn::Add(t0, t1), t2), t3);
+}
+
+HWY_INLINE VF Lerp(VF a, VF b, VF t) { return hn::Add(a, hn::Mul(t, hn::Sub(b, a))); }
+
+/// Perlin's fade 6t^5 - 15t^4 + 10t^3.
+HWY_INLINE VF Quintic(VF t) {
+  const DF df;
+  const VF inner = hn::Add(hn::Mul(t, hn::Sub(hn::Mul(t, hn::Set(df, 6.0f)), hn::Set(df, 15.0f))),
+                           hn::Set(df, 10.0f));
+  return hn::Mul(hn::Mul(hn::Mul(t, t), t), inner);
+}
+
+/// Derivative of the fade: 30 t^2 (t - 1)^2.
+HWY_INLINE VF QuinticDerivative(VF t) {
+  const DF df;
+  const VF q = hn::Mul(t, hn::Sub(t, hn::Set(df, 1.0f)));
+  return hn::Mul(hn::Set(df, 30.0f), hn::Mul(q, q));
+}
+
+/// Catmull-Rom weights for the lattice points at -1, 0, 1, 2 around fraction t.
+HWY_INLINE void CatmullRom(VF t, VF w[4]) {
+  const DF df;
+  const VF half = hn::Set(df, 0.5f);
+  const VF t2 = hn::Mul(t, t);
+  const VF t3 = hn::Mul(t2, t);
+  // w0 = (-t + 2t^2 - t^3)/2, w1 = (2 - 5t^2 + 3t^3)/2, w2 = (t + 4t^2 - 3t^3)/2, w3 = (t^3 - t^2)/2
+  w[0] = hn::Mul(half, hn::Sub(hn::Sub(hn::Add(t2, t2), t), t3));
+  w[1] = hn::Mul(half, hn::Add(hn::Sub(hn::Set(df, 2.0f), hn::Mul(hn::Set(df, 5.0f), t2)),
+                               hn::Mul(hn::Set(df, 3.0f), t3)));
+  w[2] = hn::Mul(half, hn::Sub(hn::Add(t, hn::Mul(hn::Set(df, 4.0f), t2)),
+                               hn::Mul(hn::Set(df, 3.0f), t3)));
+  w[3] = hn::Mul(half, hn::Sub(t3, t2));
+}
+
+/// Derivatives of the Catmull-Rom weights with respect to t.
+HWY_INLINE void CatmullRomDerivative(VF t, VF w[4]) {
+  const DF df;
+  const VF half = hn::Set(df, 0.5f);
+  const VF t2 = hn::Mul(t, t);
+  // w0' = (-1 + 4t - 3t^2)/2, w1' = (9t^2 - 10t)/2, w2' = (1 + 8t - 9t^2)/2, w3' = (3t^2 - 2t)/2
+  w[0] = hn::Mul(half, hn::Sub(hn::Sub(hn::Mul(hn::Set(df, 4.0f), t), hn::Set(df, 1.0f)),
+                               hn::Mul(hn::Set(df, 3.0f), t2)));
+  w[1] = hn::Mul(half, hn::Sub(hn::Mul(hn::Set(df, 9.0f), t2), hn::Mul(hn::Set(df, 10.0f), t)));
+  w[2] = hn::Mul(half, hn::Sub(hn::Add(hn::Set(df, 1.0f), hn::Mul(hn::Set(df, 8.0f), t)),
+                               hn::Mul(hn::Set(df, 9.0f), t2)));
+  w[3] = hn::Mul(half, hn::Sub(hn::Mul(hn::Set(df, 3.0f), t2), hn::Add(t, t)));
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace vdbake::noise
+HWY_AFTER_NAMESPACE();
+
+#endif  // VDBAKE_NOISE_LATTICE_SIMD_INL_H_

@@ -1,0 +1,304 @@
+// Fractal sums and multifractals against Musgrave's formulas written out per point, their
+// documented bounds, fractional octaves, and the warp and flame kinds.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "field/blackbody.h"
+#include "field/fractal.h"
+#include "recipe/recipe.h"
+
+namespace vdbake::field {
+namespace {
+
+BlockPositions randomBlock(double spread, uint64_t seed) {
+  BlockPositions p;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-spread, spread);
+  for (size_t i = 0; i < kBlockSize; ++i) {
+    p.x[i] = u(rng);
+    p.y[i] = u(rng);
+    p.z[i] = u(rng);
+  }
+  return p;
+}
+
+/// octave[o][i]: the shaped basis of octave o at point i.
+std::vector<std::vector<double>> octaves(const FractalSpec& s, const BlockPositions& p, int count) {
+  std::vector<std::vector<double>> n(count, std::vector<double>(kBlockSize));
+  for (int o = 0; o < count; ++o) evaluateOctave(s, o, p, n[o].data());
+  return n;
+}
+
+std::vector<double> run(FractalKind kind, const FractalSpec& s, const BlockPositions& p) {
+  std::vector<double> out(kBlockSize);
+  evaluateFractal(kind, s, p, out.data());
+  return out;
+}
+
+TEST(Fractal, FbmIsTheWeightedOctaveSumWithFractionalLastOctave) {
+  FractalSpec s;
+  s.octaves = 3.25;
+  s.gain = 0.6;
+  const BlockPositions p = randomBlock(3, 1);
+  const auto n = octaves(s, p, 4);
+  const auto v = run(FractalKind::kFbm, s, p);
+  for (size_t i = 0; i < kBlockSize; ++i)
+    ASSERT_NEAR(v[i], n[0][i] + 0.6 * n[1][i] + 0.36 * n[2][i] + 0.25 * 0.216 * n[3][i], 1e-12);
+}
+
+TEST(Fractal, FbmFromHEqualsGainOfLacunarityToMinusH) {
+  FractalSpec a, b;
+  a.useH = true;
+  a.H = 0.8;
+  a.lacunarity = 2.1;
+  b.lacunarity = 2.1;
+  b.gain = std::pow(2.1, -0.8);
+  const BlockPositions p = randomBlock(3, 2);
+  const auto va = run(FractalKind::kFbm, a, p), vb = run(FractalKind::kFbm, b, p);
+  for (size_t i = 0; i < kBlockSize; ++i) ASSERT_NEAR(va[i], vb[i], 1e-12);
+}
+
+TEST(Fractal, OctaveCountIsContinuous) {
+  const BlockPositions p = randomBlock(3, 3);
+  FractalSpec s;
+  s.octaves = 3.0;
+  const auto at3 = run(FractalKind::kFbm, s, p);
+  s.octaves = 3.0 + 1e-9;
+  const auto above = run(FractalKind::kFbm, s, p);
+  for (size_t i = 0; i < kBlockSize; ++i) ASSERT_NEAR(at3[i], above[i], 1e-8);
+}
+
+TEST(Fractal, MusgraveFormulasPerPoint) {
+  FractalSpec s;
+  s.octaves = 5;
+  s.H = 0.7;
+  s.lacunarity = 1.97;
+  s.offset = 0.8;
+  s.gain = 1.6;
+  const BlockPositions p = randomBlock(2, 4);
+  const auto n = octaves(s, p, 5);
+  const double pwHL = std::pow(s.lacunarity, -s.H);
+  const auto multi = run(FractalKind::kMultifractal, s, p);
+  const auto hetero = run(FractalKind::kHeteroTerrain, s, p);
+  const auto hybrid = run(FractalKind::kHybrid, s, p);
+  const auto ridged = run(FractalKind::kRidged, s, p);
+  for (size_t i = 0; i < kBlockSize; ++i) {
+    double m = 1, pwr = 1;
+    for (int o = 0; o < 5; ++o, pwr *= pwHL) m *= pwr * n[o][i] + s.offset;
+    EXPECT_NEAR(multi[i], m, 1e-12);
+
+    double h = s.offset + n[0][i];
+    pwr = pwHL;
+    for (int o = 1; o < 5; ++o, pwr *= pwHL) h += (n[o][i] + s.offset) * pwr * h;
+    EXPECT_NEAR(hetero[i], h, 1e-12);
+
+    double y = 0, weight = 1;
+    pwr = 1;
+    for (int o = 0; weight > 0.001 && o < 5; ++o) {
+      weight = std::min(weight, 1.0);
+      const double signal = (n[o][i] + s.offset) * pwr;
+      pwr *= pwHL;
+      y += weight * signal;
+      weight *= s.gain * signal;
+    }
+    EXPECT_NEAR(hybrid[i], y, 1e-12);
+
+    double signal = (s.offset - std::fabs(n[0][i])) * (s.offset - std::fabs(n[0][i]));
+    double r = signal;
+    pwr = pwHL;
+    for (int o = 1; o < 5; ++o, pwr *= pwHL) {
+      const double w = std::clamp(signal * s.gain, 0.0, 1.0);
+      signal = (s.offset - std::fabs(n[o][i])) * (s.offset - std::fabs(n[o][i])) * w;
+      r += signal * pwr;
+    }
+    EXPECT_NEAR(ridged[i], r, 1e-12);
+  }
+}
+
+TEST(Fractal, EveryKindStaysInItsInterval) {
+  const FractalKind kinds[] = {FractalKind::kFbm, FractalKind::kMultifractal, FractalKind::kHeteroTerrain,
+                               FractalKind::kHybrid, FractalKind::kRidged};
+  for (FractalKind kind : kinds)
+    for (BasisShape shape : {BasisShape::kSigned, BasisShape::kAbs, BasisShape::kRidge})
+      for (double octaves : {1.0, 2.5, 6.0}) {
+        FractalSpec s;
+        s.shape = shape;
+        s.octaves = octaves;
+        s.offset = 0.9;
+        s.gain = 1.5;
+        s.H = 0.5;
+        const Interval r = fractalRange(kind, s);
+        for (uint64_t seed = 0; seed < 10; ++seed)
+          for (double v : run(kind, s, randomBlock(4, seed))) {
+            ASSERT_GE(v, r.lo) << static_cast<int>(kind);
+            ASSERT_LE(v, r.hi) << static_cast<int>(kind);
+          }
+      }
+}
+
+TEST(Fractal, FbmIntervalIsTight) {
+  // Sampled extremes reach a good part of the fBm interval (it is exact for one octave).
+  FractalSpec s;
+  s.octaves = 1;
+  double peak = 0;
+  for (uint64_t seed = 0; seed < 200; ++seed)
+    for (double v : run(FractalKind::kFbm, s, randomBlock(50, seed))) peak = std::max(peak, std::fabs(v));
+  EXPECT_GT(peak, 0.85 * fractalRange(FractalKind::kFbm, s).hi);
+}
+
+TEST(Fractal, VelocityMovesThePatternWithTime) {
+  FractalSpec s;
+  s.velocity = {0, 0, 0.5};
+  BlockPositions p = randomBlock(2, 5), later = p;
+  later.time = 2.0;
+  for (size_t i = 0; i < kBlockSize; ++i) later.z[i] = p.z[i] + 1.0;  // moved 0.5 * 2 upward
+  const auto a = run(FractalKind::kFbm, s, p), b = run(FractalKind::kFbm, s, later);
+  for (size_t i = 0; i < kBlockSize; ++i) ASSERT_NEAR(a[i], b[i], 1e-5);
+}
+
+// ---- through recipes: warp, flame -----------------------------------------------------------
+
+const std::string kHead = "[domain]\nmin = [0, 0, 0]\nmax = [1, 1, 1]\nresolution = 8\n";
+
+/// Evaluates field `name` of a recipe on a block.
+std::vector<double> fieldValues(const std::string& recipe, const std::string& name, const BlockPositions& p) {
+  const Recipe r = parseRecipe(recipe, "w.toml", {});
+  ProgramScratch scratch;
+  std::vector<double> out(kBlockSize);
+  for (size_t i = 0; i < r.program->fieldCount(); ++i)
+    if (r.program->name(static_cast<int>(i)) == name) {
+      r.program->evaluateField(static_cast<int>(i), p, scratch, out.data());
+      return out;
+    }
+  ADD_FAILURE() << "no field " << name;
+  return {};
+}
+
+TEST(Warp, ConstantVectorFieldsShiftTheSource) {
+  const std::string recipe = kHead + R"(
+[fields.n]
+type = "fbm"
+[fields.half]
+type = "constant"
+value = 0.5
+[fields.zero]
+type = "constant"
+value = 0.0
+[fields.w]
+type = "warp"
+source = "n"
+amplitude = 0.2
+vector_x = "half"
+vector_y = "zero"
+vector_z = "zero"
+[fields.ww]
+type = "warp"
+source = "w"
+amplitude = 0.4
+vector_x = "zero"
+vector_y = "half"
+vector_z = "zero"
+[grids.density]
+field = "ww"
+)";
+  BlockPositions p = randomBlock(1, 6), shifted = p, both = p;
+  for (size_t i = 0; i < kBlockSize; ++i) {
+    shifted.x[i] += 0.1;
+    both.x[i] += 0.1;
+    both.y[i] += 0.2;
+  }
+  const auto w = fieldValues(recipe, "w", p), n = fieldValues(recipe, "n", shifted);
+  for (size_t i = 0; i < kBlockSize; ++i) ASSERT_DOUBLE_EQ(w[i], n[i]);
+  // A warp of a warp: the shifts add up.
+  const auto ww = fieldValues(recipe, "ww", p), nn = fieldValues(recipe, "n", both);
+  for (size_t i = 0; i < kBlockSize; ++i) ASSERT_NEAR(ww[i], nn[i], 1e-15);
+}
+
+TEST(Warp, ZeroAmplitudeIsTheSourceAndFbmWarpChangesIt) {
+  const std::string recipe = kHead + R"(
+[fields.n]
+type = "perlin"
+[fields.still]
+type = "warp"
+source = "n"
+amplitude = 0
+[fields.moved]
+type = "warp"
+source = "n"
+amplitude = 0.3
+[grids.density]
+field = "moved"
+[grids.temperature]
+field = "still"
+)";
+  const BlockPositions p = randomBlock(1, 7);
+  const auto n = fieldValues(recipe, "n", p), still = fieldValues(recipe, "still", p),
+             moved = fieldValues(recipe, "moved", p);
+  EXPECT_EQ(n, still);
+  size_t differ = 0;
+  for (size_t i = 0; i < kBlockSize; ++i) differ += std::fabs(n[i] - moved[i]) > 1e-3;
+  EXPECT_GT(differ, kBlockSize / 2);
+}
+
+TEST(Warp, CycleThroughTheSourceIsAnError) {
+  const std::string recipe = kHead + R"(
+[fields.a]
+type = "warp"
+source = "b"
+[fields.b]
+type = "expr"
+expr = "a + 1"
+[grids.density]
+field = "b"
+)";
+  EXPECT_THROW(parseRecipe(recipe, "w.toml", {}), RecipeError);
+  try {
+    parseRecipe(kHead + "[fields.a]\ntype = \"warp\"\nsource = \"nosie\"\n[fields.noise]\ntype = \"perlin\"\n"
+                        "[grids.density]\nfield = \"a\"\n", "w.toml", {});
+    FAIL();
+  } catch (const RecipeError& e) {
+    EXPECT_NE(std::string(e.what()).find("w.toml:7:10: fields.a.source: no field `nosie` (did you mean `noise`?)"),
+              std::string::npos) << e.what();
+  }
+}
+
+TEST(Flame, InUnitRangeEmptyOutsideItsHeightAndAnimated) {
+  const std::string recipe = kHead + "[fields.f]\ntype = \"flame\"\nbase = [0, 0, 0.2]\nheight = 1.0\n[grids.density]\nfield = \"f\"\n";
+  BlockPositions p = randomBlock(0.7, 8);
+  for (size_t i = 0; i < kBlockSize; ++i) p.z[i] += 0.7;  // z in [0, 1.4]: below, in and above
+  const auto a = fieldValues(recipe, "f", p);
+  size_t lit = 0;
+  for (size_t i = 0; i < kBlockSize; ++i) {
+    ASSERT_GE(a[i], 0.0);
+    ASSERT_LE(a[i], 1.0);
+    if (p.z[i] < 0.2 || p.z[i] > 1.2) {
+      ASSERT_EQ(a[i], 0.0);
+    }
+    lit += a[i] > 0;
+  }
+  EXPECT_GT(lit, 20u);
+  p.time = 0.5;
+  const auto b = fieldValues(recipe, "f", p);
+  EXPECT_NE(a, b);
+}
+
+TEST(Blackbody, WhiteNearD65RedWhenCool) {
+  const Rgb hot = blackbodyColor(6500);
+  for (float c : hot) EXPECT_GT(c, 0.85f);
+  const Rgb cool = blackbodyColor(1500);
+  EXPECT_EQ(cool[0], 1.0f);
+  EXPECT_LT(cool[1], 0.5f);
+  EXPECT_LT(cool[2], cool[1]);
+  // Blue rises monotonically with temperature up to white.
+  float last = 0;
+  for (double k = 1000; k <= 6500; k += 250) {
+    EXPECT_GE(blackbodyColor(k)[2], last);
+    last = blackbodyColor(k)[2];
+  }
+}
+
+}  // namespace
+}  // namespace vdbake::field
