@@ -49,6 +49,8 @@ add_library(vdbake_core STATIC
   src/field/expr_node.cpp
   src/field/nodes_noise.cpp
   src/field/fractal.cpp
+  src/field/fractal_params.cpp
+  src/field/nodes_vector.cpp
   src/field/nodes_warp.cpp
   src/field/nodes_flame.cpp
   src/field/nodes_pattern.cpp

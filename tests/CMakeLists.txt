@@ -47,3 +47,8 @@ if(VDBAKE_BENCH)
   target_compile_definitions(bench_nodes PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_link_libraries(bench_nodes PRIVATE vdbake_vdb benchmark::benchmark)
 endif()
+
+# Fire through Blender: a two-frame flame sequence, blackbody emission, and a control.
+add_test(NAME blender_render_flame COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_flame.sh
+  $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
+set_tests_properties(blender_render_flame PROPERTIES TIMEOUT 900 LABELS blender)

@@ -302,3 +302,124 @@ TEST(Blackbody, WhiteNearD65RedWhenCool) {
 
 }  // namespace
 }  // namespace vdbake::field
+
+namespace vdbake::field {
+namespace {
+
+/// A field of a recipe evaluated at arbitrary positions.
+struct RecipeField {
+  Recipe recipe;
+  int index = -1;
+  RecipeField(const std::string& text, const std::string& name) : recipe(parseRecipe(text, "v.toml", {})) {
+    for (size_t i = 0; i < recipe.program->fieldCount(); ++i)
+      if (recipe.program->name(static_cast<int>(i)) == name) index = static_cast<int>(i);
+  }
+  std::vector<double> at(const BlockPositions& p) const {
+    ProgramScratch scratch;
+    std::vector<double> out(kBlockSize);
+    recipe.program->evaluateField(index, p, scratch, out.data());
+    return out;
+  }
+};
+
+BlockPositions offsetBlock(const BlockPositions& p, int axis, double h) {
+  BlockPositions q = p;
+  double* c[3] = {q.x, q.y, q.z};
+  for (size_t i = 0; i < kBlockSize; ++i) c[axis][i] += h;
+  return q;
+}
+
+TEST(VectorNoise, GradientMatchesFiniteDifferences) {
+  const std::string head = kHead + "[fields.n]\ntype = \"fbm\"\nbasis = \"simplex\"\noctaves = 3\nfrequency = 2\n";
+  const RecipeField fbm(head + "[grids.density]\nfield = \"n\"\n", "n");
+  const BlockPositions p = randomBlock(1, 21);
+  // Float kernels: h small enough for the curvature, large enough for float rounding.
+  const double h = 1e-3;
+  for (int axis = 0; axis < 3; ++axis) {
+    const std::string name = std::string("d") + "xyz"[axis];
+    const RecipeField grad(head + "[fields." + name + "]\ntype = \"noise_gradient\"\nbasis = \"simplex\"\noctaves = 3\n"
+                           "frequency = 2\ncomponent = \"" + "xyz"[axis] + "\"\n[grids.density]\nfield = \"" + name + "\"\n", name);
+    const auto g = grad.at(p), plus = fbm.at(offsetBlock(p, axis, h)), minus = fbm.at(offsetBlock(p, axis, -h));
+    for (size_t i = 0; i < kBlockSize; ++i)
+      ASSERT_NEAR(g[i], (plus[i] - minus[i]) / (2 * h), 5e-3 * std::max(1.0, std::fabs(g[i]))) << axis;
+  }
+}
+
+TEST(VectorNoise, CurlIsDivergenceFree) {
+  std::string text = kHead;
+  for (const char* c : {"x", "y", "z"})
+    text += std::string("[fields.v") + c + "]\ntype = \"curl_noise\"\nbasis = \"perlin\"\ncomponent = \"" + c + "\"\n";
+  text += "[grids.velocity]\nfields = [\"vx\", \"vy\", \"vz\"]\n";
+  const RecipeField vx(text, "vx"), vy(text, "vy"), vz(text, "vz");
+  const BlockPositions p = randomBlock(1, 22);
+  const double h = 1e-4;
+  double divergence = 0, scale = 0;
+  const RecipeField* comp[3] = {&vx, &vy, &vz};
+  std::vector<double> div(kBlockSize, 0.0);
+  for (int a = 0; a < 3; ++a) {
+    const auto plus = comp[a]->at(offsetBlock(p, a, h)), minus = comp[a]->at(offsetBlock(p, a, -h));
+    for (size_t i = 0; i < kBlockSize; ++i) {
+      const double d = (plus[i] - minus[i]) / (2 * h);
+      div[i] += d;
+      scale = std::max(scale, std::fabs(d));
+    }
+  }
+  for (double d : div) divergence = std::max(divergence, std::fabs(d));
+  // Each term is of order `scale`; their sum cancels to float and finite-difference precision.
+  EXPECT_GT(scale, 1.0);
+  EXPECT_LT(divergence, 2e-3 * scale) << "scale " << scale;
+}
+
+TEST(PeriodicNoise, OppositeFacesOfAWholePeriodMatch) {
+  // frequency 4 over a domain of 1: period 4 cells repeats every world unit.
+  for (const char* basis : {"perlin", "value_cubic", "worley_f1"}) {
+    const RecipeField f(kHead + "[fields.n]\ntype = \"fbm\"\nbasis = \"" + basis +
+                            "\"\nfrequency = 4\nperiod = 4\noctaves = 3\n[grids.density]\nfield = \"n\"\n", "n");
+    const BlockPositions p = randomBlock(1, 23);
+    for (int axis = 0; axis < 3; ++axis) {
+      const auto a = f.at(p), b = f.at(offsetBlock(p, axis, 1.0)), c = f.at(offsetBlock(p, axis, -3.0));
+      for (size_t i = 0; i < kBlockSize; ++i) {
+        ASSERT_NEAR(a[i], b[i], 1e-5) << basis << " axis " << axis;
+        ASSERT_NEAR(a[i], c[i], 1e-5) << basis << " axis " << axis;
+      }
+    }
+  }
+}
+
+TEST(PeriodicNoise, RefusedWhereItCannotTile) {
+  auto error = [](const std::string& body) {
+    try {
+      parseRecipe(kHead + "[fields.n]\n" + body + "[grids.density]\nfield = \"n\"\n", "p.toml", {});
+    } catch (const RecipeError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("type = \"fbm\"\nbasis = \"simplex\"\nperiod = 4\n").find("p.toml:8:10: fields.n.period: simplex"),
+            std::string::npos);
+  EXPECT_NE(error("type = \"fbm\"\nperiod = 4\nlacunarity = 2.5\n").find("fields.n.lacunarity: a periodic fractal"),
+            std::string::npos);
+  EXPECT_NE(error("type = \"fbm\"\nperiod = 4.5\n").find("whole numbers"), std::string::npos);
+  EXPECT_NE(error("type = \"fbm\"\nbasis = \"value_linear\"\nevolve = 1\n").find("only perlin and simplex"),
+            std::string::npos);
+}
+
+TEST(EvolvingNoise, ChangesInPlaceContinuously) {
+  const RecipeField f(kHead + "[fields.n]\ntype = \"fbm\"\nbasis = \"simplex\"\nevolve = 1.5\n[grids.density]\nfield = \"n\"\n", "n");
+  BlockPositions p = randomBlock(1, 24);
+  const auto a = f.at(p);
+  p.time = 1e-4;
+  const auto b = f.at(p);
+  p.time = 2.0;
+  const auto c = f.at(p);
+  double small = 0, big = 0;
+  for (size_t i = 0; i < kBlockSize; ++i) {
+    small = std::max(small, std::fabs(a[i] - b[i]));
+    big = std::max(big, std::fabs(a[i] - c[i]));
+  }
+  EXPECT_LT(small, 5e-3);  // continuous in time
+  EXPECT_GT(big, 0.2);     // and it does change
+}
+
+}  // namespace
+}  // namespace vdbake::field

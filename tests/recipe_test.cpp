@@ -573,8 +573,11 @@ TEST(RecipeErrors, GridReferencesMissingField) {
 TEST(RecipeErrors, UnknownGridName) {
   expectErrorAt(kMinimalHead + "[fields.c]\ntype = \"constant\"\n[grids.@@densty]\nfield = \"c\"\n",
                 {"unknown grid `densty`", "(did you mean `density`?)"});
-  expectErrorAt(kMinimalHead + "[fields.c]\ntype = \"constant\"\n[grids]\n@@velocity = { field = \"c\" }\n",
-                {"unknown grid `velocity`; grids are density, color, temperature, flame"});
+  expectErrorAt(kMinimalHead + "[fields.c]\ntype = \"constant\"\n[grids]\n@@smoke = { field = \"c\" }\n",
+                {"unknown grid `smoke`; grids are density, color, temperature, flame, velocity, gradient"});
+  // A vector grid takes three fields.
+  expectErrorAt(kMinimalHead + "[fields.c]\ntype = \"constant\"\n[grids.velocity]\nfields = @@[\"c\", \"c\"]\n",
+                {"[grids.velocity] needs fields = ["});
 }
 
 TEST(RecipeErrors, BadMasks) {

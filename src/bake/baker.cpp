@@ -29,7 +29,9 @@ struct LeafScratch {
   field::ProgramScratch now;
   field::ProgramScratch earlier;  ///< the program one loop period earlier (seamless loops)
   std::vector<double> blended;    ///< per grid: its field cross-faded over the loop
-  std::vector<const double*> values;  ///< per grid: the buffer it samples this block
+  std::vector<const double*> values;  ///< per grid channel: the buffer it samples this block
+  std::vector<LeafMask> active;       ///< per grid: its active voxels in this block
+  field::BlockPositions positions;
 };
 
 /// Leaves by (grid, leaf index): slot g * leafCount + i, null where grid g has nothing active.
@@ -51,6 +53,11 @@ class Baker {
       }
     }
     for (int a = 0; a < 3; ++a) mLeafDims[a] = (mDomain.dims[a] + kBlockDim - 1) / kBlockDim;
+    for (const GridSpec& g : recipe.grids) {
+      mChannelStart.push_back(mChannelField.size());
+      if (g.kind == GridKind::kVector) mChannelField.insert(mChannelField.end(), g.vector, g.vector + 3);
+      else mChannelField.push_back(g.field);
+    }
     // Grids that others mask by go first, so their active masks exist when the others need them.
     for (int pass = 0; pass < 2; ++pass)
       for (size_t g = 0; g < recipe.grids.size(); ++g)
@@ -98,35 +105,45 @@ class Baker {
   }
 
  private:
-  /// The value buffer each grid samples, cross-faded over the loop period for seamless loops.
-  const std::vector<const double*>& gridValues(field::BlockPositions& pos, LeafScratch& scratch) const {
-    const size_t n = mRecipe.grids.size();
+  /// The field buffers each grid samples (vector grids: three), cross-faded over the loop
+  /// period for seamless loops. Channel c of grid g is at scratch.values[mChannelStart[g] + c].
+  void sampleChannels(field::BlockPositions& pos, LeafScratch& scratch) const {
     std::vector<const double*>& values = scratch.values;
-    values.resize(n);
+    values.resize(mChannelField.size());
     pos.time = mTime;
     const double* const* now = mRecipe.program->evaluate(pos, scratch.now);
-    for (size_t g = 0; g < n; ++g) values[g] = now[mRecipe.grids[g].field];
-    if (mLoopPeriod <= 0) return values;
+    for (size_t c = 0; c < mChannelField.size(); ++c) values[c] = now[mChannelField[c]];
+    if (mLoopPeriod <= 0) return;
     pos.time = mTime - mLoopPeriod;
     const double* const* earlier = mRecipe.program->evaluate(pos, scratch.earlier);
-    scratch.blended.resize(n * kBlockSize);
-    for (size_t g = 0; g < n; ++g) {
-      const int f = mRecipe.grids[g].field;
-      double* out = &scratch.blended[g * kBlockSize];
+    scratch.blended.resize(mChannelField.size() * kBlockSize);
+    for (size_t c = 0; c < mChannelField.size(); ++c) {
+      const int f = mChannelField[c];
+      double* out = &scratch.blended[c * kBlockSize];
       for (size_t i = 0; i < kBlockSize; ++i) out[i] = now[f][i] * (1.0 - mLoopFade) + earlier[f][i] * mLoopFade;
-      values[g] = out;
+      values[c] = out;
     }
-    return values;
   }
 
-  void bakeLeaf(uint64_t index, LeafScratch& scratch, uint64_t& nonFinite,
-                LeafSlots& slots) const {
+  /// A field buffer as grid values: float, with NaN/Inf replaced by 0 (and counted inside the domain).
+  static void toGridValues(const double* v, const LeafMask& inside, float* out, uint64_t& nonFinite) {
+    for (size_t i = 0; i < kBlockSize; ++i) {
+      float value = static_cast<float>(v[i]);
+      if (!std::isfinite(value)) {
+        if (inside.isOn(static_cast<openvdb::Index>(i))) ++nonFinite;
+        value = 0.0f;
+      }
+      out[i] = value;
+    }
+  }
+
+  void bakeLeaf(uint64_t index, LeafScratch& scratch, uint64_t& nonFinite, LeafSlots& slots) const {
     const int64_t lx = static_cast<int64_t>(index % static_cast<uint64_t>(mLeafDims[0]));
     const int64_t ly = static_cast<int64_t>(index / static_cast<uint64_t>(mLeafDims[0]) % static_cast<uint64_t>(mLeafDims[1]));
     const int64_t lz = static_cast<int64_t>(index / static_cast<uint64_t>(mLeafDims[0] * mLeafDims[1]));
     const openvdb::Coord origin(static_cast<int>(lx * kBlockDim), static_cast<int>(ly * kBlockDim),
                                 static_cast<int>(lz * kBlockDim));
-    field::BlockPositions pos;
+    field::BlockPositions& pos = scratch.positions;
     LeafMask inside;
     for (size_t i = 0; i < kBlockSize; ++i) {
       const int64_t ix = origin.x() + static_cast<int64_t>(i >> 6);
@@ -137,47 +154,46 @@ class Baker {
       pos.z[i] = mDomain.min[2] + (static_cast<double>(iz) + 0.5) * mDomain.voxelSize;
       if (ix < mDomain.dims[0] && iy < mDomain.dims[1] && iz < mDomain.dims[2]) inside.setOn(static_cast<openvdb::Index>(i));
     }
-    const std::vector<const double*>& gridValue = gridValues(pos, scratch);
+    sampleChannels(pos, scratch);
 
-    const size_t n = mRecipe.grids.size();
     const uint64_t leaves = leafCount();
-    std::vector<LeafMask> active(n);
-    alignas(64) float values[kBlockSize];
+    std::vector<LeafMask>& active = scratch.active;
+    active.resize(mRecipe.grids.size());
+    alignas(64) float values[3][kBlockSize];
     for (int g : mGridOrder) {
       const GridSpec& spec = mRecipe.grids[g];
-      const double* v = gridValue[g];
+      const size_t channels = spec.kind == GridKind::kVector ? 3 : 1;
+      for (size_t c = 0; c < channels; ++c)
+        toGridValues(scratch.values[mChannelStart[g] + c], inside, values[c], nonFinite);
       LeafMask& mask = active[g];
       mask = spec.mask >= 0 ? active[spec.mask] : inside;
-      for (size_t i = 0; i < kBlockSize; ++i) {
-        float value = static_cast<float>(v[i]);
-        if (!std::isfinite(value)) {
-          if (inside.isOn(static_cast<openvdb::Index>(i))) ++nonFinite;
-          value = 0.0f;
-        }
-        values[i] = value;
-        if (spec.hasThreshold && !(value >= spec.threshold)) mask.setOff(static_cast<openvdb::Index>(i));
-      }
+      if (spec.hasThreshold)
+        for (size_t i = 0; i < kBlockSize; ++i)
+          if (!(values[0][i] >= spec.threshold)) mask.setOff(static_cast<openvdb::Index>(i));
       if (mask.isOff()) continue;
+      const auto on = [&mask](size_t i) { return mask.isOn(static_cast<openvdb::Index>(i)); };
       if (spec.kind == GridKind::kScalar) {
         auto leaf = std::make_unique<FloatLeaf>(origin, 0.0f, false);
         float* data = leaf->buffer().data();
-        for (size_t i = 0; i < kBlockSize; ++i) data[i] = mask.isOn(static_cast<openvdb::Index>(i)) ? values[i] : 0.0f;
+        for (size_t i = 0; i < kBlockSize; ++i) data[i] = on(i) ? values[0][i] : 0.0f;
         leaf->setValueMask(mask);
         slots.scalar[g * leaves + index] = std::move(leaf);
-      } else {
-        auto leaf = std::make_unique<ColorLeaf>(origin, openvdb::Vec3s(0.0f), false);
-        openvdb::Vec3s* data = leaf->buffer().data();
-        for (size_t i = 0; i < kBlockSize; ++i) {
-          if (!mask.isOn(static_cast<openvdb::Index>(i))) {
-            data[i] = openvdb::Vec3s(0.0f);
-            continue;
-          }
-          const field::Rgb c = spec.ramp.evaluate(values[i]);
-          data[i] = openvdb::Vec3s(c[0], c[1], c[2]);
-        }
-        leaf->setValueMask(mask);
-        slots.color[g * leaves + index] = std::move(leaf);
+        continue;
       }
+      auto leaf = std::make_unique<ColorLeaf>(origin, openvdb::Vec3s(0.0f), false);
+      openvdb::Vec3s* data = leaf->buffer().data();
+      for (size_t i = 0; i < kBlockSize; ++i) {
+        if (!on(i)) {
+          data[i] = openvdb::Vec3s(0.0f);
+        } else if (spec.kind == GridKind::kColor) {
+          const field::Rgb c = spec.ramp.evaluate(values[0][i]);
+          data[i] = openvdb::Vec3s(c[0], c[1], c[2]);
+        } else {
+          data[i] = openvdb::Vec3s(values[0][i], values[1][i], values[2][i]);
+        }
+      }
+      leaf->setValueMask(mask);
+      slots.color[g * leaves + index] = std::move(leaf);
     }
   }
 
@@ -205,6 +221,8 @@ class Baker {
           if (auto& leaf = slots.color[g * leaves + i]) tree.addLeaf(leaf.release());
         openvdb::tools::prune(tree);
         cg->setSaveFloatAsHalf(options.half || mRecipe.half);
+        // Velocities are displacements per second in world space: they move with the transform.
+        if (spec.kind == GridKind::kVector) cg->setVectorType(openvdb::VEC_CONTRAVARIANT_RELATIVE);
         grid = cg;
       }
       grid->setName(spec.name);
@@ -218,6 +236,8 @@ class Baker {
   const Domain& mDomain;
   int64_t mLeafDims[3];
   std::vector<int> mGridOrder;
+  std::vector<int> mChannelField;     ///< field of each grid channel (vector grids have three)
+  std::vector<size_t> mChannelStart;  ///< first channel of each grid
   double mTime = 0;        ///< seconds
   double mLoopPeriod = 0;  ///< > 0 for seamless loops
   double mLoopFade = 0;    ///< weight of the earlier period, (t - t_first) / period

@@ -14,7 +14,7 @@ uint64_t estimateBakeBytes(const Recipe& recipe) {
   for (int a = 0; a < 3; ++a) leaves *= std::ceil(static_cast<double>(d.dims[a]) / 8.0);
   double perLeaf = 0;
   for (const auto& g : recipe.grids) {
-    const double valueBytes = g.kind == GridKind::kColor ? 12.0 : 4.0;
+    const double valueBytes = g.kind == GridKind::kScalar ? 4.0 : 12.0;
     // Values, the value mask, origin and buffer bookkeeping, and the assembly slot pointer.
     perLeaf += 512.0 * valueBytes + 64.0 + 32.0 + 16.0;
   }

@@ -1,5 +1,6 @@
 #include "field/fractal.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "noise/worley.h"
@@ -18,33 +19,76 @@ constexpr double kHybridCutoff = 0.001;
 
 }  // namespace
 
-void evaluateOctave(const FractalSpec& s, int o, const BlockPositions& p, double* n) {
+namespace {
+
+/// Octave o's map into noise space at time t: frequency and shift scaled by lacunarity^o, moved
+/// by velocity t, shifted and reseeded per octave; periods scale with the (integer) lacunarity.
+noise::NoiseTransform octaveTransform(const FractalSpec& s, int o, double time) {
   const double scale = std::pow(s.lacunarity, o);
   noise::NoiseTransform xf;
   for (int a = 0; a < 3; ++a) {
     xf.scale[a] = s.frequency[a] * scale;
-    xf.offset[a] = (s.shift[a] - s.velocity[a] * p.time * s.frequency[a]) * scale + kOctaveShift[a] * o;
+    xf.offset[a] = (s.shift[a] - s.velocity[a] * time * s.frequency[a]) * scale + kOctaveShift[a] * o;
+    xf.period[a] = static_cast<uint32_t>(std::llround(s.period[a] * scale));
   }
   xf.seed = s.seed + kOctaveSeedStep * static_cast<uint32_t>(o);
+  return xf;
+}
+
+/// The 4D version for evolving noise: w = evolve t lacunarity^o (plus the octave's shift).
+noise::NoiseTransform4 octaveTransform4(const FractalSpec& s, int o, double time, double* w) {
+  const noise::NoiseTransform xf = octaveTransform(s, o, time);
+  noise::NoiseTransform4 xf4;
+  for (int a = 0; a < 3; ++a) {
+    xf4.scale[a] = xf.scale[a];
+    xf4.offset[a] = xf.offset[a];
+    xf4.period[a] = xf.period[a];
+  }
+  xf4.seed = xf.seed;
+  *w = s.evolve * time * std::pow(s.lacunarity, o) + kOctaveShift[0] * o;
+  return xf4;
+}
+
+noise::Basis4 basis4(noise::Basis b) { return b == noise::Basis::kSimplex ? noise::Basis4::kSimplex : noise::Basis4::kPerlin; }
+
+/// Applies the basis shape to raw samples; `slope` (if given) gets d shape / d raw.
+void shapeSamples(BasisShape shape, const float* raw, double* n, double* slope) {
+  for (size_t i = 0; i < kBlockSize; ++i) {
+    const double r = raw[i];
+    const double sign = r < 0 ? -1.0 : 1.0;
+    switch (shape) {
+      case BasisShape::kSigned: n[i] = r; break;
+      case BasisShape::kAbs: n[i] = std::fabs(r); break;
+      case BasisShape::kRidge: n[i] = 1.0 - std::fabs(r); break;
+    }
+    if (slope) slope[i] = shape == BasisShape::kSigned ? 1.0 : shape == BasisShape::kAbs ? sign : -sign;
+  }
+}
+
+}  // namespace
+
+bool usesEvolve(const FractalSpec& s) { return s.evolve != 0.0 && s.cellular == CellularBasis::kNone; }
+
+void evaluateOctave(const FractalSpec& s, int o, const BlockPositions& p, double* n) {
   alignas(64) float raw[kBlockSize];
-  if (s.cellular == CellularBasis::kNone) {
-    noise::evaluate(s.basis, p.x, p.y, p.z, kBlockSize, xf, raw);
-  } else {
+  if (s.cellular != CellularBasis::kNone) {
     noise::WorleyParams w;
     w.squared = s.cellular == CellularBasis::kF1Squared;
-    noise::evaluateWorley(w, p.x, p.y, p.z, kBlockSize, xf, raw);
+    const noise::NoiseTransform xf = octaveTransform(s, o, p.time);
+    for (int a = 0; a < 3; ++a) w.period[a] = xf.period[a];
+    noise::NoiseTransform plain = xf;
+    for (uint32_t& per : plain.period) per = 0;
+    noise::evaluateWorley(w, p.x, p.y, p.z, kBlockSize, plain, raw);
+  } else if (usesEvolve(s)) {
+    double w;
+    const noise::NoiseTransform4 xf = octaveTransform4(s, o, p.time, &w);
+    alignas(64) double ws[kBlockSize];
+    std::fill(ws, ws + kBlockSize, w);
+    noise::evaluate4(basis4(s.basis), p.x, p.y, p.z, ws, kBlockSize, xf, raw);
+  } else {
+    noise::evaluate(s.basis, p.x, p.y, p.z, kBlockSize, octaveTransform(s, o, p.time), raw);
   }
-  switch (s.shape) {
-    case BasisShape::kSigned:
-      for (size_t i = 0; i < kBlockSize; ++i) n[i] = raw[i];
-      break;
-    case BasisShape::kAbs:
-      for (size_t i = 0; i < kBlockSize; ++i) n[i] = std::fabs(raw[i]);
-      break;
-    case BasisShape::kRidge:
-      for (size_t i = 0; i < kBlockSize; ++i) n[i] = 1.0 - std::fabs(raw[i]);
-      break;
-  }
+  shapeSamples(s.shape, raw, n, nullptr);
 }
 
 namespace {
@@ -159,6 +203,33 @@ void ridged(const FractalSpec& s, const BlockPositions& p, double* out) {
 
 }  // namespace
 
+void evaluateFbmGradient(const FractalSpec& s, const BlockPositions& p, double* value, double* const d[3]) {
+  const OctaveCount c = splitOctaves(s.octaves);
+  for (size_t i = 0; i < kBlockSize; ++i) value[i] = d[0][i] = d[1][i] = d[2][i] = 0.0;
+  alignas(64) float raw[kBlockSize], g[3][kBlockSize];
+  alignas(64) double n[kBlockSize], slope[kBlockSize];
+  for (int o = 0; o < c.full + (c.fraction > 0 ? 1 : 0); ++o) {
+    noise::NoiseTransform xf = octaveTransform(s, o, p.time);
+    if (usesEvolve(s)) {
+      double w;
+      const noise::NoiseTransform4 xf4 = octaveTransform4(s, o, p.time, &w);
+      alignas(64) double ws[kBlockSize];
+      alignas(64) float dw[kBlockSize];
+      std::fill(ws, ws + kBlockSize, w);
+      noise::evaluate4Gradient(basis4(s.basis), p.x, p.y, p.z, ws, kBlockSize, xf4, raw, g[0], g[1], g[2], dw);
+    } else {
+      noise::evaluateGradient(s.basis, p.x, p.y, p.z, kBlockSize, xf, raw, g[0], g[1], g[2]);
+    }
+    shapeSamples(s.shape, raw, n, slope);
+    const double w = fbmWeight(s, o) * (o == c.full ? c.fraction : 1.0);
+    for (size_t i = 0; i < kBlockSize; ++i) value[i] += w * n[i];
+    for (int a = 0; a < 3; ++a) {
+      const double k = w * xf.scale[a];  // chain rule: noise space to world space
+      for (size_t i = 0; i < kBlockSize; ++i) d[a][i] += k * slope[i] * g[a][i];
+    }
+  }
+}
+
 void evaluateFractal(FractalKind kind, const FractalSpec& spec, const BlockPositions& p, double* out) {
   switch (kind) {
     case FractalKind::kFbm: return fbm(spec, p, out);
@@ -172,7 +243,7 @@ void evaluateFractal(FractalKind kind, const FractalSpec& spec, const BlockPosit
 Interval shapedBasisRange(const FractalSpec& s) {
   Interval raw;
   if (s.cellular == CellularBasis::kNone) {
-    const double b = noise::basisBound(s.basis);
+    const double b = usesEvolve(s) ? noise::basisBound(basis4(s.basis)) : noise::basisBound(s.basis);
     raw = {-b, b};
   } else {
     noise::WorleyParams w;

@@ -36,6 +36,8 @@ struct FractalSpec {
   double H = 1;           ///< amplitude of octave i is lacunarity^(-H i) (multifractals; fBm with useH)
   bool useH = false;      ///< fBm: weights from H instead of gain
   double offset = 1;      ///< Musgrave's offset (multifractals)
+  double period[3] = {0, 0, 0};  ///< lattice cells of octave 0 after which it repeats (0: never)
+  double evolve = 0;      ///< lattice units per second along a 4th axis: noise that changes in place
   uint32_t seed = 0;
 };
 
@@ -50,6 +52,12 @@ Interval fractalRange(FractalKind kind, const FractalSpec& spec);
 /// The shaped basis of octave `o` (its frequency, shift and seed) at every point of the block;
 /// the building block of every kind above, exposed for tests.
 void evaluateOctave(const FractalSpec& spec, int o, const BlockPositions& p, double* n);
+
+/// fBm (gain or H weights, any shape) and its analytic world-space gradient d[0..2] on a block.
+void evaluateFbmGradient(const FractalSpec& spec, const BlockPositions& p, double* value, double* const d[3]);
+
+/// True when `spec` samples 4D noise (evolve set on a lattice basis).
+bool usesEvolve(const FractalSpec& spec);
 
 /// Interval of one shaped basis sample of `spec`.
 Interval shapedBasisRange(const FractalSpec& spec);

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "field/fractal.h"
+#include "field/fractal_params.h"
 #include "field/param_builders.h"
 #include "field/registry.h"
 
@@ -74,52 +75,6 @@ class WoodNode final : public FieldNode {
 
 // ---- parameters -------------------------------------------------------------------------------
 
-BasisShape parseShape(const std::string& s) {
-  return s == "abs" ? BasisShape::kAbs : s == "ridge" ? BasisShape::kRidge : BasisShape::kSigned;
-}
-
-/// Parameters every noise kind shares.
-std::vector<ParamSpec> latticeParams(double defaultFrequency) {
-  return {vec3Param("frequency", {defaultFrequency, defaultFrequency, defaultFrequency}, 0.0, 1e12,
-                    "lattice cells per world unit; one number or [fx, fy, fz]"),
-          vec3Param("shift", {0, 0, 0}, -1e15, 1e15, "translation in noise space (lattice units)"),
-          vec3Param("velocity", {0, 0, 0}, -1e9, 1e9, "world units per second the pattern moves (uses time t)"),
-          intParam("seed", 0, 0, 4294967295, "added to the recipe seed")};
-}
-
-ParamSpec basisParam() { return choiceParam("basis", "perlin", fractalBasisNames(), "noise summed per octave"); }
-ParamSpec shapeParam() {
-  return choiceParam("basis_mode", "signed", {"signed", "abs", "ridge"},
-                     "each octave's basis as n, |n| or 1 - |n| (ridges, slickrock)");
-}
-ParamSpec octavesParam(double def, double min) {
-  return floatParam("octaves", def, min, 30, "number of octaves; a fraction fades the last one in");
-}
-ParamSpec lacunarityParam() {
-  return floatParam("lacunarity", 2.0, 1.0, 16.0, "frequency ratio between octaves (octaves are shifted, so 2 is safe)");
-}
-ParamSpec hParam(double def) {
-  return floatParam("H", def, -2.0, 4.0, "fractal increment: octave i has amplitude lacunarity^(-H i)");
-}
-ParamSpec offsetParam(double def) { return floatParam("offset", def, -10.0, 10.0, "Musgrave's offset"); }
-
-/// The spec shared by every kind; `ctx` supplies the recipe seed.
-FractalSpec readSpec(const ParamValues& v, const BuildContext& ctx) {
-  FractalSpec s;
-  if (v.has("basis")) parseFractalBasis(v.string("basis"), &s);
-  if (v.has("basis_mode")) s.shape = parseShape(v.string("basis_mode"));
-  s.frequency = v.vec3("frequency");
-  s.shift = v.vec3("shift");
-  s.velocity = v.vec3("velocity");
-  s.seed = ctx.recipeSeed + static_cast<uint32_t>(v.integer("seed"));
-  if (v.has("octaves")) s.octaves = v.number("octaves");
-  if (v.has("lacunarity")) s.lacunarity = v.number("lacunarity");
-  if (v.has("gain")) s.gain = v.number("gain");
-  if (v.has("H")) s.H = v.number("H");
-  if (v.has("offset")) s.offset = v.number("offset");
-  return s;
-}
-
 std::string rangeText(Interval r) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "[%.6g, %.6g]", r.lo, r.hi);
@@ -139,9 +94,8 @@ NodeKind singleNoiseKind(std::string name, std::string doc, std::string range,
   k.params.push_back(choiceParam("mode", "signed", {"signed", "unsigned", "abs"},
                                  "signed: raw noise; unsigned: (noise + 1) / 2; abs: |noise|"));
   k.factory = [basis](const ParamValues& v, const BuildContext& ctx) {
-    FractalSpec s = readSpec(v, ctx);
-    s.basis = basis(v);
-    s.octaves = 1;
+    const Basis b = basis(v);
+    FractalSpec s = readSpec(v, ctx, &b);
     const std::string& mode = v.string("mode");
     s.shape = mode == "abs" ? BasisShape::kAbs : BasisShape::kSigned;
     return std::make_unique<FractalNode>(FractalKind::kFbm, s, mode == "unsigned" ? 0.5 : 1.0,

@@ -47,6 +47,7 @@ std::vector<NodeKind> buildRegistry() {
   registerCellularKinds(kinds);
   registerWarpKinds(kinds);
   registerFlameKinds(kinds);
+  registerVectorKinds(kinds);
   registerExprKind(kinds);
   return kinds;
 }

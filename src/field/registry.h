@@ -44,5 +44,6 @@ void registerNoiseKinds(std::vector<NodeKind>& kinds);
 void registerCellularKinds(std::vector<NodeKind>& kinds);
 void registerWarpKinds(std::vector<NodeKind>& kinds);
 void registerFlameKinds(std::vector<NodeKind>& kinds);
+void registerVectorKinds(std::vector<NodeKind>& kinds);
 
 }  // namespace vdbake::field

@@ -180,21 +180,35 @@ class RecipeBuilder {
     for (const auto& [key, value] : grids) {
       const std::string name(key.str());
       if (std::find(gridNames().begin(), gridNames().end(), name) == gridNames().end())
-        mRead.fail(key, "unknown grid `" + name + "`; grids are density, color, temperature, flame" +
+        mRead.fail(key, "unknown grid `" + name + "`; grids are density, color, temperature, flame, velocity, gradient" +
                             didYouMean(name, gridNames()));
       const auto& t = mRead.table(value, "grids." + name);
       GridSpec g;
       g.name = name;
-      g.kind = name == "color" ? GridKind::kColor : GridKind::kScalar;
+      g.kind = name == "color" ? GridKind::kColor
+               : name == "velocity" || name == "gradient" ? GridKind::kVector
+                                                         : GridKind::kScalar;
       const std::string ctx = "[grids." + name + "]";
       if (g.kind == GridKind::kColor) {
         mRead.checkKeys(t, {"field", "ramp", "interpolation", "mask", "threshold"}, ctx);
+      } else if (g.kind == GridKind::kVector) {
+        mRead.checkKeys(t, {"fields", "mask"}, ctx);
       } else {
         mRead.checkKeys(t, {"field", "threshold", "mask"}, ctx);
       }
-      const auto* f = t.get("field");
-      if (!f) mRead.fail(value, ctx + " needs field = \"<name of a field>\"");
-      g.field = resolveField(*f, names, "grids." + name + ".field");
+      if (g.kind == GridKind::kVector) {
+        const auto* f = t.get("fields");
+        const auto* arr = f ? f->as_array() : nullptr;
+        if (!arr || arr->size() != 3)
+          mRead.fail(f ? *f : value, ctx + " needs fields = [\"<x field>\", \"<y field>\", \"<z field>\"]");
+        for (int a = 0; a < 3; ++a)
+          g.vector[a] = resolveField(*arr->get(static_cast<size_t>(a)), names, "grids." + name + ".fields[" + std::to_string(a) + "]");
+        g.field = g.vector[0];
+      } else {
+        const auto* f = t.get("field");
+        if (!f) mRead.fail(value, ctx + " needs field = \"<name of a field>\"");
+        g.field = resolveField(*f, names, "grids." + name + ".field");
+      }
       if (const auto* th = t.get("threshold")) {
         g.hasThreshold = true;
         g.threshold = mRead.number(*th, "grids." + name + ".threshold", -1e30, 1e30);
@@ -301,7 +315,10 @@ class RecipeBuilder {
       nodes.push_back(buildNode(name, t, value, ctx));
     }
     std::vector<int> outputs;
-    for (const auto& g : mRecipe.grids) outputs.push_back(g.field);
+    for (const auto& g : mRecipe.grids) {
+      outputs.push_back(g.field);
+      if (g.kind == GridKind::kVector) outputs.insert(outputs.end(), g.vector + 1, g.vector + 3);
+    }
     try {
       mRecipe.program = std::make_shared<field::Program>(names, std::move(nodes), outputs);
     } catch (const field::CycleError& e) {
@@ -363,7 +380,7 @@ class RecipeBuilder {
 }  // namespace
 
 const std::vector<std::string>& gridNames() {
-  static const std::vector<std::string> names = {"density", "color", "temperature", "flame"};
+  static const std::vector<std::string> names = {"density", "color", "temperature", "flame", "velocity", "gradient"};
   return names;
 }
 

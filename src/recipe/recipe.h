@@ -30,12 +30,13 @@ struct Domain {
   }
 };
 
-enum class GridKind { kScalar, kColor };
+enum class GridKind { kScalar, kColor, kVector };
 
 struct GridSpec {
-  std::string name;  ///< density, color, temperature or flame
+  std::string name;  ///< density, color, temperature, flame (scalar/color); velocity, gradient (vector)
   GridKind kind = GridKind::kScalar;
-  int field = -1;    ///< program index of the field it samples
+  int field = -1;    ///< program index of the field it samples (vector grids: the x component)
+  int vector[3] = {-1, -1, -1};  ///< vector grids: the fields of the x, y, z components
   bool hasThreshold = false;
   double threshold = 0;   ///< voxels with value < threshold are inactive
   int mask = -1;          ///< index into Recipe::grids whose active voxels bound this grid's

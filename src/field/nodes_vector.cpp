@@ -1,0 +1,99 @@
+// Vector noise, one component per field: the analytic gradient of fBm, and curl noise (a
+// divergence-free velocity, the curl of three decorrelated fBm potentials). A `velocity` or
+// `gradient` grid takes the three component fields.
+
+#include "field/fractal.h"
+#include "field/fractal_params.h"
+#include "field/param_builders.h"
+#include "field/registry.h"
+
+namespace vdbake::field {
+namespace {
+
+/// Seed step between the three potentials of curl noise, so they are independent.
+constexpr uint32_t kPotentialSeedStep = 0x3c6ef372u;
+
+/// d fBm / d axis in world units, from the kernels' analytic gradients.
+class GradientNode final : public FieldNode {
+ public:
+  GradientNode(FractalSpec spec, int axis, double amplitude) : mSpec(spec), mAxis(axis), mAmplitude(amplitude) {}
+  void evaluate(const BlockContext& ctx, double* out) const override {
+    alignas(64) double value[kBlockSize], d[3][kBlockSize];
+    double* const grads[3] = {d[0], d[1], d[2]};
+    evaluateFbmGradient(mSpec, ctx.positions(), value, grads);
+    for (size_t i = 0; i < kBlockSize; ++i) out[i] = mAmplitude * d[mAxis][i];
+  }
+
+ private:
+  FractalSpec mSpec;
+  int mAxis;
+  double mAmplitude;
+};
+
+/// Component `axis` of curl(psi_0, psi_1, psi_2): e.g. x = d psi_2/dy - d psi_1/dz. Mixed
+/// partial derivatives commute, so the divergence of the three components is exactly zero.
+class CurlNode final : public FieldNode {
+ public:
+  CurlNode(FractalSpec spec, int axis, double amplitude) : mAxis(axis), mAmplitude(amplitude) {
+    // The component needs the potentials of the other two axes.
+    const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+    mPlus = spec;  // d psi_b / d axis_a
+    mPlus.seed = spec.seed + kPotentialSeedStep * static_cast<uint32_t>(b + 1);
+    mMinus = spec;  // d psi_a / d axis_b
+    mMinus.seed = spec.seed + kPotentialSeedStep * static_cast<uint32_t>(a + 1);
+    mAxisA = a;
+    mAxisB = b;
+  }
+  void evaluate(const BlockContext& ctx, double* out) const override {
+    alignas(64) double value[kBlockSize], dp[3][kBlockSize], dm[3][kBlockSize];
+    double* const gp[3] = {dp[0], dp[1], dp[2]};
+    double* const gm[3] = {dm[0], dm[1], dm[2]};
+    evaluateFbmGradient(mPlus, ctx.positions(), value, gp);
+    evaluateFbmGradient(mMinus, ctx.positions(), value, gm);
+    for (size_t i = 0; i < kBlockSize; ++i) out[i] = mAmplitude * (dp[mAxisA][i] - dm[mAxisB][i]);
+  }
+
+ private:
+  FractalSpec mPlus, mMinus;
+  int mAxis, mAxisA = 0, mAxisB = 0;
+  double mAmplitude;
+};
+
+std::vector<ParamSpec> vectorParams() {
+  std::vector<ParamSpec> p = {
+      choiceParam("basis", "perlin", {"perlin", "simplex", "value_linear", "value_cubic"},
+                  "noise with an analytic gradient"),
+      choiceParam("component", "x", {"x", "y", "z"}, "which component this field is")};
+  for (auto& l : latticeParams(2.0)) p.push_back(l);
+  p.push_back(octavesParam(3, 0));
+  p.push_back(lacunarityParam());
+  p.push_back(floatParam("gain", 0.5, 0.0, 2.0, "amplitude ratio between octaves"));
+  p.push_back(floatParam("amplitude", 1.0, -1e12, 1e12, "scale of the output"));
+  return p;
+}
+
+template <typename NodeT>
+NodeKind vectorKind(const char* name, const char* doc, const char* range) {
+  NodeKind k;
+  k.name = name;
+  k.doc = doc;
+  k.range = range;
+  k.params = vectorParams();
+  k.factory = [](const ParamValues& v, const BuildContext& ctx) -> FieldNodePtr {
+    return std::make_unique<NodeT>(readSpec(v, ctx), axisIndex(v.string("component")), v.number("amplitude"));
+  };
+  return k;
+}
+
+}  // namespace
+
+void registerVectorKinds(std::vector<NodeKind>& kinds) {
+  kinds.push_back(vectorKind<GradientNode>(
+      "noise_gradient", "One component of the analytic world-space gradient of fBm (not finite differences).",
+      "|d| <= amplitude * sum_i w_i L f_i, L the basis Lipschitz constant, f_i the octave frequency"));
+  kinds.push_back(vectorKind<CurlNode>(
+      "curl_noise", "One component of curl noise: the curl of three independent fBm potentials, divergence-free.",
+      "|c| <= 2 * amplitude * sum_i w_i L f_i (two gradient terms)"));
+}
+
+}  // namespace vdbake::field
