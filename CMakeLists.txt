@@ -47,6 +47,7 @@ add_library(vdbake_core STATIC
   src/field/expr_lexer.cpp
   src/field/expr_parser.cpp
   src/field/expr_node.cpp
+  src/field/expr_bounds.cpp
   src/field/nodes_noise.cpp
   src/field/fractal.cpp
   src/field/fractal_params.cpp
@@ -59,6 +60,7 @@ add_library(vdbake_core STATIC
   src/field/color_ramp.cpp
   src/field/blackbody.cpp
   src/recipe/toml_util.cpp
+  src/bake/culling.cpp
   src/recipe/overrides.cpp
   src/recipe/recipe.cpp
   src/recipe/suggest.cpp

@@ -69,8 +69,9 @@ PIXEL_DIFF = 0.04
 # Same bake at 96 px / 8 spp, 160 / 16, 256 / 16, 256 / 64: glowing 0.102-0.103, hue
 # 35.5-35.7. Frame 1: 0.109. Frames 12 and 31 (seed 7): 0.082, 0.080. voxel_size 0.02 /
 # 0.04: 0.059 / 0.070 (the camera frames a larger bounding box). --kelvin 2000 / 3000:
-# 0.057 / 0.130, hue 30.7 / 36.7; --flame-strength 5: 0.047, hue 27.6; --density 3:
-# 0.107. Cases that must fail measured:
+# 0.057 / 0.130, hue 30.7 / 36.7; --flame-strength 5: 0.047, hue 27.6; --density 3 / 10:
+# 0.107 / 0.099, hue 32.3 / 27.2; --density 0: 0.096, hue 38.5 (emission ignores
+# density). Cases that must fail measured:
 #   --no-emission (same smoke, no blackbody)          glowing 0.000
 #   density-only bake (flame.toml minus the flame and temperature grids), at the fire
 #   defaults and at albedo 0.8 / density 10           glowing 0.000
@@ -79,9 +80,9 @@ PIXEL_DIFF = 0.04
 #   --kelvin 1200 --flame-strength 100 (deep red)     glowing 0.007, hue 23.9
 #   --kelvin 8000 --flame-strength 1 (dim, pale)      glowing 0.009
 #   --density 0 --no-emission (empty picture)         volume pixels 0.000
-# So the glow minimum sits at half the lowest passing variant and 3x the highest
-# failing control, a third of what the test measures; the hue window leaves 12 degrees
-# below and 21 above everything that passed (27.6-38.5). Not caught: a temperature grid
+# So the glow minimum sits at 0.6x the lowest passing variant (0.047) and 3x the highest
+# failing control (0.009), under a third of what the test measures; the hue window leaves 12 degrees
+# below and 21 above everything that passed (27.2-38.5). Not caught: a temperature grid
 # that fails to reach the shader. Cycles then uses --kelvin everywhere, which still looks
 # like fire: with Temperature Attribute set to a missing name it measured glowing 0.144,
 # hue 49.0, a pass.
@@ -103,8 +104,8 @@ def parse_args():
     p.add_argument("--density", type=float,
                    help="multiplier on the density grid (1 = grid value per metre). Default "
                         "10, which makes a 2 m block read as solid stone with soft edges; 1 "
-                        "for a fire (a file with flame/temperature grids), so the smoke "
-                        "does not bury the glow")
+                        "for a fire (a file with flame/temperature grids), where more "
+                        "smoke makes the glow duller and redder")
     p.add_argument("--kelvin", type=float, default=2500.0,
                    help="colour temperature in K of a temperature grid value of 1.0 "
                         "(Blender multiplies the grid by the Temperature socket)")

@@ -8,7 +8,9 @@ add_executable(core_tests
   recipe_test.cpp
   nodes_test.cpp
   fractal_test.cpp
+  bounds_test.cpp
   worley_test.cpp
+  expr_bounds_test.cpp
 )
 target_compile_options(core_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(core_tests PRIVATE vdbake_core GTest::gtest_main)
@@ -24,6 +26,7 @@ gtest_discover_tests(expr_tests DISCOVERY_TIMEOUT 60)
 add_executable(bake_tests bake_test.cpp)
 target_compile_options(bake_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(bake_tests PRIVATE vdbake_vdb GTest::gtest_main)
+target_compile_definitions(bake_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(bake_tests DISCOVERY_TIMEOUT 60)
 
 # The command line end to end: exit codes, messages, files left behind.
@@ -52,3 +55,9 @@ endif()
 add_test(NAME blender_render_flame COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_flame.sh
   $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
 set_tests_properties(blender_render_flame PROPERTIES TIMEOUT 900 LABELS blender)
+
+# Every gallery recipe baked coarse, density and color sliced, compared with tests/golden/
+# (tests/golden_slices.sh ... --update rewrites the references after a deliberate change).
+add_test(NAME golden_slices COMMAND ${CMAKE_SOURCE_DIR}/tests/golden_slices.sh $<TARGET_FILE:vdbake>
+  ${CMAKE_SOURCE_DIR})
+set_tests_properties(golden_slices PROPERTIES TIMEOUT 120)

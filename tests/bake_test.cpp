@@ -294,6 +294,41 @@ field = "n"
   EXPECT_LT(step67, 3.0f * step12);
 }
 
+/// Voxel-for-voxel equality of two bakes' grids.
+void expectSameGrids(const BakeResult& a, const BakeResult& b, const std::string& what) {
+  ASSERT_EQ(a.grids.size(), b.grids.size()) << what;
+  for (size_t g = 0; g < a.grids.size(); ++g) {
+    if (auto fa = openvdb::gridConstPtrCast<openvdb::FloatGrid>(a.grids[g])) {
+      EXPECT_TRUE(sameVoxels(*fa, *openvdb::gridConstPtrCast<openvdb::FloatGrid>(b.grids[g]))) << what << " " << fa->getName();
+    } else {
+      auto va = openvdb::gridConstPtrCast<openvdb::Vec3SGrid>(a.grids[g]);
+      EXPECT_TRUE(sameVoxels(*va, *openvdb::gridConstPtrCast<openvdb::Vec3SGrid>(b.grids[g]))) << what << " " << va->getName();
+    }
+  }
+}
+
+TEST_F(Bake, CulledBakeEqualsDenseBakeForEveryBundledRecipe) {
+  size_t recipes = 0;
+  uint64_t culled = 0;
+  for (const auto& dir : {std::string(VDBAKE_SOURCE_DIR) + "/recipes", std::string(VDBAKE_SOURCE_DIR) + "/recipes/gallery"}) {
+    if (!std::filesystem::is_directory(dir)) continue;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      if (entry.path().extension() != ".toml") continue;
+      // Coarse, so the suite stays fast; culling decisions happen at every resolution alike.
+      const Recipe r = loadRecipe(entry.path().string(), {"domain.resolution=48"});
+      BakeOptions dense, culledOptions;
+      dense.cull = false;
+      dense.frame = culledOptions.frame = r.animation.first;
+      const BakeResult a = bake(r, culledOptions), b = bake(r, dense);
+      expectSameGrids(a, b, entry.path().filename().string());
+      culled += a.stats.cull.leavesTotal - a.stats.cull.leavesKept;
+      ++recipes;
+    }
+  }
+  EXPECT_GE(recipes, 6u);
+  EXPECT_GT(culled, 0u);  // the comparison means something: some recipe did cull
+}
+
 TEST_F(Bake, SliceSamplesTheGridPlane) {
   const Recipe r = parseRecipe(kMarble, "m.toml", {});
   const BakeResult res = bake(r, {});

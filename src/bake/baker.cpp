@@ -12,6 +12,7 @@
 #include <memory>
 #include <openvdb/tools/Prune.h>
 
+#include "bake/culling.h"
 #include "bake/progress.h"
 #include "field/program.h"
 
@@ -52,7 +53,7 @@ class Baker {
         mLoopFade = (mTime - a.timeOf(a.first)) / mLoopPeriod;
       }
     }
-    for (int a = 0; a < 3; ++a) mLeafDims[a] = (mDomain.dims[a] + kBlockDim - 1) / kBlockDim;
+    leafDims(mDomain, mLeafDims);
     for (const GridSpec& g : recipe.grids) {
       mChannelStart.push_back(mChannelField.size());
       if (g.kind == GridKind::kVector) mChannelField.insert(mChannelField.end(), g.vector, g.vector + 3);
@@ -64,14 +65,11 @@ class Baker {
         if ((recipe.grids[g].mask < 0) == (pass == 0)) mGridOrder.push_back(static_cast<int>(g));
   }
 
-  uint64_t leafCount() const {
-    return static_cast<uint64_t>(mLeafDims[0]) * static_cast<uint64_t>(mLeafDims[1]) *
-           static_cast<uint64_t>(mLeafDims[2]);
-  }
-
   BakeResult run(const BakeOptions& options) {
     const auto start = std::chrono::steady_clock::now();
-    const uint64_t leaves = leafCount();
+    const LeafPlan plan = planLeaves(mRecipe, {mTime, mLoopPeriod}, options.cull);
+    const uint64_t leaves = plan.leaves.size();
+    if (options.progress) options.progress->setTotal(leaves);
     LeafSlots slots;
     slots.scalar.resize(leaves * mRecipe.grids.size());
     slots.color.resize(leaves * mRecipe.grids.size());
@@ -81,7 +79,7 @@ class Baker {
       LeafScratch& s = scratch.local();
       uint64_t bad = 0;
       for (uint64_t i = range.begin(); i != range.end(); ++i) {
-        bakeLeaf(i, s, bad, slots);
+        bakeLeaf(plan.leaves[i], i, leaves, s, bad, slots);
         if (options.progress) options.progress->advance();
       }
       if (bad) nonFinite.fetch_add(bad, std::memory_order_relaxed);
@@ -93,13 +91,15 @@ class Baker {
     arena.execute([&] { tbb::parallel_for(tbb::blocked_range<uint64_t>(0, leaves, 16), body); });
 
     const auto evaluated = std::chrono::steady_clock::now();
-    BakeResult result = assemble(slots, options);
+    BakeResult result = assemble(slots, leaves, options);
     const auto end = std::chrono::steady_clock::now();
     result.stats.seconds = std::chrono::duration<double>(end - start).count();
     result.stats.evaluateSeconds = std::chrono::duration<double>(evaluated - start).count();
     result.stats.assembleSeconds = std::chrono::duration<double>(end - evaluated).count();
-    result.stats.voxelsEvaluated = mDomain.voxelCount();
+    result.stats.domainVoxels = mDomain.voxelCount();
+    result.stats.voxelsEvaluated = leaves * kBlockSize;
     result.stats.leavesEvaluated = leaves;
+    result.stats.cull = plan.stats;
     result.stats.nonFinite = nonFinite.load();
     return result;
   }
@@ -137,7 +137,10 @@ class Baker {
     }
   }
 
-  void bakeLeaf(uint64_t index, LeafScratch& scratch, uint64_t& nonFinite, LeafSlots& slots) const {
+  /// Evaluates leaf `index` (x fastest over the domain's leaves) into slot `slot` of `slots`
+  /// (`slotCount` slots per grid).
+  void bakeLeaf(uint64_t index, uint64_t slot, uint64_t slotCount, LeafScratch& scratch, uint64_t& nonFinite,
+                LeafSlots& slots) const {
     const int64_t lx = static_cast<int64_t>(index % static_cast<uint64_t>(mLeafDims[0]));
     const int64_t ly = static_cast<int64_t>(index / static_cast<uint64_t>(mLeafDims[0]) % static_cast<uint64_t>(mLeafDims[1]));
     const int64_t lz = static_cast<int64_t>(index / static_cast<uint64_t>(mLeafDims[0] * mLeafDims[1]));
@@ -156,7 +159,6 @@ class Baker {
     }
     sampleChannels(pos, scratch);
 
-    const uint64_t leaves = leafCount();
     std::vector<LeafMask>& active = scratch.active;
     active.resize(mRecipe.grids.size());
     alignas(64) float values[3][kBlockSize];
@@ -177,7 +179,7 @@ class Baker {
         float* data = leaf->buffer().data();
         for (size_t i = 0; i < kBlockSize; ++i) data[i] = on(i) ? values[0][i] : 0.0f;
         leaf->setValueMask(mask);
-        slots.scalar[g * leaves + index] = std::move(leaf);
+        slots.scalar[g * slotCount + slot] = std::move(leaf);
         continue;
       }
       auto leaf = std::make_unique<ColorLeaf>(origin, openvdb::Vec3s(0.0f), false);
@@ -193,13 +195,12 @@ class Baker {
         }
       }
       leaf->setValueMask(mask);
-      slots.color[g * leaves + index] = std::move(leaf);
+      slots.color[g * slotCount + slot] = std::move(leaf);
     }
   }
 
   /// Attaches the leaves in slot order (deterministic), then collapses constant regions to tiles.
-  BakeResult assemble(LeafSlots& slots, const BakeOptions& options) const {
-    const uint64_t leaves = leafCount();
+  BakeResult assemble(LeafSlots& slots, uint64_t leaves, const BakeOptions& options) const {
     BakeResult result;
     const auto transform = domainTransform(mDomain);
     for (size_t g = 0; g < mRecipe.grids.size(); ++g) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <openvdb/openvdb.h>
 
+#include "bake/culling.h"
 #include "recipe/recipe.h"
 
 namespace vdbake {
@@ -15,6 +16,7 @@ struct BakeOptions {
   int threads = 0;       ///< 0: all cores
   bool half = false;     ///< mark float grids to be saved as half
   int64_t frame = 0;     ///< frame of an animated recipe (its time is frame / fps)
+  bool cull = true;      ///< skip leaves the bounds prove empty (false: evaluate every leaf)
   Progress* progress = nullptr;
 };
 
@@ -22,8 +24,10 @@ struct BakeStats {
   double seconds = 0;            ///< evaluation and assembly, no file output
   double evaluateSeconds = 0;    ///< the parallel leaf loop: fields, thresholds, leaf buffers
   double assembleSeconds = 0;    ///< attaching leaves to trees and pruning
-  uint64_t voxelsEvaluated = 0;  ///< domain voxels the program ran on
+  uint64_t domainVoxels = 0;     ///< voxels of the domain
+  uint64_t voxelsEvaluated = 0;  ///< voxels the program ran on (whole leaves)
   uint64_t leavesEvaluated = 0;
+  CullStats cull;                ///< what the bounds pass skipped
   uint64_t nonFinite = 0;        ///< NaN/Inf field values replaced by 0 (policy: never in a grid)
 };
 

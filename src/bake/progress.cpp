@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace vdbake {
@@ -40,12 +41,13 @@ void Progress::run() {
 void Progress::print(bool final) {
   mShown = true;
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - mStart).count();
-  const uint64_t done = final ? mTotal : mDone.load(std::memory_order_relaxed);
-  const double pct = mTotal ? 100.0 * static_cast<double>(done) / static_cast<double>(mTotal) : 100.0;
-  const double eta = done ? secs * static_cast<double>(mTotal - done) / static_cast<double>(done) : 0.0;
+  const uint64_t total = mTotal.load(std::memory_order_relaxed);
+  const uint64_t done = final ? total : std::min(total, mDone.load(std::memory_order_relaxed));
+  const double pct = total ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0;
+  const double eta = done ? secs * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
   std::fprintf(stderr, "%s%s %5.1f%%  %llu/%llu leaves  %.1fs elapsed  ~%.1fs left%s",
                mTerminal ? "\r" : "", mLabel.c_str(), pct, static_cast<unsigned long long>(done),
-               static_cast<unsigned long long>(mTotal), secs, eta,
+               static_cast<unsigned long long>(total), secs, eta,
                mTerminal && !final ? "   " : "\n");
   std::fflush(stderr);
 }

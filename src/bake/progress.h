@@ -20,6 +20,8 @@ class Progress {
   Progress& operator=(const Progress&) = delete;
 
   void advance(uint64_t n = 1) { mDone.fetch_add(n, std::memory_order_relaxed); }
+  /// The amount of work once known (culling decides how many leaves are left).
+  void setTotal(uint64_t total) { mTotal.store(total, std::memory_order_relaxed); }
   /// Stops the reporter; clears the line if one was shown.
   void finish();
 
@@ -28,7 +30,7 @@ class Progress {
   void print(bool final);
 
   std::string mLabel;
-  uint64_t mTotal;
+  std::atomic<uint64_t> mTotal;
   std::atomic<uint64_t> mDone{0};
   std::chrono::steady_clock::time_point mStart;
   bool mStop = false;

@@ -1,5 +1,6 @@
 // vdbake bake: recipe -> sparse VDB grids + preview slices.
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -24,6 +25,9 @@ struct BakeArgs {
   bool force = false;
   std::string maxMemory;
   std::string frames;
+  bool stats = false;
+  bool dryRun = false;
+  bool noCull = false;
 };
 
 void refuseIfTooLarge(const Recipe& recipe, const BakeArgs& args) {
@@ -41,15 +45,46 @@ void refuseIfTooLarge(const Recipe& recipe, const BakeArgs& args) {
                     std::to_string(need / (uint64_t{1} << 30) + 1) + "G) to try anyway");
 }
 
+void printCullStats(const CullStats& c) {
+  std::printf("  culling: %llu of %llu leaves evaluated (%.1f%% of the domain's voxels skipped)\n",
+              static_cast<unsigned long long>(c.leavesKept), static_cast<unsigned long long>(c.leavesTotal),
+              c.leavesTotal ? 100.0 * (1.0 - static_cast<double>(c.leavesKept) / static_cast<double>(c.leavesTotal)) : 0.0);
+  for (int l = 0; l < kCullLevels; ++l)
+    std::printf("    level %d (%lld^3 voxel nodes): %llu bounded, %llu proven empty\n", l,
+                static_cast<long long>(kCullNodeVoxels[l]), static_cast<unsigned long long>(c.tested[l]),
+                static_cast<unsigned long long>(c.culled[l]));
+}
+
+/// --dry-run: what the bounds pass alone says, before any voxel is evaluated.
+void printDryRun(const Recipe& recipe, const LeafPlan& plan, bool half) {
+  const double leafVoxels = 512.0;
+  const double activeBound = std::min(static_cast<double>(plan.stats.leavesKept) * leafVoxels,
+                                      static_cast<double>(recipe.domain.voxelCount()));
+  double memory = 0, file = 0;
+  for (const auto& g : recipe.grids) {
+    const double bytes = g.kind == GridKind::kScalar ? 4.0 : 12.0;
+    memory += static_cast<double>(plan.stats.leavesKept) * (leafVoxels * bytes + 112.0);
+    file += activeBound * bytes * (half ? 0.5 : 1.0);
+  }
+  std::printf("dry run of %s: %lld x %lld x %lld voxels; the bounds leave %llu of %llu leaves\n", recipe.name.c_str(),
+              static_cast<long long>(recipe.domain.dims[0]), static_cast<long long>(recipe.domain.dims[1]),
+              static_cast<long long>(recipe.domain.dims[2]), static_cast<unsigned long long>(plan.stats.leavesKept),
+              static_cast<unsigned long long>(plan.stats.leavesTotal));
+  std::printf("  active voxels <= %.0f per grid, memory <= %s, file <= %s before compression\n", activeBound,
+              formatBytes(memory).c_str(), formatBytes(file).c_str());
+  printCullStats(plan.stats);
+}
+
 void printSummary(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
-                  const WriteStats& written) {
+                  const WriteStats& written, bool stats) {
   const BakeStats& s = result.stats;
   std::printf("baked %s: %lld x %lld x %lld voxels (voxel size %g) in %.3f s, %.1f Mvox/s\n",
               recipe.name.c_str(), static_cast<long long>(recipe.domain.dims[0]),
               static_cast<long long>(recipe.domain.dims[1]), static_cast<long long>(recipe.domain.dims[2]),
               recipe.domain.voxelSize, s.seconds,
-              s.seconds > 0 ? static_cast<double>(s.voxelsEvaluated) / s.seconds * 1e-6 : 0.0);
+              s.seconds > 0 ? static_cast<double>(s.domainVoxels) / s.seconds * 1e-6 : 0.0);
   std::printf("  time: %.3f s evaluating leaves, %.3f s assembling trees\n", s.evaluateSeconds, s.assembleSeconds);
+  if (stats) printCullStats(s.cull);
   for (const auto& g : result.grids)
     std::printf("  grid %-12s %-6s %12llu active voxels  %10s in memory\n", g->getName().c_str(),
                 g->valueType().c_str(), static_cast<unsigned long long>(g->activeVoxelCount()),
@@ -90,9 +125,17 @@ std::vector<int64_t> framesToBake(const Recipe& recipe, const std::string& arg) 
 int runBake(const BakeArgs& args) {
   const Recipe recipe = loadRecipe(args.recipe, args.sets);
   const std::vector<int64_t> frames = framesToBake(recipe, args.frames);
+  const bool half = args.half || recipe.half;
+  if (args.dryRun) {
+    for (int64_t frame : frames) {
+      const Animation& a = recipe.animation;
+      const BakeTime when{a.enabled ? a.timeOf(frame) : 0.0, a.enabled && a.loop ? a.period() : 0.0};
+      printDryRun(recipe, planLeaves(recipe, when, !args.noCull), half);
+    }
+    return kExitOk;
+  }
   refuseIfTooLarge(recipe, args);
   makeDirectories(args.outDir);
-  const bool half = args.half || recipe.half;
   const std::string key = bakeKey(recipe, half);
   const uint64_t leaves = static_cast<uint64_t>((recipe.domain.dims[0] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[1] + 7) / 8) *
@@ -107,12 +150,13 @@ int runBake(const BakeArgs& args) {
     options.threads = args.threads;
     options.half = half;
     options.frame = frame;
+    options.cull = !args.noCull;
     Progress progress("baking " + recipe.name, leaves);
     options.progress = &progress;
     const BakeResult result = bake(recipe, options);
     progress.finish();
     const WriteStats written = writeBakeOutputs(recipe, result, paths, key, half, frame);
-    printSummary(recipe, result, paths, written);
+    printSummary(recipe, result, paths, written, args.stats);
   }
   return kExitOk;
 }
@@ -128,6 +172,9 @@ Command addBakeCommand(CLI::App& app) {
   cmd->add_option("--set", args->sets, "Override a recipe value: --set fields.turb.octaves=4 (repeatable)");
   cmd->add_flag("--half", args->half, "Store float grids as half floats (half the file; Cycles renders half anyway)");
   cmd->add_flag("--force", args->force, "Bake even when the outputs are up to date");
+  cmd->add_flag("--stats", args->stats, "Report how much the bounds pass culled at each level");
+  cmd->add_flag("--dry-run", args->dryRun, "Estimate active voxels, memory and file size from the bounds alone; bake nothing");
+  cmd->add_flag("--no-cull", args->noCull, "Evaluate every leaf of the domain (the dense bake; same voxels, slower)");
   cmd->add_option("--frames", args->frames, "Bake these frames of an animated recipe: 12 or 10-20");
   cmd->add_option("--max-memory", args->maxMemory, "Memory the bake may use (default 80% of RAM), e.g. 16G");
   return {cmd, [args]() { return runBake(*args); }};

@@ -7,6 +7,7 @@
 #include <map>
 #include <tuple>
 
+#include "field/expr_bounds.h"
 #include "field/expr_parser.h"
 
 namespace vdbake::field {
@@ -303,10 +304,49 @@ Program buildProgram(const ValueGraph& g, int root) {
   return program;
 }
 
+/// The program as the interval evaluator reads it: constants by value, time as an operand.
+ExprBoundsProgram boundsProgramOf(const Program& program) {
+  using BoundsKind = ExprBoundsOperand::Kind;
+  auto operand = [&](const Operand& o) {
+    ExprBoundsOperand b;
+    b.index = o.index;
+    switch (o.kind) {
+      case Operand::Kind::kPosition: b.kind = BoundsKind::kPosition; break;
+      case Operand::Kind::kField: b.kind = BoundsKind::kField; break;
+      case Operand::Kind::kConstant:
+        b.kind = BoundsKind::kConstant;
+        b.value = program.constants[static_cast<size_t>(o.index) * kBlockSize];
+        break;
+      case Operand::Kind::kRegister: b.kind = BoundsKind::kRegister; break;
+    }
+    return b;
+  };
+  ExprBoundsProgram out;
+  out.registerCount = program.registerCount;
+  for (const Instr& instr : program.instrs) {
+    ExprBoundsStep step;
+    step.copy = instr.kind != Instr::Kind::kApply;
+    step.op = instr.op;
+    step.dst = instr.dst == Instr::kOutput ? -1 : instr.dst;
+    if (instr.kind == Instr::Kind::kFillTime) step.args[0].kind = BoundsKind::kTime;
+    if (instr.kind == Instr::Kind::kCopy) step.args[0] = operand(instr.args[0]);
+    if (instr.kind == Instr::Kind::kApply) {
+      for (int i = 0; i < exprOpArity(instr.op); ++i) step.args[i] = operand(instr.args[i]);
+    }
+    out.steps.push_back(step);
+  }
+  return out;
+}
+
 class ExprNode final : public FieldNode {
  public:
-  explicit ExprNode(Program program) : mProgram(std::move(program)) {
+  explicit ExprNode(Program program)
+      : mProgram(std::move(program)), mBoundsProgram(boundsProgramOf(mProgram)) {
     mDependencies = mProgram.fields;
+  }
+
+  Interval bounds(const BoundsContext& box) const override {
+    return exprProgramBounds(mBoundsProgram, box);
   }
 
   void evaluate(const BlockContext& ctx, double* out) const override {
@@ -352,6 +392,7 @@ class ExprNode final : public FieldNode {
   }
 
   Program mProgram;
+  ExprBoundsProgram mBoundsProgram;
 };
 
 }  // namespace

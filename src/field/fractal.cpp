@@ -51,17 +51,24 @@ noise::NoiseTransform4 octaveTransform4(const FractalSpec& s, int o, double time
 
 noise::Basis4 basis4(noise::Basis b) { return b == noise::Basis::kSimplex ? noise::Basis4::kSimplex : noise::Basis4::kPerlin; }
 
-/// Applies the basis shape to raw samples; `slope` (if given) gets d shape / d raw.
+/// Applies the basis shape to raw samples; `slope` (if given) gets d shape / d raw. One loop
+/// per shape, so each vectorises (a switch per element cost more than the Perlin kernel).
 void shapeSamples(BasisShape shape, const float* raw, double* n, double* slope) {
-  for (size_t i = 0; i < kBlockSize; ++i) {
-    const double r = raw[i];
-    const double sign = r < 0 ? -1.0 : 1.0;
-    switch (shape) {
-      case BasisShape::kSigned: n[i] = r; break;
-      case BasisShape::kAbs: n[i] = std::fabs(r); break;
-      case BasisShape::kRidge: n[i] = 1.0 - std::fabs(r); break;
-    }
-    if (slope) slope[i] = shape == BasisShape::kSigned ? 1.0 : shape == BasisShape::kAbs ? sign : -sign;
+  switch (shape) {
+    case BasisShape::kSigned:
+      for (size_t i = 0; i < kBlockSize; ++i) n[i] = raw[i];
+      if (slope) std::fill(slope, slope + kBlockSize, 1.0);
+      return;
+    case BasisShape::kAbs:
+      for (size_t i = 0; i < kBlockSize; ++i) n[i] = std::fabs(static_cast<double>(raw[i]));
+      if (slope)
+        for (size_t i = 0; i < kBlockSize; ++i) slope[i] = raw[i] < 0 ? -1.0 : 1.0;
+      return;
+    case BasisShape::kRidge:
+      for (size_t i = 0; i < kBlockSize; ++i) n[i] = 1.0 - std::fabs(static_cast<double>(raw[i]));
+      if (slope)
+        for (size_t i = 0; i < kBlockSize; ++i) slope[i] = raw[i] < 0 ? 1.0 : -1.0;
+      return;
   }
 }
 

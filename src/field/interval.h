@@ -2,6 +2,8 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace vdbake::field {
 
@@ -9,6 +11,10 @@ struct Interval {
   double lo = 0;
   double hi = 0;
   static Interval point(double v) { return {v, v}; }
+  /// No knowledge: every value possible.
+  static Interval everything() {
+    return {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  }
   bool contains(double v) const { return v >= lo && v <= hi; }
 };
 
@@ -27,6 +33,19 @@ inline Interval absolute(Interval a) {
   if (a.lo >= 0) return a;
   if (a.hi <= 0) return {-a.hi, -a.lo};
   return {0, std::max(-a.lo, a.hi)};
+}
+/// sin over [a.lo, a.hi]: exact, from where the extrema at pi/2 + k pi fall.
+inline Interval sinInterval(Interval a) {
+  constexpr double kPi = 3.14159265358979323846;
+  if (!(a.hi - a.lo < 2 * kPi)) return {-1, 1};  // also catches infinite or NaN ends
+  double lo = std::min(std::sin(a.lo), std::sin(a.hi)), hi = std::max(std::sin(a.lo), std::sin(a.hi));
+  // The first maximum (pi/2 + 2k pi) and minimum (-pi/2 + 2k pi) at or after a.lo.
+  const double maxAt = kPi / 2 + 2 * kPi * std::ceil((a.lo - kPi / 2) / (2 * kPi));
+  const double minAt = -kPi / 2 + 2 * kPi * std::ceil((a.lo + kPi / 2) / (2 * kPi));
+  if (maxAt <= a.hi) hi = 1;
+  if (minAt <= a.hi) lo = -1;
+  // Rounding of the extremum positions must not lose an extremum just inside the interval.
+  return {std::max(-1.0, lo - 1e-12), std::min(1.0, hi + 1e-12)};
 }
 inline Interval square(Interval a) {
   const Interval m = absolute(a);

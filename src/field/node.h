@@ -5,10 +5,20 @@
 #include <vector>
 
 #include "field/block.h"
+#include "field/interval.h"
 
 namespace vdbake::field {
 
 class Program;
+
+/// An axis-aligned world box (and a moment) over which a node bounds its output.
+struct BoundsContext {
+  double lo[3];
+  double hi[3];
+  double time = 0;
+  /// Intervals of the fields this node depends on over the same box, by program index.
+  const Interval* fields = nullptr;
+};
 
 class FieldNode {
  public:
@@ -23,6 +33,9 @@ class FieldNode {
   const std::vector<int>& remoteDependencies() const { return mRemoteDependencies; }
   /// Called once, when the Program holding every node exists (and stays where it is).
   virtual void link(const Program&) {}
+  /// A conservative interval holding every value the node takes inside the box: no sample in
+  /// the box may fall outside it (tests check this). The default knows nothing.
+  virtual Interval bounds(const BoundsContext&) const { return Interval::everything(); }
 
  protected:
   std::vector<int> mDependencies;

@@ -39,6 +39,10 @@ class WorleyNode final : public FieldNode {
     noise::evaluateWorley(mParams, p.x, p.y, p.z, kBlockSize, mTransform, values);
     for (size_t i = 0; i < kBlockSize; ++i) out[i] = values[i];
   }
+  Interval bounds(const BoundsContext&) const override {
+    const noise::WorleyRange r = noise::worleyOutputRange(mParams);
+    return {r.lo, r.hi};
+  }
 
  private:
   WorleyParams mParams;
@@ -73,6 +77,13 @@ class WorleyFractalNode final : public FieldNode {
       weight *= mGain;
     }
   }
+  Interval bounds(const BoundsContext&) const override {
+    const noise::WorleyRange r = noise::worleyOutputRange(mParams);
+    Interval sum = Interval::point(0);
+    double weight = mScale;
+    for (int o = 0; o < mOctaves; ++o, weight *= mGain) sum = sum + Interval{r.lo, r.hi} * weight;
+    return sum;
+  }
 
  private:
   LatticeSettings mLattice;
@@ -96,7 +107,7 @@ constexpr const char* kWorleyRange =
 std::vector<ParamSpec> latticeParams() {
   return {vec3Param("frequency", {4, 4, 4}, 0.0, 1e12,
                     "cells per world unit; one number or [fx, fy, fz]"),
-          vec3Param("offset", {0, 0, 0}, -1e15, 1e15, "shift in noise space (cells)"),
+          vec3Param("shift", {0, 0, 0}, -1e15, 1e15, "translation in noise space (cells)"),
           intParam("seed", 0, 0, 4294967295, "added to the recipe seed")};
 }
 
@@ -127,7 +138,7 @@ std::vector<ParamSpec> cellParams() {
 LatticeSettings readLattice(const ParamValues& v, const BuildContext& ctx) {
   LatticeSettings s;
   s.frequency = v.vec3("frequency");
-  s.offset = v.vec3("offset");
+  s.offset = v.vec3("shift");
   s.seed = ctx.recipeSeed + static_cast<uint32_t>(v.integer("seed"));
   return s;
 }

@@ -55,16 +55,38 @@ class FlameNode final : public FieldNode {
       const double r = mF.radius * (1.0 - kTaper * std::clamp(h, 0.0, 1.0));
       const double ux = p.x[i] - mF.base[0], uy = p.y[i] - mF.base[1];
       const double radial = (ux * ux + uy * uy) / (r * r);
-      // Gradient (1 at the base, 0 at the tip) times the radial falloff, roughened by noise:
-      // bright at the base of the core, dim and ragged towards the edges and the tip.
-      const double v = (1.0 - h) * (1.0 - radial) + mF.noiseAmount * out[i] * noiseScale;
-      double fire = std::pow(std::clamp(v, 0.0, 1.0), mF.sharpness);
+      // Gradient (1 at the base, 0 at the tip) times the radial falloff roughened by noise:
+      // bright at the base of the core, dim and ragged towards the edges, and fading to nothing
+      // at the tip (the noise too, so the flame has no flat lid where h reaches 1).
+      const double inner = (1.0 - radial) + mF.noiseAmount * out[i] * noiseScale;
+      const double fade = 1.0 - h;
+      double fire = std::pow(std::clamp(fade * inner, 0.0, 1.0), mF.sharpness);
       if (mF.rim > 0) {
-        const double rim = std::clamp((v + mF.rim) * kRimSteepness, 0.0, 1.0) - fire;
+        // The tutorial's rim: the shape grown by `rim`, minus the fire, left as an edge band.
+        const double rim = fade * std::clamp((inner + mF.rim) * kRimSteepness, 0.0, 1.0) - fire;
         fire += mF.rimStrength * std::max(rim, 0.0);
       }
       out[i] = (h < 0.0 || h > 1.0) ? 0.0 : std::clamp(fire, 0.0, 1.0);
     }
+  }
+
+  /// 0 where the box lies below the base, above the tip, or so far from the axis that even the
+  /// strongest noise cannot lift v above zero; [0, 1] elsewhere.
+  Interval bounds(const BoundsContext& box) const override {
+    const double hLo = (box.lo[2] - mF.base[2]) / mF.height, hHi = (box.hi[2] - mF.base[2]) / mF.height;
+    if (hHi < 0.0 || hLo > 1.0) return Interval::point(0);
+    // Nearest horizontal distance to the axis; the radius is widest (mF.radius) at the base.
+    double near2 = 0;
+    for (int a = 0; a < 2; ++a) {
+      const double lo = box.lo[a] - mF.base[a], hi = box.hi[a] - mF.base[a];
+      const double n = lo > 0 ? lo : hi < 0 ? -hi : 0.0;
+      near2 += n * n;
+    }
+    const double radialFactor = 1.0 - near2 / (mF.radius * mF.radius);  // an upper bound of 1 - radial
+    // inner = 1 - radial + noise, the noise term within [-noiseAmount, noiseAmount]; fire and
+    // rim are both zero wherever inner + rim <= 0 (h is within [0, 1] here, so the fade is >= 0).
+    const double innerMax = radialFactor + mF.noiseAmount + (mF.rim > 0 ? mF.rim : 0.0);
+    return innerMax <= 0.0 ? Interval::point(0) : Interval{0, 1};
   }
 
  private:

@@ -24,6 +24,7 @@ class FractalNode final : public FieldNode {
     if (mScale != 1.0 || mBias != 0.0)
       for (size_t i = 0; i < kBlockSize; ++i) out[i] = out[i] * mScale + mBias;
   }
+  Interval bounds(const BoundsContext&) const override { return fractalRange(mKind, mSpec) * mScale + mBias; }
 
  private:
   FractalKind mKind;
@@ -41,6 +42,11 @@ class MarbleNode final : public FieldNode {
     evaluateFractal(FractalKind::kFbm, mSpec, p, out);
     const double* c = mAxis == 0 ? p.x : mAxis == 1 ? p.y : p.z;
     for (size_t i = 0; i < kBlockSize; ++i) out[i] = 0.5 * (1.0 + std::sin(mK1 * c[i] + out[i] * mInvW));
+  }
+  Interval bounds(const BoundsContext& box) const override {
+    const Interval arg = Interval{box.lo[mAxis], box.hi[mAxis]} * mK1 + fractalRange(FractalKind::kFbm, mSpec) * mInvW;
+    const Interval s = sinInterval(arg);
+    return {0.5 * (1 + s.lo), 0.5 * (1 + s.hi)};
   }
 
  private:
@@ -64,6 +70,22 @@ class WoodNode final : public FieldNode {
       const double u = axes[a][i] - mCenter[a], v = axes[b][i] - mCenter[b];
       out[i] = 0.5 * (1.0 + std::sin(mRing * std::sqrt(u * u + v * v) + mAmplitude * out[i]));
     }
+  }
+  Interval bounds(const BoundsContext& box) const override {
+    // Distance from the trunk axis over the box: nearest and farthest point in the two other axes.
+    const int a = (mAxis + 1) % 3, b = (mAxis + 2) % 3;
+    double near2 = 0, far2 = 0;
+    for (int k : {a, b}) {
+      const double lo = box.lo[k] - mCenter[k], hi = box.hi[k] - mCenter[k];
+      const double n = lo > 0 ? lo : hi < 0 ? -hi : 0.0;
+      const double f = std::max(std::fabs(lo), std::fabs(hi));
+      near2 += n * n;
+      far2 += f * f;
+    }
+    const Interval arg = Interval{std::sqrt(near2), std::sqrt(far2)} * mRing +
+                         fractalRange(FractalKind::kFbm, mSpec) * mAmplitude;
+    const Interval s = sinInterval(arg);
+    return {0.5 * (1 + s.lo), 0.5 * (1 + s.hi)};
   }
 
  private:

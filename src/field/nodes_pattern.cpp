@@ -21,6 +21,7 @@ class ConstantNode final : public FieldNode {
   void evaluate(const BlockContext&, double* out) const override {
     for (size_t i = 0; i < kBlockSize; ++i) out[i] = mValue;
   }
+  Interval bounds(const BoundsContext&) const override { return Interval::point(mValue); }
 
  private:
   double mValue;
@@ -39,6 +40,12 @@ class StripesNode final : public FieldNode {
     } else {
       for (size_t i = 0; i < kBlockSize; ++i) out[i] = std::sin(c[i] * mScale + mPhase) > 0.0 ? 1.0 : 0.0;
     }
+  }
+  Interval bounds(const BoundsContext& box) const override {
+    const double a = box.lo[mAxis] * mScale + mPhase, b = box.hi[mAxis] * mScale + mPhase;
+    const Interval s = sinInterval({std::min(a, b), std::max(a, b)});
+    if (mSmooth) return {0.5 + 0.5 * s.lo, 0.5 + 0.5 * s.hi};
+    return {s.lo > 0 ? 1.0 : 0.0, s.hi > 0 ? 1.0 : 0.0};
   }
 
  private:
@@ -66,6 +73,14 @@ class CheckerNode final : public FieldNode {
       if (mDims == 3) sum += parity(p.z[i] * mInvSize);
       out[i] = sum == 0.0 || sum == 2.0 ? 1.0 : 0.0;
     }
+  }
+  Interval bounds(const BoundsContext& box) const override {
+    // Constant when the box lies inside one cell on every axis the board uses.
+    for (int a = 0; a < mDims; ++a)
+      if (std::floor(box.lo[a] * mInvSize) != std::floor(box.hi[a] * mInvSize)) return {0, 1};
+    double sum = 0;
+    for (int a = 0; a < mDims; ++a) sum += parity(box.lo[a] * mInvSize);
+    return Interval::point(sum == 0.0 || sum == 2.0 ? 1.0 : 0.0);
   }
 
  private:

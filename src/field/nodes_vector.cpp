@@ -2,6 +2,8 @@
 // divergence-free velocity, the curl of three decorrelated fBm potentials). A `velocity` or
 // `gradient` grid takes the three component fields.
 
+#include <cmath>
+
 #include "field/fractal.h"
 #include "field/fractal_params.h"
 #include "field/param_builders.h"
@@ -9,6 +11,18 @@
 
 namespace vdbake::field {
 namespace {
+
+/// Largest |d fBm / d axis| in world units: sum over octaves of weight x Lipschitz x frequency.
+double gradientBound(const FractalSpec& s, int axis) {
+  const double lipschitz = usesEvolve(s) ? noise::basisLipschitz(s.basis == noise::Basis::kSimplex ? noise::Basis4::kSimplex
+                                                                                                    : noise::Basis4::kPerlin)
+                                         : noise::basisLipschitz(s.basis);
+  const int count = static_cast<int>(std::ceil(s.octaves));
+  double sum = 0;
+  for (int o = 0; o < count; ++o)
+    sum += std::pow(s.gain, o) * lipschitz * s.frequency[axis] * std::pow(s.lacunarity, o);
+  return sum;
+}
 
 /// Seed step between the three potentials of curl noise, so they are independent.
 constexpr uint32_t kPotentialSeedStep = 0x3c6ef372u;
@@ -22,6 +36,10 @@ class GradientNode final : public FieldNode {
     double* const grads[3] = {d[0], d[1], d[2]};
     evaluateFbmGradient(mSpec, ctx.positions(), value, grads);
     for (size_t i = 0; i < kBlockSize; ++i) out[i] = mAmplitude * d[mAxis][i];
+  }
+  Interval bounds(const BoundsContext&) const override {
+    const double b = std::fabs(mAmplitude) * gradientBound(mSpec, mAxis);
+    return {-b, b};
   }
 
  private:
@@ -51,6 +69,10 @@ class CurlNode final : public FieldNode {
     evaluateFbmGradient(mPlus, ctx.positions(), value, gp);
     evaluateFbmGradient(mMinus, ctx.positions(), value, gm);
     for (size_t i = 0; i < kBlockSize; ++i) out[i] = mAmplitude * (dp[mAxisA][i] - dm[mAxisB][i]);
+  }
+  Interval bounds(const BoundsContext&) const override {
+    const double b = std::fabs(mAmplitude) * (gradientBound(mPlus, mAxisA) + gradientBound(mMinus, mAxisB));
+    return {-b, b};
   }
 
  private:

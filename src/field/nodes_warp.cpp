@@ -2,6 +2,7 @@
 // fBm (the classic "fBm distorted by fBm") or any three fields. Warps chain: the source may be
 // a warp itself.
 
+#include <cmath>
 #include <memory>
 #include <optional>
 
@@ -69,6 +70,19 @@ class WarpNode final : public FieldNode {
     }
     q.time = p.time;
     mProgram->evaluateField(mSource, q, depth.level().scratch, out);
+  }
+
+  /// The source's interval over the box grown by the largest displacement.
+  Interval bounds(const BoundsContext& ctx) const override {
+    BoundsContext grown = ctx;
+    for (int a = 0; a < 3; ++a) {
+      const Interval d = mVector.empty() ? fractalRange(FractalKind::kFbm, mDisplacement[a]) : ctx.fields[mVector[a]];
+      const double reach = std::fabs(mAmplitude) * std::max(std::fabs(d.lo), std::fabs(d.hi));
+      if (!std::isfinite(reach)) return Interval::everything();
+      grown.lo[a] -= reach;
+      grown.hi[a] += reach;
+    }
+    return mProgram->fieldBounds(mSource, grown);
   }
 
  private:

@@ -83,4 +83,23 @@ void Program::evaluateField(int root, const BlockPositions& positions, ProgramSc
   for (int i : mRootOrder[root]) mNodes[i]->evaluate(ctx, i == root ? out : &scratch.buffers[i * kBlockSize]);
 }
 
+namespace {
+
+std::vector<Interval> boundsInOrder(const std::vector<FieldNodePtr>& nodes, const std::vector<int>& order,
+                                    const BoundsContext& box) {
+  std::vector<Interval> out(nodes.size(), Interval::everything());
+  BoundsContext ctx = box;
+  ctx.fields = out.data();
+  for (int i : order) out[i] = nodes[i]->bounds(ctx);
+  return out;
+}
+
+}  // namespace
+
+std::vector<Interval> Program::bounds(const BoundsContext& box) const { return boundsInOrder(mNodes, mOrder, box); }
+
+Interval Program::fieldBounds(int root, const BoundsContext& box) const {
+  return boundsInOrder(mNodes, mRootOrder[root], box)[root];
+}
+
 }  // namespace vdbake::field

@@ -35,6 +35,12 @@ class Program {
   /// `scratch` for the intermediate fields. For nodes that sample another field elsewhere.
   void evaluateField(int root, const BlockPositions& positions, ProgramScratch& scratch, double* out) const;
 
+  /// Conservative intervals of every needed field over a world box at `time`, by field index
+  /// (fields not needed stay everything()).
+  std::vector<Interval> bounds(const BoundsContext& box) const;
+  /// The interval of field `root` over a box (for nodes that sample another field elsewhere).
+  Interval fieldBounds(int root, const BoundsContext& box) const;
+
  private:
   std::vector<std::string> mNames;
   std::vector<FieldNodePtr> mNodes;

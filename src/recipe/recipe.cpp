@@ -120,6 +120,12 @@ class RecipeBuilder {
     }
     const auto* vs = t.get("voxel_size");
     const auto* res = t.get("resolution");
+    // `--set domain.resolution=N` on a recipe written with voxel_size (or the other way round)
+    // means the override's sampling, not a contradiction.
+    if (vs && res && mRead.sources().isOverride(*res) != mRead.sources().isOverride(*vs)) {
+      if (mRead.sources().isOverride(*res)) vs = nullptr;
+      else res = nullptr;
+    }
     if ((vs != nullptr) == (res != nullptr))
       mRead.fail(*n, "[domain] needs exactly one of voxel_size (world units) or resolution (voxels along the longest side)");
     const double longest = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
