@@ -6,7 +6,8 @@ recipes="$2"
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 failed=0
-for r in "$recipes"/*.toml "$recipes"/*/*.toml; do
+# Gallery recipes are baked (coarsely) by golden_slices; here every other recipe at full size.
+for r in "$recipes"/*.toml "$recipes"/bench/*.toml; do
   [[ -f "$r" ]] || continue
   name="$(basename "$r" .toml)"
   if ! "$vdbake" bake "$r" -o "$out/$name" >"$out/$name.log" 2>&1; then

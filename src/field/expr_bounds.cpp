@@ -242,7 +242,7 @@ Range expOf(Range a) {
 Range logOf(Range a) {
   if (a.hi < 0) return onlyNaN();
   // log(±0) is -inf, log of a negative NaN.
-  return libm(std::log(std::max(a.lo, 0.0)), std::log(a.hi), a.nan || a.lo < 0);
+  return libm(std::log(std::max(a.lo, 0.0)), std::log(a.hi), a.nan);
 }
 
 /// Whether phase + k * period lies in [lo, hi] for an integer k. The slack, far above the
@@ -259,6 +259,7 @@ Range sinCos(Range a, bool isCos) {
   auto f = [isCos](double v) { return isCos ? std::cos(v) : std::sin(v); };
   const double at0 = f(a.lo), at1 = f(a.hi);
   Range r = libm(std::min(at0, at1), std::max(at0, at1), nan);
+  if (hitsPhase(a.lo, a.hi, isCos ? 0 : kPi / 2, 2 * kPi)) r.hi = 1;
   if (hitsPhase(a.lo, a.hi, isCos ? kPi : -kPi / 2, 2 * kPi)) r.lo = -1;
   return {std::max(r.lo, -1.0), std::min(r.hi, 1.0), nan};
 }
