@@ -52,6 +52,7 @@ add_library(vdbake_core STATIC
   src/field/fractal.cpp
   src/field/fractal_params.cpp
   src/field/nodes_vector.cpp
+  src/field/nodes_shape.cpp
   src/field/nodes_warp.cpp
   src/field/nodes_flame.cpp
   src/field/nodes_pattern.cpp

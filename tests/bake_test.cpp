@@ -199,10 +199,10 @@ TEST_F(Bake, FileRoundTripKeepsVoxelsAndMetadata) {
   const auto dir = std::filesystem::temp_directory_path() / "vdbake_roundtrip";
   std::filesystem::create_directories(dir);
   const OutputPaths paths = outputPaths(r, dir.string(), 0);
-  const std::string key = bakeKey(r, false);
+  const std::string key = bakeKey(r, false, "");
   writeBakeOutputs(r, res, paths, key, false, 0);
   EXPECT_TRUE(outputsUpToDate(paths, key));
-  EXPECT_FALSE(outputsUpToDate(paths, bakeKey(r, true)));
+  EXPECT_FALSE(outputsUpToDate(paths, bakeKey(r, true, "")));
   const VdbContents back = readVdb(paths.vdb);
   EXPECT_EQ(back.meta->metaValue<std::string>(meta::kRecipe), r.text);
   for (const auto& g : back.grids) {
@@ -327,6 +327,35 @@ TEST_F(Bake, CulledBakeEqualsDenseBakeForEveryBundledRecipe) {
   }
   EXPECT_GE(recipes, 6u);
   EXPECT_GT(culled, 0u);  // the comparison means something: some recipe did cull
+}
+
+TEST_F(Bake, RegionHasTheFullBakesVoxelsThere) {
+  const Recipe r = parseRecipe(kMarble, "m.toml", {});
+  // Box faces between voxel centres, so rounding of a centre on a face cannot decide.
+  const double lo[3] = {-0.31, 0.01, 0.21}, hi[3] = {0.45, 0.91, 0.31};
+  BakeOptions part;
+  part.region = voxelsInBox(r.domain, lo, hi);
+  const auto full = floatGrid(bake(r, {}), "density");
+  const auto region = floatGrid(bake(r, part), "density");
+  ASSERT_GT(region->activeVoxelCount(), 0u);
+  // Every voxel of the region bake is the full bake's; every active full-bake voxel whose
+  // centre lies in the box is in the region bake.
+  auto fullAcc = full->getConstAccessor();
+  for (auto it = region->cbeginValueOn(); it; ++it) {
+    ASSERT_TRUE(fullAcc.isValueOn(it.getCoord()));
+    ASSERT_EQ(fullAcc.getValue(it.getCoord()), *it);
+  }
+  auto regionAcc = region->getConstAccessor();
+  uint64_t inside = 0;
+  for (auto it = full->cbeginValueOn(); it; ++it) {
+    const openvdb::Vec3d w = full->indexToWorld(it.getCoord());
+    bool in = true;
+    for (int a = 0; a < 3; ++a) in = in && w[a] >= lo[a] && w[a] <= hi[a];
+    if (!in) continue;
+    ++inside;
+    ASSERT_TRUE(regionAcc.isValueOn(it.getCoord()));
+  }
+  EXPECT_EQ(inside, region->activeVoxelCount());
 }
 
 TEST_F(Bake, SliceSamplesTheGridPlane) {

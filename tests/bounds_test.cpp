@@ -102,6 +102,9 @@ TEST(Bounds, VariantsHoldTheirBounds) {
       {"flame", {{"rim", 0.2}, {"noise_amount", 3.0}}},
       {"curl_noise", {{"basis", std::string("simplex")}, {"octaves", 4.0}, {"component", std::string("z")}}},
       {"worley", {{"output", std::string("f2_minus_f1")}}},
+      {"shape", {{"shape", std::string("box")}, {"size", Vec3{0.3, 1.0, 0.2}}, {"falloff", 0.3}}},
+      {"shape", {{"shape", std::string("ellipsoid")}, {"size", Vec3{0.3, 1.0, 0.2}}}},
+      {"shape", {{"shape", std::string("cylinder")}, {"axis", std::string("x")}, {"falloff", 0.0}}},
   };
   for (const auto& [kind, set] : variants) expectBoundsHold(*makeDefault(*findKind(kind), set), kind);
 }
@@ -117,6 +120,9 @@ TEST(Bounds, TightWhereTheAnswerIsKnown) {
   EXPECT_EQ(makeDefault(*findKind("flame"))->bounds(below).hi, 0.0);
   BoundsContext beside{{3.0, 3.0, 0.5}, {3.5, 3.5, 0.6}};
   EXPECT_EQ(makeDefault(*findKind("flame"))->bounds(beside).hi, 0.0);
+  // A mask is 1 well inside and 0 well outside.
+  EXPECT_EQ(makeDefault(*findKind("shape"))->bounds(box).lo, 1.0);
+  EXPECT_EQ(makeDefault(*findKind("shape"))->bounds(beside).hi, 0.0);
 }
 
 }  // namespace

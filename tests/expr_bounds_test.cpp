@@ -124,12 +124,12 @@ Box randomBox(std::mt19937_64& rng) {
   return b;
 }
 
-/// A sample of [lo, hi], with its ends, 0 and integers more likely than chance makes them.
+/// A sample of [lo, hi], with its ends, ±0 and integers more likely than chance makes them.
 double sampleIn(std::mt19937_64& rng, double lo, double hi) {
   const unsigned pick = rng() % 20;
   if (pick == 0) return lo;
   if (pick == 1) return hi;
-  if (pick == 2 && lo <= 0 && hi >= 0) return 0.0;
+  if (pick == 2 && lo <= 0 && hi >= 0) return rng() % 2 ? 0.0 : -0.0;
   if (pick == 3 && std::isfinite(lo) && std::isfinite(hi)) {
     const double n = std::round(uniform(rng, lo, hi));
     if (n >= lo && n <= hi) return n;
@@ -201,8 +201,9 @@ const char* const kCurated[] = {
     "fract(p * 3).z", "floor(p / 0.5).x + x % 0.5", "fract(x - 1e-20)",
     // NaN where a real-valued rule would decide the comparison.
     "fract(1/x) >= 0 ? 0 : 5", "max(x/y, 0) >= 0 ? 0 : 5", "max(x*(1/y), 0) >= 0 ? 0 : 5",
-    "max(asin(x*2), -2) >= -2 ? 0 : 5", "max(log(x), -1e308) > -1e309 ? 0 : 5",
+    "max(asin(x*2), -2) >= -2 ? 0 : 5", "max(log(x), -1e308) >= -1e308 ? 0 : 5",
     "max(sin(1/x), -1) >= -1 ? 0 : 5", "max(pow(x, 0.5), 0) >= 0 ? 0 : 5",
+    "max((1/x) - (1/y), 0) >= 0 ? 0 : 5", "pow(-(x*0), -3) > 0 ? 0 : 5", "atan2(-(x*0), y)",
 };
 
 TEST(ExprBounds, CuratedExpressionsAreSound) {

@@ -67,7 +67,8 @@ class Baker {
 
   BakeResult run(const BakeOptions& options) {
     const auto start = std::chrono::steady_clock::now();
-    const LeafPlan plan = planLeaves(mRecipe, {mTime, mLoopPeriod}, options.cull);
+    mRange = options.region ? *options.region : VoxelRange::whole(mDomain);
+    const LeafPlan plan = planLeaves(mRecipe, {mTime, mLoopPeriod}, options.cull, mRange);
     const uint64_t leaves = plan.leaves.size();
     if (options.progress) options.progress->setTotal(leaves);
     LeafSlots slots;
@@ -96,7 +97,9 @@ class Baker {
     result.stats.seconds = std::chrono::duration<double>(end - start).count();
     result.stats.evaluateSeconds = std::chrono::duration<double>(evaluated - start).count();
     result.stats.assembleSeconds = std::chrono::duration<double>(end - evaluated).count();
-    result.stats.domainVoxels = mDomain.voxelCount();
+    result.stats.domainVoxels = 1;
+    for (int a = 0; a < 3; ++a)
+      result.stats.domainVoxels *= static_cast<uint64_t>(std::max<int64_t>(0, mRange.hi[a] - mRange.lo[a] + 1));
     result.stats.voxelsEvaluated = leaves * kBlockSize;
     result.stats.leavesEvaluated = leaves;
     result.stats.cull = plan.stats;
@@ -155,7 +158,7 @@ class Baker {
       pos.x[i] = mDomain.min[0] + (static_cast<double>(ix) + 0.5) * mDomain.voxelSize;
       pos.y[i] = mDomain.min[1] + (static_cast<double>(iy) + 0.5) * mDomain.voxelSize;
       pos.z[i] = mDomain.min[2] + (static_cast<double>(iz) + 0.5) * mDomain.voxelSize;
-      if (ix < mDomain.dims[0] && iy < mDomain.dims[1] && iz < mDomain.dims[2]) inside.setOn(static_cast<openvdb::Index>(i));
+      if (mRange.contains(ix, iy, iz)) inside.setOn(static_cast<openvdb::Index>(i));
     }
     sampleChannels(pos, scratch);
 
@@ -236,6 +239,7 @@ class Baker {
   const Recipe& mRecipe;
   const Domain& mDomain;
   int64_t mLeafDims[3];
+  VoxelRange mRange;  ///< the voxels this bake covers (the domain, or the region)
   std::vector<int> mGridOrder;
   std::vector<int> mChannelField;     ///< field of each grid channel (vector grids have three)
   std::vector<size_t> mChannelStart;  ///< first channel of each grid

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <openvdb/openvdb.h>
 
 #include "bake/culling.h"
@@ -17,6 +18,8 @@ struct BakeOptions {
   bool half = false;     ///< mark float grids to be saved as half
   int64_t frame = 0;     ///< frame of an animated recipe (its time is frame / fps)
   bool cull = true;      ///< skip leaves the bounds prove empty (false: evaluate every leaf)
+  /// Bake only the voxels of this range (the same voxels as the full bake there); default: all.
+  std::optional<VoxelRange> region;
   Progress* progress = nullptr;
 };
 
@@ -24,7 +27,7 @@ struct BakeStats {
   double seconds = 0;            ///< evaluation and assembly, no file output
   double evaluateSeconds = 0;    ///< the parallel leaf loop: fields, thresholds, leaf buffers
   double assembleSeconds = 0;    ///< attaching leaves to trees and pruning
-  uint64_t domainVoxels = 0;     ///< voxels of the domain
+  uint64_t domainVoxels = 0;     ///< voxels of the domain (or of the region)
   uint64_t voxelsEvaluated = 0;  ///< voxels the program ran on (whole leaves)
   uint64_t leavesEvaluated = 0;
   CullStats cull;                ///< what the bounds pass skipped

@@ -12,7 +12,8 @@ double cullMargin(double threshold) { return 1e-5 * std::max(1.0, std::fabs(thre
 
 class Planner {
  public:
-  Planner(const Recipe& recipe, const BakeTime& when) : mRecipe(recipe), mWhen(when) {
+  Planner(const Recipe& recipe, const BakeTime& when, bool cull, const VoxelRange& range)
+      : mRecipe(recipe), mWhen(when), mCull(cull), mRange(range) {
     leafDims(recipe.domain, mLeafDims);
     // Grids that others mask by come first (as in the baker), so a mask's verdict is known.
     for (int pass = 0; pass < 2; ++pass)
@@ -21,11 +22,18 @@ class Planner {
   }
 
   LeafPlan run() {
-    mPlan.stats.leavesTotal = static_cast<uint64_t>(mLeafDims[0] * mLeafDims[1] * mLeafDims[2]);
-    const int64_t top = kCullNodeVoxels[0] / kCullNodeVoxels[kCullLevels - 1];
-    for (int64_t z = 0; z < mLeafDims[2]; z += top)
-      for (int64_t y = 0; y < mLeafDims[1]; y += top)
-        for (int64_t x = 0; x < mLeafDims[0]; x += top) visit(0, {x, y, z});
+    // The leaves meeting the range; the walk starts at top-level nodes aligned to the domain.
+    const int64_t leaf = kCullNodeVoxels[kCullLevels - 1];
+    for (int a = 0; a < 3; ++a) {
+      mFirstLeaf[a] = mRange.lo[a] / leaf;
+      mEndLeaf[a] = mRange.hi[a] < mRange.lo[a] ? mFirstLeaf[a] : mRange.hi[a] / leaf + 1;
+    }
+    mPlan.stats.leavesTotal = static_cast<uint64_t>((mEndLeaf[0] - mFirstLeaf[0]) * (mEndLeaf[1] - mFirstLeaf[1]) *
+                                                    (mEndLeaf[2] - mFirstLeaf[2]));
+    const int64_t top = kCullNodeVoxels[0] / leaf;
+    for (int64_t z = mFirstLeaf[2] / top * top; z < mEndLeaf[2]; z += top)
+      for (int64_t y = mFirstLeaf[1] / top * top; y < mEndLeaf[1]; y += top)
+        for (int64_t x = mFirstLeaf[0] / top * top; x < mEndLeaf[0]; x += top) visit(0, {x, y, z});
     std::sort(mPlan.leaves.begin(), mPlan.leaves.end());
     mPlan.stats.leavesKept = mPlan.leaves.size();
     return std::move(mPlan);
@@ -35,10 +43,14 @@ class Planner {
   /// Node at `level` whose first leaf is `leaf` (leaf coordinates).
   void visit(int level, const std::array<int64_t, 3>& leaf) {
     const int64_t span = kCullNodeVoxels[level] / kCullNodeVoxels[kCullLevels - 1];  // leaves per axis
-    std::array<int64_t, 3> end;
-    for (int a = 0; a < 3; ++a) end[a] = std::min(leaf[a] + span, mLeafDims[a]);
+    std::array<int64_t, 3> first, end;
+    for (int a = 0; a < 3; ++a) {
+      first[a] = std::max(leaf[a], mFirstLeaf[a]);
+      end[a] = std::min(leaf[a] + span, mEndLeaf[a]);
+      if (first[a] >= end[a]) return;  // outside the range
+    }
     ++mPlan.stats.tested[level];
-    if (provenEmpty(leaf, end)) {
+    if (mCull && provenEmpty(first, end)) {
       ++mPlan.stats.culled[level];
       return;
     }
@@ -46,6 +58,7 @@ class Planner {
       mPlan.leaves.push_back(static_cast<uint64_t>((leaf[2] * mLeafDims[1] + leaf[1]) * mLeafDims[0] + leaf[0]));
       return;
     }
+    // Children are aligned to the parent's grid; visit() clips them to the range.
     const int64_t child = kCullNodeVoxels[level + 1] / kCullNodeVoxels[kCullLevels - 1];
     for (int64_t z = leaf[2]; z < end[2]; z += child)
       for (int64_t y = leaf[1]; y < end[1]; y += child)
@@ -59,8 +72,8 @@ class Planner {
     field::BoundsContext box;
     for (int a = 0; a < 3; ++a) {
       // The voxel centres inside the node and the domain: the only points ever sampled.
-      const int64_t i0 = first[a] * kCullNodeVoxels[kCullLevels - 1];
-      const int64_t i1 = std::min(end[a] * kCullNodeVoxels[kCullLevels - 1], d.dims[a]) - 1;
+      const int64_t i0 = std::max(first[a] * kCullNodeVoxels[kCullLevels - 1], mRange.lo[a]);
+      const int64_t i1 = std::min(end[a] * kCullNodeVoxels[kCullLevels - 1] - 1, mRange.hi[a]);
       box.lo[a] = d.min[a] + (static_cast<double>(i0) + 0.5) * d.voxelSize;
       box.hi[a] = d.min[a] + (static_cast<double>(i1) + 0.5) * d.voxelSize;
     }
@@ -84,7 +97,10 @@ class Planner {
 
   const Recipe& mRecipe;
   BakeTime mWhen;
+  bool mCull;
+  VoxelRange mRange;
   int64_t mLeafDims[3];
+  int64_t mFirstLeaf[3], mEndLeaf[3];
   std::vector<int> mOrder;
   LeafPlan mPlan;
 };
@@ -95,16 +111,20 @@ void leafDims(const Domain& domain, int64_t out[3]) {
   for (int a = 0; a < 3; ++a) out[a] = (domain.dims[a] + kCullNodeVoxels[kCullLevels - 1] - 1) / kCullNodeVoxels[kCullLevels - 1];
 }
 
-LeafPlan planLeaves(const Recipe& recipe, const BakeTime& when, bool cull) {
-  if (cull) return Planner(recipe, when).run();
-  LeafPlan plan;
-  int64_t dims[3];
-  leafDims(recipe.domain, dims);
-  plan.stats.leavesTotal = static_cast<uint64_t>(dims[0] * dims[1] * dims[2]);
-  plan.stats.leavesKept = plan.stats.leavesTotal;
-  plan.leaves.resize(plan.stats.leavesTotal);
-  for (uint64_t i = 0; i < plan.leaves.size(); ++i) plan.leaves[i] = i;
-  return plan;
+LeafPlan planLeaves(const Recipe& recipe, const BakeTime& when, bool cull, const VoxelRange& range) {
+  return Planner(recipe, when, cull, range).run();
+}
+
+VoxelRange voxelsInBox(const Domain& d, const double lo[3], const double hi[3]) {
+  VoxelRange r;
+  for (int a = 0; a < 3; ++a) {
+    // Voxel i's centre is min + (i + 0.5) voxelSize.
+    const double first = std::ceil((lo[a] - d.min[a]) / d.voxelSize - 0.5);
+    const double last = std::floor((hi[a] - d.min[a]) / d.voxelSize - 0.5);
+    r.lo[a] = static_cast<int64_t>(std::clamp(first, 0.0, static_cast<double>(d.dims[a])));
+    r.hi[a] = static_cast<int64_t>(std::clamp(last, -1.0, static_cast<double>(d.dims[a] - 1)));
+  }
+  return r;
 }
 
 }  // namespace vdbake

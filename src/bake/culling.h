@@ -34,8 +34,27 @@ struct BakeTime {
   double loopPeriod = 0;
 };
 
-/// Leaves of the domain to evaluate. With `cull` false, all of them (the dense bake).
-LeafPlan planLeaves(const Recipe& recipe, const BakeTime& when, bool cull);
+/// Voxels [lo, hi] (inclusive, index space of the domain) a bake covers: the whole domain, or
+/// the --region sub-box (the same voxels as the full bake there).
+struct VoxelRange {
+  int64_t lo[3] = {0, 0, 0};
+  int64_t hi[3] = {-1, -1, -1};
+  static VoxelRange whole(const Domain& d) {
+    VoxelRange r;
+    for (int a = 0; a < 3; ++a) r.hi[a] = d.dims[a] - 1;
+    return r;
+  }
+  bool contains(int64_t x, int64_t y, int64_t z) const {
+    return x >= lo[0] && x <= hi[0] && y >= lo[1] && y <= hi[1] && z >= lo[2] && z <= hi[2];
+  }
+};
+
+/// The voxels whose centres lie in the world box [lo, hi], clamped to the domain; empty
+/// (hi < lo on some axis) when they do not meet.
+VoxelRange voxelsInBox(const Domain& domain, const double lo[3], const double hi[3]);
+
+/// Leaves meeting `range` to evaluate. With `cull` false, all of them (the dense bake).
+LeafPlan planLeaves(const Recipe& recipe, const BakeTime& when, bool cull, const VoxelRange& range);
 
 /// Leaves per axis covering the domain.
 void leafDims(const Domain& domain, int64_t out[3]);

@@ -28,6 +28,7 @@ struct BakeArgs {
   bool stats = false;
   bool dryRun = false;
   bool noCull = false;
+  std::string region;
 };
 
 void refuseIfTooLarge(const Recipe& recipe, const BakeArgs& args) {
@@ -97,6 +98,19 @@ void printSummary(const Recipe& recipe, const BakeResult& result, const OutputPa
                  static_cast<unsigned long long>(s.nonFinite));
 }
 
+/// --region x0,y0,z0,x1,y1,z1 as the voxels whose centres it holds; the whole domain without it.
+VoxelRange regionOf(const Recipe& recipe, const BakeArgs& args) {
+  if (args.region.empty()) return VoxelRange::whole(recipe.domain);
+  double v[6];
+  char tail = 0;
+  if (std::sscanf(args.region.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &tail) != 6)
+    throw UsageError("--region " + args.region + ": expected six numbers x0,y0,z0,x1,y1,z1 (world units)");
+  const VoxelRange r = voxelsInBox(recipe.domain, v, v + 3);
+  for (int a = 0; a < 3; ++a)
+    if (r.hi[a] < r.lo[a]) throw UsageError("--region " + args.region + " holds no voxel centre of the domain");
+  return r;
+}
+
 /// The frames to bake: the recipe's, or the --frames subset of them ("12" or "10-20").
 std::vector<int64_t> framesToBake(const Recipe& recipe, const std::string& arg) {
   const Animation& a = recipe.animation;
@@ -130,13 +144,13 @@ int runBake(const BakeArgs& args) {
     for (int64_t frame : frames) {
       const Animation& a = recipe.animation;
       const BakeTime when{a.enabled ? a.timeOf(frame) : 0.0, a.enabled && a.loop ? a.period() : 0.0};
-      printDryRun(recipe, planLeaves(recipe, when, !args.noCull), half);
+      printDryRun(recipe, planLeaves(recipe, when, !args.noCull, regionOf(recipe, args)), half);
     }
     return kExitOk;
   }
   refuseIfTooLarge(recipe, args);
   makeDirectories(args.outDir);
-  const std::string key = bakeKey(recipe, half);
+  const std::string key = bakeKey(recipe, half, args.region);
   const uint64_t leaves = static_cast<uint64_t>((recipe.domain.dims[0] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[1] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[2] + 7) / 8);
@@ -151,6 +165,7 @@ int runBake(const BakeArgs& args) {
     options.half = half;
     options.frame = frame;
     options.cull = !args.noCull;
+    options.region = regionOf(recipe, args);
     Progress progress("baking " + recipe.name, leaves);
     options.progress = &progress;
     const BakeResult result = bake(recipe, options);
@@ -175,6 +190,7 @@ Command addBakeCommand(CLI::App& app) {
   cmd->add_flag("--stats", args->stats, "Report how much the bounds pass culled at each level");
   cmd->add_flag("--dry-run", args->dryRun, "Estimate active voxels, memory and file size from the bounds alone; bake nothing");
   cmd->add_flag("--no-cull", args->noCull, "Evaluate every leaf of the domain (the dense bake; same voxels, slower)");
+  cmd->add_option("--region", args->region, "Bake only the world box x0,y0,z0,x1,y1,z1 (same voxels as the full bake there)");
   cmd->add_option("--frames", args->frames, "Bake these frames of an animated recipe: 12 or 10-20");
   cmd->add_option("--max-memory", args->maxMemory, "Memory the bake may use (default 80% of RAM), e.g. 16G");
   return {cmd, [args]() { return runBake(*args); }};

@@ -13,7 +13,9 @@
 //
 // The rules:
 // - Only the result gets the baker's rule: where it may be NaN, infinite or beyond float range
-//   (the grid stores floats, and float overflow is infinite too), 0 joins the interval.
+//   (the grid stores floats, and float overflow is infinite too), 0 joins the interval. So the
+//   interval is about grid values: a node reading this field's raw buffer can still meet a NaN
+//   or inf where the interval only says 0 (the field buffers are not sanitised between nodes).
 // - A NaN end from interval math (inf - inf at the ends) becomes the whole line.
 // - Where NaN is the only possible value (sqrt over [-2, -1]), the real part is a placeholder
 //   {0}: it can only widen what follows.
@@ -43,6 +45,7 @@ constexpr double kPi = 3.14159265358979323846;
 /// How far libm end values move outward; glibc's functions are within about 1 ulp.
 constexpr int kUlps = 16;
 
+/// Every non-NaN value lies in [lo, hi] (±inf included); NaN is possible iff `nan`.
 struct Range {
   double lo = -kInf;
   double hi = kInf;
@@ -242,7 +245,7 @@ Range expOf(Range a) {
 Range logOf(Range a) {
   if (a.hi < 0) return onlyNaN();
   // log(±0) is -inf, log of a negative NaN.
-  return libm(std::log(std::max(a.lo, 0.0)), std::log(a.hi), a.nan);
+  return libm(std::log(std::max(a.lo, 0.0)), std::log(a.hi), a.nan || a.lo < 0);
 }
 
 /// Whether phase + k * period lies in [lo, hi] for an integer k. The slack, far above the

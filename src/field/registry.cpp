@@ -48,6 +48,7 @@ std::vector<NodeKind> buildRegistry() {
   registerWarpKinds(kinds);
   registerFlameKinds(kinds);
   registerVectorKinds(kinds);
+  registerShapeKinds(kinds);
   registerExprKind(kinds);
   return kinds;
 }

@@ -45,5 +45,6 @@ void registerCellularKinds(std::vector<NodeKind>& kinds);
 void registerWarpKinds(std::vector<NodeKind>& kinds);
 void registerFlameKinds(std::vector<NodeKind>& kinds);
 void registerVectorKinds(std::vector<NodeKind>& kinds);
+void registerShapeKinds(std::vector<NodeKind>& kinds);
 
 }  // namespace vdbake::field

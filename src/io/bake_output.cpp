@@ -29,8 +29,8 @@ OutputPaths outputPaths(const Recipe& recipe, const std::string& outDir, int64_t
   return p;
 }
 
-std::string bakeKey(const Recipe& recipe, bool half) {
-  const std::string s = recipe.hash + (half ? " half " : " full ") + VDBAKE_VERSION_STRING;
+std::string bakeKey(const Recipe& recipe, bool half, const std::string& region) {
+  const std::string s = recipe.hash + (half ? " half " : " full ") + "region " + region + " " + VDBAKE_VERSION_STRING;
   return toHex(fnv1a64(s));
 }
 

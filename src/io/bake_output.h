@@ -18,9 +18,9 @@ struct OutputPaths {
 /// number, zero-padded to 4 digits (`flame_0001.vdb`), which Blender and Houdini read as a sequence.
 OutputPaths outputPaths(const Recipe& recipe, const std::string& outDir, int64_t frame);
 
-/// Identifies what a bake produces: recipe, overrides, options and program version. Two bakes
-/// with the same key produce the same file.
-std::string bakeKey(const Recipe& recipe, bool half);
+/// Identifies what a bake produces: recipe, overrides, options (half, --region) and program
+/// version. Two bakes with the same key produce the same file.
+std::string bakeKey(const Recipe& recipe, bool half, const std::string& region);
 
 /// True when `paths` already hold a bake with this key (so the bake can be skipped).
 bool outputsUpToDate(const OutputPaths& paths, const std::string& key);
