@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <tbb/parallel_for.h>
+
 namespace vdbake {
 namespace {
 
@@ -33,15 +35,27 @@ class Planner {
     const int64_t top = kCullNodeVoxels[0] / leaf;
     for (int64_t z = mFirstLeaf[2] / top * top; z < mEndLeaf[2]; z += top)
       for (int64_t y = mFirstLeaf[1] / top * top; y < mEndLeaf[1]; y += top)
-        for (int64_t x = mFirstLeaf[0] / top * top; x < mEndLeaf[0]; x += top) visit(0, {x, y, z});
+        for (int64_t x = mFirstLeaf[0] / top * top; x < mEndLeaf[0]; x += top) visit(0, {x, y, z}, mPlan);
+    // The many leaf-level boxes are bounded in parallel, each internal node's into its own plan;
+    // the final sort makes the result independent of the thread count.
+    std::vector<LeafPlan> parts(mDeferred.size());
+    tbb::parallel_for(size_t(0), mDeferred.size(), [&](size_t i) { visit(kCullLevels - 2, mDeferred[i], parts[i]); });
+    for (const LeafPlan& part : parts) {
+      mPlan.leaves.insert(mPlan.leaves.end(), part.leaves.begin(), part.leaves.end());
+      for (int l = 0; l < kCullLevels; ++l) {
+        mPlan.stats.tested[l] += part.stats.tested[l];
+        mPlan.stats.culled[l] += part.stats.culled[l];
+      }
+    }
     std::sort(mPlan.leaves.begin(), mPlan.leaves.end());
     mPlan.stats.leavesKept = mPlan.leaves.size();
     return std::move(mPlan);
   }
 
  private:
-  /// Node at `level` whose first leaf is `leaf` (leaf coordinates).
-  void visit(int level, const std::array<int64_t, 3>& leaf) {
+  /// Node at `level` whose first leaf is `leaf` (leaf coordinates), into `plan`. Surviving
+  /// nodes just above the leaves are deferred when `plan` is the main one (see run()).
+  void visit(int level, const std::array<int64_t, 3>& leaf, LeafPlan& plan) const {
     const int64_t span = kCullNodeVoxels[level] / kCullNodeVoxels[kCullLevels - 1];  // leaves per axis
     std::array<int64_t, 3> first, end;
     for (int a = 0; a < 3; ++a) {
@@ -49,20 +63,24 @@ class Planner {
       end[a] = std::min(leaf[a] + span, mEndLeaf[a]);
       if (first[a] >= end[a]) return;  // outside the range
     }
-    ++mPlan.stats.tested[level];
+    if (level == kCullLevels - 2 && &plan == &mPlan) {
+      mDeferred.push_back(leaf);
+      return;
+    }
+    ++plan.stats.tested[level];
     if (mCull && provenEmpty(first, end)) {
-      ++mPlan.stats.culled[level];
+      ++plan.stats.culled[level];
       return;
     }
     if (level == kCullLevels - 1) {
-      mPlan.leaves.push_back(static_cast<uint64_t>((leaf[2] * mLeafDims[1] + leaf[1]) * mLeafDims[0] + leaf[0]));
+      plan.leaves.push_back(static_cast<uint64_t>((leaf[2] * mLeafDims[1] + leaf[1]) * mLeafDims[0] + leaf[0]));
       return;
     }
     // Children are aligned to the parent's grid; visit() clips them to the range.
     const int64_t child = kCullNodeVoxels[level + 1] / kCullNodeVoxels[kCullLevels - 1];
     for (int64_t z = leaf[2]; z < end[2]; z += child)
       for (int64_t y = leaf[1]; y < end[1]; y += child)
-        for (int64_t x = leaf[0]; x < end[0]; x += child) visit(level + 1, {x, y, z});
+        for (int64_t x = leaf[0]; x < end[0]; x += child) visit(level + 1, {x, y, z}, plan);
   }
 
   /// True when no grid can have an active voxel in leaves [first, end): every grid either has a
@@ -101,6 +119,7 @@ class Planner {
   VoxelRange mRange;
   int64_t mLeafDims[3];
   int64_t mFirstLeaf[3], mEndLeaf[3];
+  mutable std::vector<std::array<int64_t, 3>> mDeferred;  ///< level-1 nodes left for the parallel pass
   std::vector<int> mOrder;
   LeafPlan mPlan;
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "noise/worley.h"
 
@@ -235,6 +236,34 @@ void evaluateFbmGradient(const FractalSpec& s, const BlockPositions& p, double* 
       for (size_t i = 0; i < kBlockSize; ++i) d[a][i] += k * slope[i] * g[a][i];
     }
   }
+}
+
+Interval fbmRangeInBox(const FractalSpec& s, const double lo[3], const double hi[3], double time) {
+  const Interval global = fractalRange(FractalKind::kFbm, s);
+  const double lipschitz = s.cellular == CellularBasis::kNone && !usesEvolve(s) ? noise::basisLipschitz(s.basis)
+                                                                               : std::numeric_limits<double>::infinity();
+  if (!std::isfinite(lipschitz)) return global;
+  double center[3], radius2 = 0, maxFrequency = 0;
+  for (int a = 0; a < 3; ++a) {
+    center[a] = 0.5 * (lo[a] + hi[a]);
+    radius2 += 0.25 * (hi[a] - lo[a]) * (hi[a] - lo[a]);
+    maxFrequency = std::max(maxFrequency, std::fabs(s.frequency[a]));
+  }
+  const double radius = std::sqrt(radius2);
+  const Interval basis = shapedBasisRange(s);
+  const OctaveCount c = splitOctaves(s.octaves);
+  Interval sum = Interval::point(0);
+  for (int o = 0; o < c.full + (c.fraction > 0 ? 1 : 0); ++o) {
+    // Within `radius` of the centre an octave moves by at most L * frequency * radius (the
+    // shapes n, |n|, 1 - |n| are 1-Lipschitz in n), and never leaves the basis range.
+    const noise::NoiseTransform xf = octaveTransform(s, o, time);
+    double n = noise::evaluateReference(s.basis, center[0], center[1], center[2], xf);
+    n = s.shape == BasisShape::kSigned ? n : s.shape == BasisShape::kAbs ? std::fabs(n) : 1.0 - std::fabs(n);
+    const double reach = lipschitz * maxFrequency * std::pow(s.lacunarity, o) * radius;
+    const Interval local{std::max(basis.lo, n - reach), std::min(basis.hi, n + reach)};
+    sum = sum + local * (fbmWeight(s, o) * (o == c.full ? c.fraction : 1.0));
+  }
+  return {std::max(sum.lo, global.lo), std::min(sum.hi, global.hi)};
 }
 
 void evaluateFractal(FractalKind kind, const FractalSpec& spec, const BlockPositions& p, double* out) {

@@ -49,6 +49,11 @@ void evaluateFractal(FractalKind kind, const FractalSpec& spec, const BlockPosit
 /// exponentially with the octave count (they are unbounded as octaves grow).
 Interval fractalRange(FractalKind kind, const FractalSpec& spec);
 
+/// fBm's interval over a world box at `time`: each octave's value at the box centre plus or
+/// minus its Lipschitz reach, capped by its range (tight for boxes small against the octave's
+/// cells, the global range otherwise). Lattice bases without `evolve`; others get fractalRange.
+Interval fbmRangeInBox(const FractalSpec& spec, const double lo[3], const double hi[3], double time);
+
 /// The shaped basis of octave `o` (its frequency, shift and seed) at every point of the block;
 /// the building block of every kind above, exposed for tests.
 void evaluateOctave(const FractalSpec& spec, int o, const BlockPositions& p, double* n);

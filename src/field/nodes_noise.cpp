@@ -24,7 +24,10 @@ class FractalNode final : public FieldNode {
     if (mScale != 1.0 || mBias != 0.0)
       for (size_t i = 0; i < kBlockSize; ++i) out[i] = out[i] * mScale + mBias;
   }
-  Interval bounds(const BoundsContext&) const override { return fractalRange(mKind, mSpec) * mScale + mBias; }
+  Interval bounds(const BoundsContext& box) const override {
+    const Interval r = mKind == FractalKind::kFbm ? fbmRangeInBox(mSpec, box.lo, box.hi, box.time) : fractalRange(mKind, mSpec);
+    return r * mScale + mBias;
+  }
 
  private:
   FractalKind mKind;
