@@ -200,7 +200,7 @@ TEST_F(Bake, FileRoundTripKeepsVoxelsAndMetadata) {
   std::filesystem::create_directories(dir);
   const OutputPaths paths = outputPaths(r, dir.string(), 0);
   const std::string key = bakeKey(r, false, "");
-  writeBakeOutputs(r, res, paths, key, false, 0);
+  writeBakeOutputs(r, res, paths, key, false, 0, r.quality);
   EXPECT_TRUE(outputsUpToDate(paths, key));
   EXPECT_FALSE(outputsUpToDate(paths, bakeKey(r, true, "")));
   const VdbContents back = readVdb(paths.vdb);
@@ -356,6 +356,41 @@ TEST_F(Bake, RegionHasTheFullBakesVoxelsThere) {
     ASSERT_TRUE(regionAcc.isValueOn(it.getCoord()));
   }
   EXPECT_EQ(inside, region->activeVoxelCount());
+}
+
+TEST_F(Bake, SupersamplingAveragesTheVoxelsCell) {
+  const char* recipe = R"toml(
+[domain]
+min = [0, 0, 0]
+max = [1, 1, 1]
+resolution = 16
+[fields.ramp]
+type = "expr"
+expr = "x + 2 * y"
+[fields.edge]
+type = "stripes"
+width = 0.1
+[grids.density]
+field = "ramp"
+[grids.temperature]
+field = "edge"
+mask = "density"
+)toml";
+  const Recipe r = parseRecipe(recipe, "s.toml", {});
+  BakeOptions point, super;
+  Quality q;
+  qualityPreset("reference", &q);
+  super.quality = q;
+  const auto a = bake(r, point), b = bake(r, super);
+  // A linear field's cell average is its centre value.
+  auto pa = floatGrid(a, "density"), pb = floatGrid(b, "density");
+  auto acc = pb->getConstAccessor();
+  for (auto it = pa->cbeginValueOn(); it; ++it) ASSERT_NEAR(*it, acc.getValue(it.getCoord()), 1e-6);
+  // Hard stripes: voxels a stripe edge crosses get the covered fraction (4^3 samples), not 0 or 1.
+  size_t partial = 0;
+  for (auto it = floatGrid(b, "temperature")->cbeginValueOn(); it; ++it) partial += *it > 0.01f && *it < 0.99f;
+  EXPECT_GT(partial, 100u);
+  for (auto it = floatGrid(a, "temperature")->cbeginValueOn(); it; ++it) ASSERT_TRUE(*it == 0.0f || *it == 1.0f);
 }
 
 TEST_F(Bake, SliceSamplesTheGridPlane) {

@@ -203,7 +203,7 @@ const char* const kCurated[] = {
     "fract(1/x) >= 0 ? 0 : 5", "max(x/y, 0) >= 0 ? 0 : 5", "max(x*(1/y), 0) >= 0 ? 0 : 5",
     "max(asin(x*2), -2) >= -2 ? 0 : 5", "max(log(x), -1e308) >= -1e308 ? 0 : 5",
     "max(sin(1/x), -1) >= -1 ? 0 : 5", "max(pow(x, 0.5), 0) >= 0 ? 0 : 5",
-    "max((1/x) - (1/y), 0) >= 0 ? 0 : 5", "pow(-(x*0), -3) > 0 ? 0 : 5", "atan2(-(x*0), y)",
+    "max((1/x) - (1/y), 0) >= 0 ? 0 : 5", "pow(-(x*0), -3) > 0 ? 0 : 5", "pow(-(1/(x*0)), 1.5) > 0 ? 0 : 5", "atan2(-(x*0), y)",
 };
 
 TEST(ExprBounds, CuratedExpressionsAreSound) {

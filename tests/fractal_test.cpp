@@ -38,6 +38,29 @@ std::vector<double> run(FractalKind kind, const FractalSpec& s, const BlockPosit
   return out;
 }
 
+TEST(Fractal, BandLimitDropsOctavesAboveNyquist) {
+  FractalSpec s;
+  s.frequency = {4, 4, 4};
+  s.octaves = 8;
+  // Voxels 1/256 apart resolve up to 128 cycles per unit: 4 * 2^o < 128 keeps octaves 0..4 and
+  // the limit log2(1 / (2 * 4 / 256)) + 1 = 6.
+  EXPECT_DOUBLE_EQ(bandLimitedOctaves(s, 1.0 / 256), 6.0);
+  EXPECT_DOUBLE_EQ(bandLimitedOctaves(s, 0.0), 8.0);        // no band limit
+  EXPECT_DOUBLE_EQ(bandLimitedOctaves(s, 1e-9), 8.0);       // fine spacing keeps them all
+  EXPECT_DOUBLE_EQ(bandLimitedOctaves(s, 1.0), 0.0);        // coarser than every octave
+  EXPECT_NEAR(bandLimitedOctaves(s, 1.0 / 300), 6.2288, 1e-3);  // the fraction fades the last
+  // Band limiting evaluates the sum with the limited octave count.
+  BlockPositions p = randomBlock(2, 30);
+  p.bandLimitSpacing = 1.0 / 256;
+  FractalSpec six = s;
+  six.octaves = 6;
+  std::vector<double> limited(kBlockSize), direct(kBlockSize);
+  evaluateFractal(FractalKind::kFbm, s, p, limited.data());
+  p.bandLimitSpacing = 0;
+  evaluateFractal(FractalKind::kFbm, six, p, direct.data());
+  EXPECT_EQ(limited, direct);
+}
+
 TEST(Fractal, FbmIsTheWeightedOctaveSumWithFractionalLastOctave) {
   FractalSpec s;
   s.octaves = 3.25;

@@ -33,6 +33,8 @@ struct LeafScratch {
   std::vector<const double*> values;  ///< per grid channel: the buffer it samples this block
   std::vector<LeafMask> active;       ///< per grid: its active voxels in this block
   field::BlockPositions positions;
+  field::BlockPositions subPositions;  ///< supersampling: one sub-sample of every voxel
+  std::vector<double> average;         ///< supersampling: per channel, the mean of the sub-samples
 };
 
 /// Leaves by (grid, leaf index): slot g * leafCount + i, null where grid g has nothing active.
@@ -68,7 +70,9 @@ class Baker {
   BakeResult run(const BakeOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     mRange = options.region ? *options.region : VoxelRange::whole(mDomain);
-    const LeafPlan plan = planLeaves(mRecipe, {mTime, mLoopPeriod}, options.cull, mRange);
+    mQuality = options.quality ? *options.quality : mRecipe.quality;
+    const double reach = mQuality.supersample > 1 ? 0.5 * mDomain.voxelSize : 0.0;
+    const LeafPlan plan = planLeaves(mRecipe, {mTime, mLoopPeriod, reach}, options.cull, mRange);
     const uint64_t leaves = plan.leaves.size();
     if (options.progress) options.progress->setTotal(leaves);
     LeafSlots slots;
@@ -111,6 +115,34 @@ class Baker {
   /// The field buffers each grid samples (vector grids: three), cross-faded over the loop
   /// period for seamless loops. Channel c of grid g is at scratch.values[mChannelStart[g] + c].
   void sampleChannels(field::BlockPositions& pos, LeafScratch& scratch) const {
+    const int k = mQuality.supersample;
+    pos.bandLimitSpacing = mQuality.bandLimit ? mDomain.voxelSize * mQuality.bandScale / k : 0.0;
+    if (k <= 1) return sampleAt(pos, scratch);
+    // k^3 stratified samples at the centres of the voxel's sub-cells, averaged per channel.
+    const size_t channels = mChannelField.size();
+    scratch.average.assign(channels * kBlockSize, 0.0);
+    field::BlockPositions& sub = scratch.subPositions;
+    sub.bandLimitSpacing = pos.bandLimitSpacing;
+    const double weight = 1.0 / (k * k * k);
+    for (int sz = 0; sz < k; ++sz)
+      for (int sy = 0; sy < k; ++sy)
+        for (int sx = 0; sx < k; ++sx) {
+          const double o[3] = {((sx + 0.5) / k - 0.5) * mDomain.voxelSize, ((sy + 0.5) / k - 0.5) * mDomain.voxelSize,
+                               ((sz + 0.5) / k - 0.5) * mDomain.voxelSize};
+          for (size_t i = 0; i < kBlockSize; ++i) {
+            sub.x[i] = pos.x[i] + o[0];
+            sub.y[i] = pos.y[i] + o[1];
+            sub.z[i] = pos.z[i] + o[2];
+          }
+          sampleAt(sub, scratch);
+          for (size_t c = 0; c < channels; ++c)
+            for (size_t i = 0; i < kBlockSize; ++i) scratch.average[c * kBlockSize + i] += weight * scratch.values[c][i];
+        }
+    for (size_t c = 0; c < channels; ++c) scratch.values[c] = &scratch.average[c * kBlockSize];
+  }
+
+  /// One sample per voxel at `pos` (cross-faded over the loop for seamless loops).
+  void sampleAt(field::BlockPositions& pos, LeafScratch& scratch) const {
     std::vector<const double*>& values = scratch.values;
     values.resize(mChannelField.size());
     pos.time = mTime;
@@ -240,6 +272,7 @@ class Baker {
   const Domain& mDomain;
   int64_t mLeafDims[3];
   VoxelRange mRange;  ///< the voxels this bake covers (the domain, or the region)
+  Quality mQuality;
   std::vector<int> mGridOrder;
   std::vector<int> mChannelField;     ///< field of each grid channel (vector grids have three)
   std::vector<size_t> mChannelStart;  ///< first channel of each grid

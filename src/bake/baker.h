@@ -20,6 +20,8 @@ struct BakeOptions {
   bool cull = true;      ///< skip leaves the bounds prove empty (false: evaluate every leaf)
   /// Bake only the voxels of this range (the same voxels as the full bake there); default: all.
   std::optional<VoxelRange> region;
+  /// Speed/accuracy levers; default: the recipe's [quality].
+  std::optional<Quality> quality;
   Progress* progress = nullptr;
 };
 

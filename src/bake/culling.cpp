@@ -92,8 +92,8 @@ class Planner {
       // The voxel centres inside the node and the domain: the only points ever sampled.
       const int64_t i0 = std::max(first[a] * kCullNodeVoxels[kCullLevels - 1], mRange.lo[a]);
       const int64_t i1 = std::min(end[a] * kCullNodeVoxels[kCullLevels - 1] - 1, mRange.hi[a]);
-      box.lo[a] = d.min[a] + (static_cast<double>(i0) + 0.5) * d.voxelSize;
-      box.hi[a] = d.min[a] + (static_cast<double>(i1) + 0.5) * d.voxelSize;
+      box.lo[a] = d.min[a] + (static_cast<double>(i0) + 0.5) * d.voxelSize - mWhen.reach;
+      box.hi[a] = d.min[a] + (static_cast<double>(i1) + 0.5) * d.voxelSize + mWhen.reach;
     }
     box.time = mWhen.time;
     std::vector<field::Interval> bounds = mRecipe.program->bounds(box);

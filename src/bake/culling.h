@@ -32,6 +32,7 @@ struct LeafPlan {
 struct BakeTime {
   double time = 0;
   double loopPeriod = 0;
+  double reach = 0;  ///< how far (world) samples lie from voxel centres (supersampling)
 };
 
 /// Voxels [lo, hi] (inclusive, index space of the domain) a bake covers: the whole domain, or

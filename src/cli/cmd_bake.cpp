@@ -29,6 +29,7 @@ struct BakeArgs {
   bool dryRun = false;
   bool noCull = false;
   std::string region;
+  std::string quality;
 };
 
 void refuseIfTooLarge(const Recipe& recipe, const BakeArgs& args) {
@@ -140,6 +141,9 @@ int runBake(const BakeArgs& args) {
   const Recipe recipe = loadRecipe(args.recipe, args.sets);
   const std::vector<int64_t> frames = framesToBake(recipe, args.frames);
   const bool half = args.half || recipe.half;
+  Quality quality = recipe.quality;
+  if (!args.quality.empty() && !qualityPreset(args.quality, &quality))
+    throw UsageError("--quality " + args.quality + ": presets are draft, preview, final, reference");
   if (args.dryRun) {
     for (int64_t frame : frames) {
       const Animation& a = recipe.animation;
@@ -150,7 +154,7 @@ int runBake(const BakeArgs& args) {
   }
   refuseIfTooLarge(recipe, args);
   makeDirectories(args.outDir);
-  const std::string key = bakeKey(recipe, half, args.region);
+  const std::string key = bakeKey(recipe, half, args.region + " quality " + args.quality);
   const uint64_t leaves = static_cast<uint64_t>((recipe.domain.dims[0] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[1] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[2] + 7) / 8);
@@ -166,11 +170,12 @@ int runBake(const BakeArgs& args) {
     options.frame = frame;
     options.cull = !args.noCull;
     options.region = regionOf(recipe, args);
+    options.quality = quality;
     Progress progress("baking " + recipe.name, leaves);
     options.progress = &progress;
     const BakeResult result = bake(recipe, options);
     progress.finish();
-    const WriteStats written = writeBakeOutputs(recipe, result, paths, key, half, frame);
+    const WriteStats written = writeBakeOutputs(recipe, result, paths, key, half, frame, quality);
     printSummary(recipe, result, paths, written, args.stats);
   }
   return kExitOk;
@@ -190,6 +195,8 @@ Command addBakeCommand(CLI::App& app) {
   cmd->add_flag("--stats", args->stats, "Report how much the bounds pass culled at each level");
   cmd->add_flag("--dry-run", args->dryRun, "Estimate active voxels, memory and file size from the bounds alone; bake nothing");
   cmd->add_flag("--no-cull", args->noCull, "Evaluate every leaf of the domain (the dense bake; same voxels, slower)");
+  cmd->add_option("--quality", args->quality, "Preset: draft, preview (default), final, reference")
+      ->check(CLI::IsMember({"draft", "preview", "final", "reference"}));
   cmd->add_option("--region", args->region, "Bake only the world box x0,y0,z0,x1,y1,z1 (same voxels as the full bake there)");
   cmd->add_option("--frames", args->frames, "Bake these frames of an animated recipe: 12 or 10-20");
   cmd->add_option("--max-memory", args->maxMemory, "Memory the bake may use (default 80% of RAM), e.g. 16G");

@@ -16,6 +16,9 @@ struct BlockPositions {
   alignas(64) double y[kBlockSize];
   alignas(64) double z[kBlockSize];
   double time = 0.0;  ///< seconds; 0 for still bakes
+  /// Band limit: the spacing (world units) of the samples this block stands for; fractals drop
+  /// the octaves finer than it can hold. 0: no band limit, every octave.
+  double bandLimitSpacing = 0.0;
 };
 
 /// What a node sees while it evaluates one block: the positions and the outputs of the fields

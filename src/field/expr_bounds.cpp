@@ -330,7 +330,8 @@ Range powOf(Range a, Range b) {
   };
   if (a.hi >= 0) include(powNonnegative({std::max(a.lo, 0.0), a.hi, false}, b));
   if (a.lo < 0) {
-    // A negative base: |a|^b, negated for an odd integer b; NaN for a b that is no integer.
+    // A negative base: |a|^b, negated for an odd integer b; NaN for a b that is no integer,
+    // except that pow(-inf, b) is inf^b.
     const Range mag = powNonnegative({std::max(-a.hi, 0.0), -a.lo, false}, b);
     const bool integral = b.lo == b.hi && (std::isinf(b.lo) || b.lo == std::floor(b.lo));
     if (integral) {
@@ -338,6 +339,7 @@ Range powOf(Range a, Range b) {
     } else {
       nan = true;
       if (b.lo != b.hi) include({-mag.hi, mag.hi, false});  // integers inside b: either sign
+      if (a.lo == -kInf) include(powNonnegative({kInf, kInf, false}, b));
     }
   }
   // pow(x, ±0) and pow(1, y) are 1 even for a NaN x or y; 1 is already in the range then, as

@@ -266,7 +266,27 @@ Interval fbmRangeInBox(const FractalSpec& s, const double lo[3], const double hi
   return {std::max(sum.lo, global.lo), std::min(sum.hi, global.hi)};
 }
 
-void evaluateFractal(FractalKind kind, const FractalSpec& spec, const BlockPositions& p, double* out) {
+double bandLimitedOctaves(const FractalSpec& s, double spacing) {
+  if (!(spacing > 0)) return s.octaves;
+  const double f = std::max({std::fabs(s.frequency[0]), std::fabs(s.frequency[1]), std::fabs(s.frequency[2])});
+  if (!(f > 0) || s.lacunarity <= 1.0) return s.octaves;
+  // Octave o has frequency f lacunarity^o; samples `spacing` apart resolve up to 1 / (2 spacing)
+  // (Nyquist). The pbrt rule: keep octaves below that, the last one faded by its fraction.
+  const double limit = std::log(1.0 / (2.0 * spacing * f)) / std::log(s.lacunarity) + 1.0;
+  return std::clamp(limit, 0.0, s.octaves);
+}
+
+void evaluateFractal(FractalKind kind, const FractalSpec& specIn, const BlockPositions& p, double* out) {
+  FractalSpec limited;
+  const FractalSpec* use = &specIn;
+  if (p.bandLimitSpacing > 0) {
+    limited = specIn;
+    // The multifractals need their first whole octave.
+    limited.octaves = std::max(kind == FractalKind::kFbm ? 0.0 : std::min(1.0, specIn.octaves),
+                               bandLimitedOctaves(specIn, p.bandLimitSpacing));
+    use = &limited;
+  }
+  const FractalSpec& spec = *use;
   switch (kind) {
     case FractalKind::kFbm: return fbm(spec, p, out);
     case FractalKind::kMultifractal: return multifractal(spec, p, out);

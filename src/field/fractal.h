@@ -41,7 +41,12 @@ struct FractalSpec {
   uint32_t seed = 0;
 };
 
-/// Evaluates the fractal on one block into out[kBlockSize].
+/// Octaves left after band limiting for samples `spacing` apart (pbrt's rule: drop octaves
+/// above the Nyquist frequency, fade the last by its fraction); spec.octaves when spacing is 0.
+double bandLimitedOctaves(const FractalSpec& spec, double spacing);
+
+/// Evaluates the fractal on one block into out[kBlockSize], band limited when
+/// p.bandLimitSpacing is set.
 void evaluateFractal(FractalKind kind, const FractalSpec& spec, const BlockPositions& p, double* out);
 
 /// Worst-case output interval, by interval arithmetic over the octaves from the basis bound.

@@ -8,6 +8,7 @@
 #include "io/slice.h"
 #include "io/vdb_file.h"
 #include "recipe/hash.h"
+#include "recipe/toml_util.h"
 
 namespace vdbake {
 
@@ -49,7 +50,8 @@ openvdb::CoordBBox domainIndexBox(const Domain& d) {
 
 namespace {
 
-openvdb::MetaMap fileMetadata(const Recipe& recipe, const std::string& key, bool half, int64_t frame) {
+openvdb::MetaMap fileMetadata(const Recipe& recipe, const std::string& key, bool half, int64_t frame,
+                              const Quality& q) {
   openvdb::MetaMap m;
   std::string overrides;
   for (const auto& o : recipe.overrides) overrides += o + "\n";
@@ -64,7 +66,11 @@ openvdb::MetaMap fileMetadata(const Recipe& recipe, const std::string& key, bool
   m.insertMeta(meta::kDomainMin, openvdb::Vec3DMetadata(openvdb::Vec3d(d.min[0], d.min[1], d.min[2])));
   m.insertMeta(meta::kDomainMax, openvdb::Vec3DMetadata(openvdb::Vec3d(d.max[0], d.max[1], d.max[2])));
   m.insertMeta(meta::kVoxelSize, openvdb::DoubleMetadata(d.voxelSize));
-  m.insertMeta(meta::kQuality, openvdb::StringMetadata("point samples at voxel centres, float kernels"));
+  m.insertMeta(meta::kQuality,
+               openvdb::StringMetadata("preset " + q.preset + ", " + std::to_string(q.supersample) + "^3 samples per voxel, " +
+                                       (q.bandLimit ? "band limited at " + formatNumber(q.bandScale) + " sample spacing"
+                                                    : std::string("every octave")) +
+                                       ", float kernels"));
   m.insertMeta(meta::kHalf, openvdb::BoolMetadata(half));
   if (recipe.animation.enabled) {
     m.insertMeta(meta::kFrame, openvdb::Int64Metadata(frame));
@@ -77,7 +83,7 @@ openvdb::MetaMap fileMetadata(const Recipe& recipe, const std::string& key, bool
 }  // namespace
 
 WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
-                            const std::string& key, bool half, int64_t frame) {
+                            const std::string& key, bool half, int64_t frame, const Quality& quality) {
   const auto start = std::chrono::steady_clock::now();
   // A directory where a file should go would only fail at the final rename; refuse before
   // anything is written.
@@ -93,7 +99,7 @@ WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, cons
     writeExr(paths.previews[2 * i], img);
     writePng(paths.previews[2 * i + 1], img.width, img.height, tonemap(img));
   }
-  writeVdb(paths.vdb, result.grids, fileMetadata(recipe, key, half, frame));
+  writeVdb(paths.vdb, result.grids, fileMetadata(recipe, key, half, frame, quality));
   WriteStats s;
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   s.vdbBytes = std::filesystem::file_size(paths.vdb);

@@ -32,7 +32,7 @@ struct WriteStats {
 
 /// Writes the .vdb (atomically, with the recipe and settings as file metadata) and the previews.
 WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
-                            const std::string& key, bool half, int64_t frame);
+                            const std::string& key, bool half, int64_t frame, const Quality& quality);
 
 /// Index box of a recipe's domain: [0, dims - 1].
 openvdb::CoordBBox domainIndexBox(const Domain& domain);

@@ -64,7 +64,7 @@ class RecipeBuilder {
   RecipeBuilder(Recipe& recipe, const TomlReader& reader) : mRecipe(recipe), mRead(reader) {}
 
   void build(const toml::table& root) {
-    mRead.checkKeys(root, {"name", "seed", "domain", "fields", "grids", "preview", "output", "animation"},
+    mRead.checkKeys(root, {"name", "seed", "domain", "fields", "grids", "preview", "output", "animation", "quality"},
                     "the recipe");
     mRecipe.name = stemOf(mRecipe.path);
     if (const auto* n = root.get("name")) {
@@ -81,6 +81,7 @@ class RecipeBuilder {
       if (const auto* h = t.get("half")) mRecipe.half = mRead.boolean(*h, "output.half");
     }
     if (const auto* a = root.get("animation")) readAnimation(*a);
+    if (const auto* q = root.get("quality")) readQuality(*q);
     const toml::table* fields = requireTable(root, "fields");
     const toml::table* grids = requireTable(root, "grids");
     std::vector<std::string> names;
@@ -145,6 +146,21 @@ class RecipeBuilder {
                                  "; at most " + std::to_string(kMaxDim) + " fit a VDB index");
       d.dims[a] = std::max<int64_t>(1, static_cast<int64_t>(whole));
       d.max[a] = d.min[a] + static_cast<double>(d.dims[a]) * d.voxelSize;
+    }
+  }
+
+  void readQuality(const toml::node& node) {
+    const auto& t = mRead.table(node, "quality");
+    mRead.checkKeys(t, {"preset", "supersample", "band_limit"}, "[quality]");
+    Quality& q = mRecipe.quality;
+    if (const auto* p = t.get("preset")) qualityPreset(mRead.choice(*p, "quality.preset", qualityPresetNames()), &q);
+    if (const auto* k = t.get("supersample")) {
+      q.supersample = static_cast<int>(mRead.integer(*k, "quality.supersample", 1, 8));
+      q.preset = "custom";
+    }
+    if (const auto* b = t.get("band_limit")) {
+      q.bandLimit = mRead.boolean(*b, "quality.band_limit");
+      q.preset = "custom";
     }
   }
 
@@ -384,6 +400,30 @@ class RecipeBuilder {
 };
 
 }  // namespace
+
+bool qualityPreset(const std::string& name, Quality* q) {
+  Quality p;
+  p.preset = name;
+  if (name == "draft") {
+    p.bandLimit = true;
+    p.bandScale = 2.0;
+  } else if (name == "preview") {
+  } else if (name == "final") {
+    p.bandLimit = true;
+    p.supersample = 2;
+  } else if (name == "reference") {
+    p.supersample = 4;
+  } else {
+    return false;
+  }
+  *q = p;
+  return true;
+}
+
+const std::vector<std::string>& qualityPresetNames() {
+  static const std::vector<std::string> names = {"draft", "preview", "final", "reference"};
+  return names;
+}
 
 const std::vector<std::string>& gridNames() {
   static const std::vector<std::string> names = {"density", "color", "temperature", "flame", "velocity", "gradient"};

@@ -62,6 +62,20 @@ struct Animation {
   double period() const { return static_cast<double>(last - first + 1) / fps; }
 };
 
+/// The speed/accuracy levers of a bake, usually through a preset.
+struct Quality {
+  std::string preset = "preview";
+  int supersample = 1;       ///< k: each voxel the average of k^3 stratified samples of its cell
+  bool bandLimit = false;    ///< fractals drop the octaves the sample spacing cannot resolve
+  double bandScale = 1.0;    ///< band limit at this many sample spacings (draft: 2, one octave less)
+};
+
+/// Presets, fastest first: draft (band limited at twice the voxel spacing), preview (one point
+/// sample per voxel, every octave: the default), final (band limited, 2^3 samples per voxel),
+/// reference (every octave, 4^3 samples). Returns false for an unknown name.
+bool qualityPreset(const std::string& name, Quality* quality);
+const std::vector<std::string>& qualityPresetNames();
+
 struct Recipe {
   std::string name;  ///< output stem
   std::string path;
@@ -76,6 +90,7 @@ struct Recipe {
   std::vector<PreviewSpec> previews;
   bool half = false;  ///< [output] half
   Animation animation;
+  Quality quality;
 };
 
 /// Parses and validates a recipe. Throws RecipeError on any problem.
