@@ -15,20 +15,8 @@ fi
 vdbake=$1
 src=$2
 
-# Blender is big and only the blender tests need it, so it is installed on demand rather
-# than being a build dependency.
-if ! command -v blender >/dev/null 2>&1; then
-  if [[ $(id -u) -ne 0 ]]; then
-    echo "blender_flame: blender is not installed and installing it needs root" >&2
-    exit 1
-  fi
-  echo "blender_flame: installing blender with apt-get"
-  export DEBIAN_FRONTEND=noninteractive
-  # Wait for the dpkg lock rather than fail: other jobs on the machine may be installing.
-  apt-get -o DPkg::Lock::Timeout=600 update
-  apt-get -o DPkg::Lock::Timeout=600 install -y --no-install-recommends blender
-  command -v blender >/dev/null || { echo "blender_flame: blender still not on PATH" >&2; exit 1; }
-fi
+source "$(dirname "$0")/ensure_blender.sh"
+ensure_blender blender_flame
 
 work=$(mktemp -d)
 # Keep the bake and the pictures when the test fails: the PNGs are the first thing to look at.

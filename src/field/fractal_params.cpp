@@ -41,6 +41,17 @@ ParamSpec hParam(double def) {
 }
 ParamSpec offsetParam(double def) { return floatParam("offset", def, -10.0, 10.0, "Musgrave's offset"); }
 
+ParamSpec gainParam() { return floatParam("gain", 0.5, 0.0, 2.0, "amplitude ratio between octaves"); }
+
+std::vector<ParamSpec> sumParams(double defaultFrequency, double defaultOctaves) {
+  std::vector<ParamSpec> p = {basisParam()};
+  for (auto& l : latticeParams(defaultFrequency)) p.push_back(l);
+  p.push_back(octavesParam(defaultOctaves, 0));
+  p.push_back(lacunarityParam());
+  p.push_back(gainParam());
+  return p;
+}
+
 FractalSpec readSpec(const ParamValues& v, const BuildContext& ctx, const noise::Basis* single) {
   FractalSpec s;
   if (single) {

@@ -18,6 +18,9 @@ ParamSpec octavesParam(double def, double min);
 ParamSpec lacunarityParam();
 ParamSpec hParam(double def);
 ParamSpec offsetParam(double def);
+ParamSpec gainParam();
+/// basis, the lattice parameters, octaves, lacunarity and gain: an fBm-style sum.
+std::vector<ParamSpec> sumParams(double defaultFrequency, double defaultOctaves);
 
 /// The spec of a kind's parameters, validated as a whole (throws ParamError); `ctx` supplies the
 /// recipe seed. Kinds with a fixed basis (one octave of perlin, ...) pass it as `single`.

@@ -136,12 +136,8 @@ NodeKind fbmKind(bool turbulence) {
                      : "fBm: sum of w_i basis(p * frequency * lacunarity^i), w_i = gain^i (or lacunarity^(-H i)).";
   k.range = turbulence ? "[0, B sum(w_i)], B the basis bound (perlin 1.0364); normalize: [0, B]"
                        : "[-B sum(w_i), B sum(w_i)], B the basis bound; normalize: [-B, B]";
-  k.params = {basisParam()};
-  if (!turbulence) k.params.push_back(shapeParam());
-  for (auto& p : latticeParams(4.0)) k.params.push_back(p);
-  k.params.push_back(octavesParam(4, 0));
-  k.params.push_back(lacunarityParam());
-  k.params.push_back(floatParam("gain", 0.5, 0.0, 2.0, "amplitude ratio between octaves"));
+  k.params = sumParams(4.0, 4);
+  if (!turbulence) k.params.insert(k.params.begin() + 1, shapeParam());
   k.params.push_back(optionalParam(hParam(1.0)));
   k.params.back().doc = "instead of gain: octave i has amplitude lacunarity^(-H i)";
   k.params.push_back(boolParam("normalize", false, "divide by sum(w_i), keeping the basis range"));
@@ -225,11 +221,7 @@ void registerNoiseKinds(std::vector<NodeKind>& kinds) {
     k.name = "marble";
     k.doc = "Marble: (1 + sin(k1 * x + turbulence(k2 * p) / w)) / 2 (k2 is `frequency`).";
     k.range = "[0, 1]";
-    k.params = {basisParam()};
-    for (auto& p : latticeParams(4.0)) k.params.push_back(p);
-    k.params.push_back(octavesParam(6, 0));
-    k.params.push_back(lacunarityParam());
-    k.params.push_back(floatParam("gain", 0.5, 0.0, 2.0, "amplitude ratio between octaves"));
+    k.params = sumParams(4.0, 6);
     k.params.push_back(choiceParam("axis", "x", {"x", "y", "z"}, "axis the veins run across"));
     k.params.push_back(floatParam("k1", 8.0, -1e12, 1e12, "stripe frequency (radians per world unit)"));
     k.params.push_back(floatParam("w", 0.2, 1e-9, 1e12, "turbulence divisor: smaller, wilder veins"));
@@ -245,11 +237,7 @@ void registerNoiseKinds(std::vector<NodeKind>& kinds) {
     k.name = "wood";
     k.doc = "Wood: (1 + sin(ring_frequency * sqrt(u^2 + v^2) + amplitude * fBm(p))) / 2, rings around an axis.";
     k.range = "[0, 1]";
-    k.params = {basisParam()};
-    for (auto& p : latticeParams(2.0)) k.params.push_back(p);
-    k.params.push_back(octavesParam(4, 0));
-    k.params.push_back(lacunarityParam());
-    k.params.push_back(floatParam("gain", 0.5, 0.0, 2.0, "amplitude ratio between octaves"));
+    k.params = sumParams(2.0, 4);
     k.params.push_back(choiceParam("axis", "z", {"x", "y", "z"}, "axis of the trunk"));
     k.params.push_back(vec3Param("center", {0, 0, 0}, -1e15, 1e15, "a point on the trunk axis"));
     k.params.push_back(floatParam("ring_frequency", 60.0, -1e12, 1e12, "radians per world unit of radius"));

@@ -86,10 +86,8 @@ std::vector<ParamSpec> vectorParams() {
       choiceParam("basis", "perlin", {"perlin", "simplex", "value_linear", "value_cubic"},
                   "noise with an analytic gradient"),
       choiceParam("component", "x", {"x", "y", "z"}, "which component this field is")};
-  for (auto& l : latticeParams(2.0)) p.push_back(l);
-  p.push_back(octavesParam(3, 0));
-  p.push_back(lacunarityParam());
-  p.push_back(floatParam("gain", 0.5, 0.0, 2.0, "amplitude ratio between octaves"));
+  std::vector<ParamSpec> sum = sumParams(2.0, 3);
+  p.insert(p.end(), sum.begin() + 1, sum.end());  // the basis is restricted above
   p.push_back(floatParam("amplitude", 1.0, -1e12, 1e12, "scale of the output"));
   return p;
 }
