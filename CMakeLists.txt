@@ -83,6 +83,8 @@ add_library(vdbake_vdb STATIC
   src/io/exr_writer.cpp
   src/io/png_writer.cpp
   src/io/bake_output.cpp
+  src/bake/tradeoff.cpp
+  src/io/plot_png.cpp
 )
 target_include_directories(vdbake_vdb PUBLIC src)
 target_compile_options(vdbake_vdb PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
@@ -95,6 +97,7 @@ add_executable(vdbake
   src/cli/cmd_list.cpp
   src/cli/cmd_info.cpp
   src/cli/cmd_slice.cpp
+  src/cli/cmd_tradeoff.cpp
   src/cli/vdb_input.cpp
 )
 target_compile_options(vdbake PRIVATE ${VDBAKE_WARNINGS})

@@ -29,6 +29,15 @@ target_link_libraries(bake_tests PRIVATE vdbake_vdb GTest::gtest_main)
 target_compile_definitions(bake_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(bake_tests DISCOVERY_TIMEOUT 60)
 
+# vdbake tradeoff: the measurement and plot, and the command end to end.
+add_executable(tradeoff_tests tradeoff_test.cpp)
+target_compile_options(tradeoff_tests PRIVATE ${VDBAKE_WARNINGS})
+target_link_libraries(tradeoff_tests PRIVATE vdbake_vdb GTest::gtest_main)
+target_compile_definitions(tradeoff_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(tradeoff_tests DISCOVERY_TIMEOUT 60)
+add_test(NAME cli_tradeoff COMMAND ${CMAKE_SOURCE_DIR}/tests/tradeoff_cli.sh $<TARGET_FILE:vdbake>
+  ${CMAKE_SOURCE_DIR}/recipes)
+
 # The command line end to end: exit codes, messages, files left behind.
 add_test(NAME cli_bad_input COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_bad_input.sh $<TARGET_FILE:vdbake>)
 add_test(NAME cli_bundled_recipes COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_recipes.sh $<TARGET_FILE:vdbake>

@@ -108,6 +108,7 @@ class Baker {
     result.stats.leavesEvaluated = leaves;
     result.stats.cull = plan.stats;
     result.stats.nonFinite = nonFinite.load();
+    for (const LeafScratch& s : scratch) result.stats.nonFinite += s.now.nonFinite + s.earlier.nonFinite;
     return result;
   }
 
@@ -160,7 +161,8 @@ class Baker {
     }
   }
 
-  /// A field buffer as grid values: float, with NaN/Inf replaced by 0 (and counted inside the domain).
+  /// A field buffer as grid values: float, with values beyond float range (the program already
+  /// zeroed NaN/Inf) replaced by 0 and counted inside the domain.
   static void toGridValues(const double* v, const LeafMask& inside, float* out, uint64_t& nonFinite) {
     for (size_t i = 0; i < kBlockSize; ++i) {
       float value = static_cast<float>(v[i]);

@@ -33,7 +33,7 @@ struct BakeStats {
   uint64_t voxelsEvaluated = 0;  ///< voxels the program ran on (whole leaves)
   uint64_t leavesEvaluated = 0;
   CullStats cull;                ///< what the bounds pass skipped
-  uint64_t nonFinite = 0;        ///< NaN/Inf field values replaced by 0 (policy: never in a grid)
+  uint64_t nonFinite = 0;        ///< NaN/Inf field values (or beyond float) replaced by 0 (policy: never in a grid)
 };
 
 struct BakeResult {

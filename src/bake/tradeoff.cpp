@@ -22,8 +22,17 @@ Baked bakeWith(const Recipe& recipe, const Quality& q, const TradeoffOptions& o)
   b.threads = o.threads;
   b.region = o.region;
   b.quality = q;
+  // Bakes are deterministic; bake at least 3 times (quick ones up to 5 times or about 0.5 s) and
+  // keep the fastest time, so scheduling noise on a busy machine does not decide the ranking.
   Baked out;
   out.result = bake(recipe, b);
+  double best = out.result.stats.seconds, total = best;
+  for (int rep = 1; rep < 5 && (rep < 3 || total < 0.5); ++rep) {
+    const double s = bake(recipe, b).stats.seconds;
+    best = std::min(best, s);
+    total += s;
+  }
+  out.result.stats.seconds = best;
   for (const auto& g : out.result.grids)
     if (auto f = openvdb::gridConstPtrCast<openvdb::FloatGrid>(g)) out.grids.push_back(f);
   return out;

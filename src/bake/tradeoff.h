@@ -19,7 +19,7 @@ struct TradeoffSetting {
 struct TradeoffRow {
   std::string setting;
   std::string grid;
-  double seconds = 0;       ///< BakeStats::seconds of the setting's bake
+  double seconds = 0;       ///< BakeStats::seconds of the setting's bake (fastest of 3 to 5 bakes)
   double nsPerVoxel = 0;    ///< seconds / voxels of the region, in ns
   double speedup = 0;       ///< reference seconds / seconds
   double rmse = 0;          ///< over every voxel of the region (inactive = 0)

@@ -95,7 +95,7 @@ void printSummary(const Recipe& recipe, const BakeResult& result, const OutputPa
               formatBytes(static_cast<double>(written.vdbBytes)).c_str(), paths.previews.size() / 2,
               written.seconds);
   if (s.nonFinite)
-    std::fprintf(stderr, "warning: %llu voxel values were NaN or infinite and were set to 0\n",
+    std::fprintf(stderr, "warning: %llu field values were NaN or infinite and were set to 0\n",
                  static_cast<unsigned long long>(s.nonFinite));
 }
 

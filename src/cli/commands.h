@@ -25,6 +25,7 @@ Command addBakeCommand(CLI::App& app);
 Command addListCommand(CLI::App& app);
 Command addInfoCommand(CLI::App& app);
 Command addSliceCommand(CLI::App& app);
+Command addTradeoffCommand(CLI::App& app);
 
 constexpr int kExitOk = 0;
 constexpr int kExitRuntime = 1;

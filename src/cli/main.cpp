@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   CLI::App app{"vdbake " VDBAKE_VERSION " - bake procedural solid textures into sparse OpenVDB volumes"};
   app.require_subcommand(1);
   std::vector<Command> commands;
-  for (auto add : {addBakeCommand, addListCommand, addInfoCommand, addSliceCommand}) commands.push_back(add(app));
+  for (auto add : {addBakeCommand, addListCommand, addInfoCommand, addSliceCommand, addTradeoffCommand}) commands.push_back(add(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

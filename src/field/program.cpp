@@ -1,6 +1,7 @@
 #include "field/program.h"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 
 namespace vdbake::field {
@@ -49,6 +50,15 @@ class Orderer {
   std::vector<int> mPath;
 };
 
+/// NaN/Inf -> 0, counted.
+void sanitize(double* v, uint64_t& count) {
+  for (size_t i = 0; i < kBlockSize; ++i)
+    if (!std::isfinite(v[i])) {
+      v[i] = 0.0;
+      ++count;
+    }
+}
+
 void prepare(ProgramScratch& scratch, size_t fields) {
   if (scratch.buffers.size() == fields * kBlockSize) return;
   scratch.buffers.assign(fields * kBlockSize, 0.0);
@@ -72,7 +82,11 @@ Program::Program(std::vector<std::string> names, std::vector<FieldNodePtr> nodes
 const double* const* Program::evaluate(const BlockPositions& positions, ProgramScratch& scratch) const {
   prepare(scratch, mNodes.size());
   const BlockContext ctx(positions, scratch.pointers.data());
-  for (int i : mOrder) mNodes[i]->evaluate(ctx, &scratch.buffers[i * kBlockSize]);
+  for (int i : mOrder) {
+    double* out = &scratch.buffers[i * kBlockSize];
+    mNodes[i]->evaluate(ctx, out);
+    sanitize(out, scratch.nonFinite);
+  }
   return scratch.pointers.data();
 }
 
@@ -80,7 +94,11 @@ void Program::evaluateField(int root, const BlockPositions& positions, ProgramSc
                             double* out) const {
   prepare(scratch, mNodes.size());
   const BlockContext ctx(positions, scratch.pointers.data());
-  for (int i : mRootOrder[root]) mNodes[i]->evaluate(ctx, i == root ? out : &scratch.buffers[i * kBlockSize]);
+  for (int i : mRootOrder[root]) {
+    double* buffer = i == root ? out : &scratch.buffers[i * kBlockSize];
+    mNodes[i]->evaluate(ctx, buffer);
+    sanitize(buffer, scratch.nonFinite);
+  }
 }
 
 namespace {

@@ -1,6 +1,7 @@
 // The compiled field graph: nodes in dependency order, evaluated block by block.
 #pragma once
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@ namespace vdbake::field {
 struct ProgramScratch {
   std::vector<double> buffers;
   std::vector<const double*> pointers;
+  uint64_t nonFinite = 0;  ///< field values that came out NaN or infinite (and became 0)
 };
 
 class Program {
@@ -28,7 +30,9 @@ class Program {
   const std::string& name(int index) const { return mNames[index]; }
 
   /// Evaluates every needed field on one block. Returns the buffers indexed by field index;
-  /// valid until the next call with the same scratch.
+  /// valid until the next call with the same scratch. Policy: a NaN or infinite value a node
+  /// produces becomes 0 before any other node reads it (and is counted), so the bounds, which
+  /// promise 0 for such values, hold for every reader, not only for grids.
   const double* const* evaluate(const BlockPositions& positions, ProgramScratch& scratch) const;
 
   /// Evaluates field `root` and what it reads at `positions` into out[kBlockSize], using

@@ -1,0 +1,155 @@
+// vdbake tradeoff: bakes a recipe (or a region) at each quality setting and measures time per
+// voxel against error relative to a supersampled reference; a table, a CSV and a log-log plot.
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bake/tradeoff.h"
+#include "cli/commands.h"
+#include "io/atomic_file.h"
+#include "io/plot_png.h"
+
+namespace vdbake::cli {
+namespace {
+
+struct TradeoffArgs {
+  std::string recipe;
+  std::string outDir = "out";
+  std::vector<std::string> sets;
+  std::string region;
+  int referenceSamples = 6;
+  int threads = 0;
+};
+
+VoxelRange regionOf(const Recipe& recipe, const std::string& arg) {
+  if (arg.empty()) {
+    bool shrunk = false;
+    const VoxelRange r = defaultTradeoffRegion(recipe.domain, &shrunk);
+    if (shrunk)
+      std::printf("the domain has %llu voxels (more than 96^3): measuring a centred box of %lld x %lld x %lld voxels "
+                  "[%lld..%lld, %lld..%lld, %lld..%lld]; --region chooses another\n",
+                  static_cast<unsigned long long>(recipe.domain.voxelCount()),
+                  static_cast<long long>(r.hi[0] - r.lo[0] + 1), static_cast<long long>(r.hi[1] - r.lo[1] + 1),
+                  static_cast<long long>(r.hi[2] - r.lo[2] + 1), static_cast<long long>(r.lo[0]),
+                  static_cast<long long>(r.hi[0]), static_cast<long long>(r.lo[1]), static_cast<long long>(r.hi[1]),
+                  static_cast<long long>(r.lo[2]), static_cast<long long>(r.hi[2]));
+    return r;
+  }
+  double v[6];
+  char tail = 0;
+  if (std::sscanf(arg.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &tail) != 6)
+    throw UsageError("--region " + arg + ": expected six numbers x0,y0,z0,x1,y1,z1 (world units)");
+  const VoxelRange r = voxelsInBox(recipe.domain, v, v + 3);
+  for (int a = 0; a < 3; ++a)
+    if (r.hi[a] < r.lo[a]) throw UsageError("--region " + arg + " holds no voxel centre of the domain");
+  return r;
+}
+
+std::string fmtPsnr(double p) {
+  if (std::isinf(p)) return "inf";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", p);
+  return b;
+}
+
+int runTradeoff(const TradeoffArgs& args) {
+  const Recipe recipe = loadRecipe(args.recipe, args.sets);
+  TradeoffOptions options;
+  options.region = regionOf(recipe, args.region);
+  options.referenceSamples = args.referenceSamples;
+  options.threads = args.threads;
+  const std::vector<TradeoffSetting> settings = defaultTradeoffSettings();
+  std::printf("tradeoff of %s: %zu settings and a supersample-%d reference\n", recipe.name.c_str(), settings.size(),
+              args.referenceSamples);
+  const TradeoffReport report = measureTradeoff(recipe, settings, options);
+  if (report.rows.empty()) throw UsageError(recipe.path + " has no float grid to measure");
+
+  // The plotted grid: density if there is one, else the first float grid.
+  std::string plotGrid = report.rows.front().grid;
+  for (const auto& r : report.rows)
+    if (r.grid == "density") plotGrid = "density";
+
+  std::printf("%llu voxels compared per grid (inactive = 0); peak for PSNR = max |reference|\n",
+              static_cast<unsigned long long>(report.voxels));
+  std::printf("%3s %-14s %-12s %9s %8s %11s %11s %8s %9s %9s\n", "#", "setting", "grid", "ns/voxel", "speedup", "rmse",
+              "max_abs", "psnr_dB", "gained", "lost");
+  std::vector<PlotPoint> points;
+  std::vector<int> index(report.rows.size(), 0);
+  for (size_t i = 0; i < report.rows.size(); ++i) {
+    const TradeoffRow& r = report.rows[i];
+    if (r.grid == plotGrid) {
+      points.push_back({r.nsPerVoxel, r.rmse});
+      index[i] = static_cast<int>(points.size());
+    }
+    const std::string gained = r.thresholded ? std::to_string(r.gained) : "-";
+    const std::string lost = r.thresholded ? std::to_string(r.lost) : "-";
+    std::printf("%3s %-14s %-12s %9.1f %8.2f %11.3e %11.3e %8s %9s %9s\n",
+                index[i] ? std::to_string(index[i]).c_str() : "", r.setting.c_str(), r.grid.c_str(), r.nsPerVoxel,
+                r.speedup, r.rmse, r.maxAbs, fmtPsnr(r.psnr).c_str(), gained.c_str(), lost.c_str());
+  }
+  // Convergence: the K-2 reference against the K one, beside the smallest preset error.
+  for (const auto& r : report.rows)
+    if (r.grid == plotGrid && r.setting == "reference-" + std::to_string(args.referenceSamples - 2)) {
+      double best = 0;
+      bool any = false;
+      for (const auto& s : report.rows)
+        if (s.grid == plotGrid && (s.setting == "draft" || s.setting == "preview" || s.setting == "final"))
+          if (!any || s.rmse < best) best = s.rmse, any = true;
+      std::printf("convergence (%s): rmse(supersample %d vs %d) = %.3e; smallest preset rmse %.3e (%.1fx larger)\n",
+                  plotGrid.c_str(), args.referenceSamples - 2, args.referenceSamples, r.rmse, best,
+                  r.rmse > 0 ? best / r.rmse : 0.0);
+    }
+
+  makeDirectories(args.outDir);
+  const std::string stem = args.outDir + "/" + recipe.name + "_tradeoff";
+  {
+    AtomicFile file(stem + ".csv");
+    {
+      std::ofstream csv(file.tempPath());
+      csv << "plot_index,plot_color,setting,grid,seconds,ns_per_voxel,speedup,rmse,max_abs,psnr_db,gained,lost\n";
+      char buf[512];
+      for (size_t i = 0; i < report.rows.size(); ++i) {
+        const TradeoffRow& r = report.rows[i];
+        std::snprintf(buf, sizeof buf, "%s,%s,%s,%s,%.6f,%.3f,%.4f,%.6e,%.6e,%s,%s,%s\n",
+                      index[i] ? std::to_string(index[i]).c_str() : "",
+                      index[i] ? plotColor(static_cast<size_t>(index[i] - 1)).c_str() : "", r.setting.c_str(),
+                      r.grid.c_str(), r.seconds, r.nsPerVoxel, r.speedup, r.rmse, r.maxAbs, fmtPsnr(r.psnr).c_str(),
+                      r.thresholded ? std::to_string(r.gained).c_str() : "",
+                      r.thresholded ? std::to_string(r.lost).c_str() : "");
+        csv << buf;
+      }
+      csv.flush();
+      if (!csv) throw std::runtime_error("cannot write " + stem + ".csv");
+    }
+    file.commit();
+  }
+  writeLogLogPlot(stem + ".png", points);
+  std::printf("wrote %s.csv and %s.png (%s: rmse against ns/voxel, log-log; points numbered as in the # column, "
+              "the zero-error reference is not drawn)\n",
+              stem.c_str(), stem.c_str(), plotGrid.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+Command addTradeoffCommand(CLI::App& app) {
+  auto args = std::make_shared<TradeoffArgs>();
+  auto* cmd = app.add_subcommand("tradeoff", "Measure time per voxel against error for each quality setting");
+  cmd->add_option("recipe", args->recipe, "Recipe file (TOML)")->required();
+  cmd->add_option("-o,--out", args->outDir, "Output directory")->capture_default_str();
+  cmd->add_option("--set", args->sets, "Override a recipe value: --set fields.turb.octaves=4 (repeatable)");
+  cmd->add_option("--region", args->region,
+                  "Measure only the world box x0,y0,z0,x1,y1,z1 (default: the domain, or a centred 64^3 box of a "
+                  "domain over 96^3)");
+  cmd->add_option("--reference-samples", args->referenceSamples, "Supersample K of the reference (also bakes K-2)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 8));
+  cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 4096));
+  return {cmd, [args]() { return runTradeoff(*args); }};
+}
+
+}  // namespace vdbake::cli
