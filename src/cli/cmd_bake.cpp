@@ -12,6 +12,7 @@
 #include "cli/commands.h"
 #include "io/atomic_file.h"
 #include "io/bake_output.h"
+#include "noise/noise.h"
 
 namespace vdbake::cli {
 namespace {
@@ -85,7 +86,8 @@ void printSummary(const Recipe& recipe, const BakeResult& result, const OutputPa
               static_cast<long long>(recipe.domain.dims[1]), static_cast<long long>(recipe.domain.dims[2]),
               recipe.domain.voxelSize, s.seconds,
               s.seconds > 0 ? static_cast<double>(s.domainVoxels) / s.seconds * 1e-6 : 0.0);
-  std::printf("  time: %.3f s evaluating leaves, %.3f s assembling trees\n", s.evaluateSeconds, s.assembleSeconds);
+  std::printf("  time: %.3f s evaluating leaves, %.3f s assembling trees (SIMD %s)\n", s.evaluateSeconds,
+              s.assembleSeconds, noise::activeTarget());
   if (stats) printCullStats(s.cull);
   for (const auto& g : result.grids)
     std::printf("  grid %-12s %-6s %12llu active voxels  %10s in memory\n", g->getName().c_str(),

@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstring>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -52,7 +53,10 @@ BlockPositions benchBlock() {
 
 field::FieldNodePtr makeDefaultNode(const field::NodeKind& kind) {
   field::ParamValues values;
+  if (kind.name == "warp")  // samples another field through a Program: no standalone node
+    throw std::runtime_error("warp needs a source field; its cost is its source's plus three fBm");
   for (const auto& p : kind.params) {
+    if (p.optional) continue;  // absent unless a recipe sets it
     if (p.type == field::ParamType::kString && kind.name == "expr")
       values.set(p.name, std::string(kExpr));
     else
