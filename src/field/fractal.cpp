@@ -20,10 +20,6 @@ constexpr double kHybridCutoff = 0.001;
 
 }  // namespace
 
-namespace {
-
-/// Octave o's map into noise space at time t: frequency and shift scaled by lacunarity^o, moved
-/// by velocity t, shifted and reseeded per octave; periods scale with the (integer) lacunarity.
 noise::NoiseTransform octaveTransform(const FractalSpec& s, int o, double time) {
   const double scale = std::pow(s.lacunarity, o);
   noise::NoiseTransform xf;
@@ -35,6 +31,8 @@ noise::NoiseTransform octaveTransform(const FractalSpec& s, int o, double time) 
   xf.seed = s.seed + kOctaveSeedStep * static_cast<uint32_t>(o);
   return xf;
 }
+
+namespace {
 
 /// The 4D version for evolving noise: w = evolve t lacunarity^o (plus the octave's shift).
 noise::NoiseTransform4 octaveTransform4(const FractalSpec& s, int o, double time, double* w) {

@@ -63,6 +63,11 @@ Interval fbmRangeInBox(const FractalSpec& spec, const double lo[3], const double
 /// the building block of every kind above, exposed for tests.
 void evaluateOctave(const FractalSpec& spec, int o, const BlockPositions& p, double* n);
 
+/// Octave o's map into noise space at time t: frequency and shift scaled by lacunarity^o, moved
+/// by velocity t, shifted and reseeded per octave (so octaves never share a lattice, even at
+/// lacunarity 2); periods scale with the (integer) lacunarity. Every octave sum uses it.
+noise::NoiseTransform octaveTransform(const FractalSpec& spec, int o, double time);
+
 /// fBm (gain or H weights, any shape) and its analytic world-space gradient d[0..2] on a block.
 void evaluateFbmGradient(const FractalSpec& spec, const BlockPositions& p, double* value, double* const d[3]);
 

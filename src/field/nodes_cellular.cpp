@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "field/fractal.h"
 #include "field/param_builders.h"
 #include "field/registry.h"
 #include "noise/worley.h"
@@ -11,12 +12,6 @@ namespace vdbake::field {
 namespace {
 
 using noise::WorleyParams;
-
-/// Octave i is shifted by i times this (lattice units of that octave) and seeded with
-/// seed + i * kOctaveSeedStep, so octaves never share a lattice even at lacunarity 2 (the same
-/// constants as the other fractal kinds, for the same reason).
-constexpr double kOctaveShift[3] = {17.6651254, 23.4012836, 19.1577731};
-constexpr uint32_t kOctaveSeedStep = 0x9e3779b9u;
 
 struct LatticeSettings {
   Vec3 frequency{4, 4, 4};
@@ -54,7 +49,12 @@ class WorleyFractalNode final : public FieldNode {
  public:
   WorleyFractalNode(LatticeSettings lattice, WorleyParams params, int octaves, double lacunarity,
                     double gain, bool normalize)
-      : mLattice(lattice), mParams(params), mOctaves(octaves), mLacunarity(lacunarity), mGain(gain) {
+      : mParams(params), mOctaves(octaves), mGain(gain) {
+    // The octaves' frequencies, shifts and seeds are those of every other fractal kind.
+    mOctaveSpec.frequency = lattice.frequency;
+    mOctaveSpec.shift = lattice.offset;
+    mOctaveSpec.seed = lattice.seed;
+    mOctaveSpec.lacunarity = lacunarity;
     double sum = 0.0, w = 1.0;
     for (int o = 0; o < octaves; ++o, w *= gain) sum += w;
     mScale = normalize ? 1.0 / sum : 1.0;
@@ -63,18 +63,10 @@ class WorleyFractalNode final : public FieldNode {
     const BlockPositions& p = ctx.positions();
     alignas(64) float octave[kBlockSize];
     for (size_t i = 0; i < kBlockSize; ++i) out[i] = 0.0;
-    double scale = 1.0, weight = mScale;
-    for (int o = 0; o < mOctaves; ++o) {
-      noise::NoiseTransform xf;
-      for (int a = 0; a < 3; ++a) {
-        xf.scale[a] = mLattice.frequency[a] * scale;
-        xf.offset[a] = mLattice.offset[a] * scale + kOctaveShift[a] * o;
-      }
-      xf.seed = mLattice.seed + kOctaveSeedStep * static_cast<uint32_t>(o);
-      noise::evaluateWorley(mParams, p.x, p.y, p.z, kBlockSize, xf, octave);
+    double weight = mScale;
+    for (int o = 0; o < mOctaves; ++o, weight *= mGain) {
+      noise::evaluateWorley(mParams, p.x, p.y, p.z, kBlockSize, octaveTransform(mOctaveSpec, o, p.time), octave);
       for (size_t i = 0; i < kBlockSize; ++i) out[i] += weight * octave[i];
-      scale *= mLacunarity;
-      weight *= mGain;
     }
   }
   Interval bounds(const BoundsContext&) const override {
@@ -86,10 +78,10 @@ class WorleyFractalNode final : public FieldNode {
   }
 
  private:
-  LatticeSettings mLattice;
+  FractalSpec mOctaveSpec;  ///< frequency, shift, seed and lacunarity of the octaves
   WorleyParams mParams;
   int mOctaves;
-  double mLacunarity, mGain, mScale;
+  double mGain, mScale;
 };
 
 // ---- registration ---------------------------------------------------------------------------

@@ -40,11 +40,6 @@ void splitPoint(const double pos[3], const NoiseTransform& xf, PointSplit& s) {
   }
 }
 
-/// The LatticeIndex that splitLattice() gives for the integer c (|c| <= 2^52), from the integer.
-inline LatticeIndex latticeIndexOf(int64_t c) {
-  return {static_cast<int32_t>(static_cast<uint32_t>(c) ^ 0x80000000u), static_cast<int32_t>(c >> 32)};
-}
-
 inline int64_t wrapCell(int64_t c, int64_t period) {
   if (period <= 0) return c;
   const int64_t m = c % period;
