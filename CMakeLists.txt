@@ -33,6 +33,7 @@ endif()
 # Kernels and recipe code: no OpenVDB headers here, so they compile fast.
 add_library(vdbake_core STATIC
   src/noise/noise_simd.cpp
+  src/noise/grid_simd.cpp
   src/noise/noise_reference.cpp
   src/noise/worley.cpp
   src/noise/worley_simd.cpp

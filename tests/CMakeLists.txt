@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(core_tests
   noise_test.cpp
   noise4_test.cpp
+  leaf_grid_test.cpp
   recipe_test.cpp
   nodes_test.cpp
   fractal_test.cpp

@@ -25,6 +25,15 @@ using LeafMask = FloatLeaf::NodeMaskType;
 using field::kBlockDim;
 using field::kBlockSize;
 
+/// A leaf whose 512 values the caller then writes in full: OpenVDB's partial-create path
+/// allocates the buffer without first filling it (the fill was 2.5% of an fBm bake).
+template <typename Leaf>
+std::unique_ptr<Leaf> unfilledLeaf(const openvdb::Coord& origin) {
+  auto leaf = std::make_unique<Leaf>(openvdb::PartialCreate(), origin);
+  leaf->buffer().allocate();
+  return leaf;
+}
+
 /// Per-thread state of the leaf loop.
 struct LeafScratch {
   field::ProgramScratch now;
@@ -212,14 +221,14 @@ class Baker {
       if (mask.isOff()) continue;
       const auto on = [&mask](size_t i) { return mask.isOn(static_cast<openvdb::Index>(i)); };
       if (spec.kind == GridKind::kScalar) {
-        auto leaf = std::make_unique<FloatLeaf>(origin, 0.0f, false);
+        auto leaf = unfilledLeaf<FloatLeaf>(origin);
         float* data = leaf->buffer().data();
         for (size_t i = 0; i < kBlockSize; ++i) data[i] = on(i) ? values[0][i] : 0.0f;
         leaf->setValueMask(mask);
         slots.scalar[g * slotCount + slot] = std::move(leaf);
         continue;
       }
-      auto leaf = std::make_unique<ColorLeaf>(origin, openvdb::Vec3s(0.0f), false);
+      auto leaf = unfilledLeaf<ColorLeaf>(origin);
       openvdb::Vec3s* data = leaf->buffer().data();
       for (size_t i = 0; i < kBlockSize; ++i) {
         if (!on(i)) {

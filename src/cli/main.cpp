@@ -3,9 +3,11 @@
 #include <openvdb/openvdb.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include "cli/commands.h"
+#include "noise/noise.h"
 #include "recipe/recipe.h"
 
 int main(int argc, char** argv) {
@@ -22,6 +24,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "error: %s\nRun with --help for more information.\n", e.what());
+    return kExitBadInput;
+  }
+  if (const char* simd = std::getenv("VDBAKE_SIMD"); simd && *simd && !vdbake::noise::capTarget(simd)) {
+    std::fprintf(stderr, "error: VDBAKE_SIMD=%s: not a SIMD target this CPU and build support (e.g. AVX3, AVX2, SSE4, SCALAR)\n", simd);
     return kExitBadInput;
   }
   openvdb::initialize();

@@ -114,12 +114,32 @@ double fbmWeight(const FractalSpec& s, int o) {
   return s.useH ? std::pow(s.lacunarity, -s.H * o) : std::pow(s.gain, o);
 }
 
-void fbm(const FractalSpec& s, const BlockPositions& p, double* out) {
+/// The points of one block, with their leaf grid found once: the search costs about a quarter
+/// of a Perlin octave, and every octave samples the same points. Only Perlin has a grid path.
+struct OctavePoints {
+  OctavePoints(const FractalSpec& s, const BlockPositions& positions) : p(positions) {
+    grid = s.basis == noise::Basis::kPerlin && s.cellular == CellularBasis::kNone && !usesEvolve(s) &&
+           noise::findLeafGrid(p.x, p.y, p.z, &leaf);
+  }
+  const BlockPositions& p;
+  bool grid = false;
+  noise::LeafGrid leaf;
+};
+
+/// evaluateOctave() at `points`, bit for bit, through the leaf-grid path where there is one.
+void sampleOctave(const FractalSpec& s, int o, const OctavePoints& points, double* n) {
+  if (!points.grid) return evaluateOctave(s, o, points.p, n);
+  alignas(64) float raw[kBlockSize];
+  noise::evaluate(s.basis, points.leaf, octaveTransform(s, o, points.p.time), raw);
+  shapeSamples(s.shape, raw, n, nullptr);
+}
+
+void fbm(const FractalSpec& s, const OctavePoints& p, double* out) {
   const OctaveCount c = splitOctaves(s.octaves);
   alignas(64) double n[kBlockSize];
   for (size_t i = 0; i < kBlockSize; ++i) out[i] = 0.0;
   for (int o = 0; o < c.full + (c.fraction > 0 ? 1 : 0); ++o) {
-    evaluateOctave(s, o, p, n);
+    sampleOctave(s, o, p, n);
     const double w = fbmWeight(s, o) * (o == c.full ? c.fraction : 1.0);
     for (size_t i = 0; i < kBlockSize; ++i) out[i] += w * n[i];
   }
@@ -127,32 +147,32 @@ void fbm(const FractalSpec& s, const BlockPositions& p, double* out) {
 
 /// value = prod_i (offset + pwr_i n_i), pwr_i = lacunarity^(-H i); the fractional octave's
 /// factor is faded from 1.
-void multifractal(const FractalSpec& s, const BlockPositions& p, double* out) {
+void multifractal(const FractalSpec& s, const OctavePoints& p, double* out) {
   const OctaveCount c = splitOctaves(s.octaves);
   const double pwHL = std::pow(s.lacunarity, -s.H);
   alignas(64) double n[kBlockSize];
   for (size_t i = 0; i < kBlockSize; ++i) out[i] = 1.0;
   double pwr = 1.0;
   for (int o = 0; o < c.full; ++o, pwr *= pwHL) {
-    evaluateOctave(s, o, p, n);
+    sampleOctave(s, o, p, n);
     for (size_t i = 0; i < kBlockSize; ++i) out[i] *= pwr * n[i] + s.offset;
   }
   if (c.fraction > 0) {
-    evaluateOctave(s, c.full, p, n);
+    sampleOctave(s, c.full, p, n);
     for (size_t i = 0; i < kBlockSize; ++i) out[i] *= 1.0 + c.fraction * (pwr * n[i] + s.offset - 1.0);
   }
 }
 
 /// value = offset + n_0; then value += (n_i + offset) pwr_i value: rough where already high.
-void heteroTerrain(const FractalSpec& s, const BlockPositions& p, double* out) {
+void heteroTerrain(const FractalSpec& s, const OctavePoints& p, double* out) {
   const OctaveCount c = splitOctaves(s.octaves);
   const double pwHL = std::pow(s.lacunarity, -s.H);
   alignas(64) double n[kBlockSize];
-  evaluateOctave(s, 0, p, n);
+  sampleOctave(s, 0, p, n);
   for (size_t i = 0; i < kBlockSize; ++i) out[i] = s.offset + n[i];
   double pwr = pwHL;
   for (int o = 1; o < c.full + (c.fraction > 0 ? 1 : 0); ++o, pwr *= pwHL) {
-    evaluateOctave(s, o, p, n);
+    sampleOctave(s, o, p, n);
     const double fade = o == c.full ? c.fraction : 1.0;
     for (size_t i = 0; i < kBlockSize; ++i) out[i] += fade * (n[i] + s.offset) * pwr * out[i];
   }
@@ -160,7 +180,7 @@ void heteroTerrain(const FractalSpec& s, const BlockPositions& p, double* out) {
 
 /// signal_i = (n_i + offset) pwr_i; value += weight signal_i; weight = min(1, weight gain signal_i),
 /// per point stopping for good once the weight drops to kHybridCutoff.
-void hybrid(const FractalSpec& s, const BlockPositions& p, double* out) {
+void hybrid(const FractalSpec& s, const OctavePoints& p, double* out) {
   const OctaveCount c = splitOctaves(s.octaves);
   const double pwHL = std::pow(s.lacunarity, -s.H);
   alignas(64) double n[kBlockSize], weight[kBlockSize];
@@ -170,7 +190,7 @@ void hybrid(const FractalSpec& s, const BlockPositions& p, double* out) {
   }
   double pwr = 1.0;
   for (int o = 0; o < c.full + (c.fraction > 0 ? 1 : 0); ++o, pwr *= pwHL) {
-    evaluateOctave(s, o, p, n);
+    sampleOctave(s, o, p, n);
     const double fade = o == c.full ? c.fraction : 1.0;
     for (size_t i = 0; i < kBlockSize; ++i) {
       if (!(weight[i] > kHybridCutoff)) continue;
@@ -184,11 +204,11 @@ void hybrid(const FractalSpec& s, const BlockPositions& p, double* out) {
 
 /// signal_i = weight_i (offset - |n_i|)^2 with weight_i = clamp(gain signal_(i-1), 0, 1):
 /// sharp ridges, smoothed in the valleys.
-void ridged(const FractalSpec& s, const BlockPositions& p, double* out) {
+void ridged(const FractalSpec& s, const OctavePoints& p, double* out) {
   const OctaveCount c = splitOctaves(s.octaves);
   const double pwHL = std::pow(s.lacunarity, -s.H);
   alignas(64) double n[kBlockSize], signal[kBlockSize];
-  evaluateOctave(s, 0, p, n);
+  sampleOctave(s, 0, p, n);
   for (size_t i = 0; i < kBlockSize; ++i) {
     const double r = s.offset - std::fabs(n[i]);
     signal[i] = r * r;
@@ -196,7 +216,7 @@ void ridged(const FractalSpec& s, const BlockPositions& p, double* out) {
   }
   double pwr = pwHL;
   for (int o = 1; o < c.full + (c.fraction > 0 ? 1 : 0); ++o, pwr *= pwHL) {
-    evaluateOctave(s, o, p, n);
+    sampleOctave(s, o, p, n);
     const double fade = o == c.full ? c.fraction : 1.0;
     for (size_t i = 0; i < kBlockSize; ++i) {
       const double weight = std::clamp(signal[i] * s.gain, 0.0, 1.0);
@@ -285,12 +305,13 @@ void evaluateFractal(FractalKind kind, const FractalSpec& specIn, const BlockPos
     use = &limited;
   }
   const FractalSpec& spec = *use;
+  const OctavePoints points(spec, p);
   switch (kind) {
-    case FractalKind::kFbm: return fbm(spec, p, out);
-    case FractalKind::kMultifractal: return multifractal(spec, p, out);
-    case FractalKind::kHeteroTerrain: return heteroTerrain(spec, p, out);
-    case FractalKind::kHybrid: return hybrid(spec, p, out);
-    case FractalKind::kRidged: return ridged(spec, p, out);
+    case FractalKind::kFbm: return fbm(spec, points, out);
+    case FractalKind::kMultifractal: return multifractal(spec, points, out);
+    case FractalKind::kHeteroTerrain: return heteroTerrain(spec, points, out);
+    case FractalKind::kHybrid: return hybrid(spec, points, out);
+    case FractalKind::kRidged: return ridged(spec, points, out);
   }
 }
 

@@ -209,9 +209,24 @@ HWY_INLINE VF FlipSign(VF x, VU sign) {
 }
 
 /// Branchless form of gradientDot(): selects instead of a switch, signs by xor of the sign bit.
+/// On AVX-512 the 16 gradients fit one vector per axis, so three lane permutes and a dot
+/// product replace the compares and selects (a third fewer instructions per Perlin corner).
+/// Both give the same value: one gradient component is 0, the other two are exactly +-1, and
+/// float addition commutes; only the sign of an exact 0 may differ.
 HWY_INLINE VF GradientDot(VU h, VF x, VF y, VF z) {
   const DF df;
   const DI di;
+#if HWY_TARGET <= HWY_AVX3
+  // gradientVector() for k = 0..15 (the cross-target tests compare this with the selects below).
+  alignas(64) static constexpr float kGx[16] = {1, -1, 1, -1, 1, -1, 1, -1, 0, 0, 0, 0, 1, 0, -1, 0};
+  alignas(64) static constexpr float kGy[16] = {1, 1, -1, -1, 0, 0, 0, 0, 1, -1, 1, -1, 1, -1, 1, -1};
+  alignas(64) static constexpr float kGz[16] = {0, 0, 0, 0, 1, 1, -1, -1, 1, 1, -1, -1, 0, 1, 0, -1};
+  const auto k = hn::IndicesFromVec(df, hn::BitCast(di, hn::ShiftRight<28>(h)));
+  const VF gx = hn::TableLookupLanes(hn::Load(df, kGx), k);
+  const VF gy = hn::TableLookupLanes(hn::Load(df, kGy), k);
+  const VF gz = hn::TableLookupLanes(hn::Load(df, kGz), k);
+  return hn::Add(hn::Add(hn::Mul(gx, x), hn::Mul(gy, y)), hn::Mul(gz, z));
+#else
   const DU du;
   const VI g = hn::BitCast(di, hn::ShiftRight<28>(h));
   const auto lt8 = hn::RebindMask(df, hn::Lt(g, hn::Set(di, 8)));
@@ -224,6 +239,7 @@ HWY_INLINE VF GradientDot(VU h, VF x, VF y, VF z) {
   const VU su = hn::ShiftLeft<31>(hn::And(gu, hn::Set(du, 1u)));
   const VU sv = hn::ShiftLeft<30>(hn::And(gu, hn::Set(du, 2u)));
   return hn::Add(FlipSign(u, su), FlipSign(v, sv));
+#endif
 }
 
 /// The gradient GradientDot() uses, as a vector (gradientVector() in hash.h).

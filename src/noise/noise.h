@@ -128,6 +128,19 @@ struct NoiseTransform4 {
 void evaluate(Basis basis, const double* x, const double* y, const double* z, size_t n,
               const NoiseTransform& xf, float* out);
 
+/// 512 points in leaf order, index (i << 6) | (j << 3) | k at (axis[0][i], axis[1][j], axis[2][k]):
+/// how a bake samples the voxel centres of one 8x8x8 leaf.
+struct LeafGrid {
+  double axis[3][8];
+};
+
+/// True, filling *grid, when the 512 points (x[i], y[i], z[i]) form a leaf grid bit for bit.
+bool findLeafGrid(const double* x, const double* y, const double* z, LeafGrid* grid);
+
+/// evaluate() at the 512 points of a leaf grid, bit for bit the same. Perlin takes a fast path
+/// that splits and hashes each axis' 8 coordinates once (grid_simd.cpp); other bases expand it.
+void evaluate(Basis basis, const LeafGrid& grid, const NoiseTransform& xf, float* out);
+
 /// Evaluates a 4D basis at n points (x[i], y[i], z[i], w[i]). For noise evolving in time pass
 /// w[i] = t (all equal). For a seamless loop of T frames put (z, w) on a circle,
 /// r * (cos 2 pi f / T, sin 2 pi f / T) at frame f (x, y the point's own coordinates): frame T
@@ -173,5 +186,11 @@ NoiseSample4 evaluate4GradientReference(Basis4 basis, double x, double y, double
 
 /// Name of the SIMD target the dispatcher currently selects (e.g. "AVX3", "AVX2", "SSE4").
 const char* activeTarget();
+
+/// Caps the dispatcher at the target called `name` (as activeTarget() spells it, any case):
+/// better targets are no longer used. For reproducing another machine's bits and for tools
+/// that lack wide instructions (valgrind has no AVX-512). False (nothing changed) when this
+/// build has no such target or the CPU cannot run it.
+bool capTarget(std::string_view name);
 
 }  // namespace vdbake::noise

@@ -1,10 +1,55 @@
 // The public batch entry points of noise.h: split n points into SIMD chunks and route each basis
 // to the translation unit that implements it.
 
+#include <hwy/targets.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+
 #include "noise/batch_internal.h"
 #include "noise/noise.h"
 
 namespace vdbake::noise {
+
+bool findLeafGrid(const double* x, const double* y, const double* z, LeafGrid* grid) {
+  // Bit patterns compared by xor and or-reduced without early exit, so it vectorises (a chain
+  // of bool == did not). -0.0 against 0.0 counts as different (the general path then runs,
+  // same result); equal NaN bits pass, and both paths map NaN to 0.
+  const auto bits = [](const double* v, size_t i) {
+    uint64_t b;
+    std::memcpy(&b, v + i, sizeof b);
+    return b;
+  };
+  uint64_t diff = 0;
+  for (size_t s = 0; s < 8; ++s) {
+    const uint64_t x0 = bits(x, s * 64);
+    for (size_t i = 0; i < 64; ++i) diff |= bits(x, s * 64 + i) ^ x0;
+    for (size_t i = 0; i < 64; ++i) diff |= bits(y, s * 64 + i) ^ bits(y, i);
+    for (size_t i = 0; i < 64; ++i) diff |= bits(z, s * 64 + i) ^ bits(z, i & 7);
+  }
+  if (diff != 0) return false;
+  for (size_t j = 0; j < 8; ++j) {
+    grid->axis[0][j] = x[j * 64];
+    grid->axis[1][j] = y[j * 8];
+    grid->axis[2][j] = z[j];
+  }
+  return true;
+}
+
+void evaluate(Basis basis, const LeafGrid& grid, const NoiseTransform& xf, float* out) {
+  if (basis == Basis::kPerlin) {
+    const double* const axes[3] = {grid.axis[0], grid.axis[1], grid.axis[2]};
+    return detail::perlinGridChunk(axes, xf, out);
+  }
+  alignas(64) double p[3][detail::kChunk];
+  for (size_t i = 0; i < detail::kChunk; ++i) {
+    p[0][i] = grid.axis[0][i >> 6];
+    p[1][i] = grid.axis[1][(i >> 3) & 7];
+    p[2][i] = grid.axis[2][i & 7];
+  }
+  evaluate(basis, p[0], p[1], p[2], detail::kChunk, xf, out);
+}
 
 void evaluate(Basis basis, const double* x, const double* y, const double* z, size_t n,
               const NoiseTransform& xf, float* out) {
@@ -50,5 +95,19 @@ void evaluate4Gradient(Basis4 basis, const double* x, const double* y, const dou
 }
 
 const char* activeTarget() { return detail::targetName(); }
+
+bool capTarget(std::string_view name) {
+  const auto same = [](std::string_view a, std::string_view b) {
+    return a.size() == b.size() &&
+           std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) { return std::tolower(x) == std::tolower(y); });
+  };
+  for (int64_t targets = hwy::SupportedTargets(); targets != 0; targets &= targets - 1) {
+    const int64_t target = targets & -targets;  // lowest bit first: the best target first
+    if (!same(hwy::TargetName(target), name)) continue;
+    hwy::DisableTargets(target - 1);  // every bit below is a better target
+    return true;
+  }
+  return false;
+}
 
 }  // namespace vdbake::noise

@@ -1,0 +1,122 @@
+// The leaf-grid fast path of the 3D Perlin kernel, per Highway target. A bake samples voxel
+// centres of an 8x8x8 leaf: x depends only on i >> 6, y on (i >> 3) & 7, z on i & 7. So each
+// axis has 8 distinct coordinates, and the double-precision split, the corner keys (with their
+// carries and periods) and the fades need computing 8 times per axis instead of 512 times.
+// Profile (callgrind, fbm8): the per-point split and key/fade work were ~40% of the Perlin
+// kernel's instructions; here they cost ~2%.
+//
+// Every per-lane value is produced by the same Highway operations as the general path in
+// noise_simd.cpp (SplitLattice, AxisKeys, Quintic, GradientDot, Lerp in the same order), so the
+// output is bit-identical to it; a test checks that on every target.
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "noise/grid_simd.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "noise/batch_internal.h"
+#include "noise/hash.h"
+#include "noise/lattice_simd-inl.h"
+#include "noise/noise.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace vdbake::noise {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+/// Per-lane data of one axis over the 64-lane pattern of a leaf (entry e stands for lane
+/// index i with i & 63 == e). The x axis only fills entries 0..7 (one per x slab).
+struct AxisTable {
+  alignas(64) float f0[64];   ///< fraction in the cell
+  alignas(64) float f1[64];   ///< fraction - 1 (offset from the upper corner)
+  alignas(64) float w[64];    ///< quintic fade of the fraction
+  alignas(64) uint32_t k0[64];  ///< hash key of the cell
+  alignas(64) uint32_t k1[64];  ///< hash key of the next cell
+};
+
+/// Splits one axis' 8 coordinates and spreads them by `entryOf` (entry -> coordinate index).
+template <typename EntryOf>
+void BuildAxis(int axis, const double* coords, const NoiseTransform& xf, int entries,
+               EntryOf entryOf, AxisTable& t) {
+  const DF df;
+  const DI di;
+  // 16 points (the 8 coordinates twice) so every target's vectors divide the count.
+  constexpr size_t kN = detail::kPad;
+  alignas(64) double pos[kN];
+  for (size_t j = 0; j < kN; ++j) pos[j] = coords[j & 7];
+  LatticeBatch<1> b;
+  const double* const p[1] = {pos};
+  SplitLattice<1>(p, kN, &xf.scale[axis], &xf.offset[axis], &xf.period[axis], b);
+  const AxisWrap wrap = MakeWrap(xf.period[axis]);
+  alignas(64) float f0[kN], f1[kN], w[kN];
+  alignas(64) uint32_t k0[kN], k1[kN];
+  const DU du;
+  for (size_t j = 0; j < kN; j += hn::Lanes(df)) {
+    VU k[2];
+    AxisKeys(axis, hn::LoadU(di, b.lo[0] + j), hn::LoadU(di, b.hi[0] + j), wrap, 0, 2, k);
+    const VF f = hn::LoadU(df, b.frac[0] + j);
+    hn::StoreU(f, df, f0 + j);
+    hn::StoreU(hn::Sub(f, hn::Set(df, 1.0f)), df, f1 + j);
+    hn::StoreU(Quintic(f), df, w + j);
+    hn::StoreU(k[0], du, k0 + j);
+    hn::StoreU(k[1], du, k1 + j);
+  }
+  for (int e = 0; e < entries; ++e) {
+    const int j = entryOf(e);
+    t.f0[e] = f0[j];
+    t.f1[e] = f1[j];
+    t.w[e] = w[j];
+    t.k0[e] = k0[j];
+    t.k1[e] = k1[j];
+  }
+}
+
+/// Perlin over the leaf grid with axis coordinates ax[0..7], ay[0..7], az[0..7]; out in leaf
+/// order (z fastest).
+void PerlinGrid(const double* const axes[3], const NoiseTransform& xf, float* out) {
+  const DF df;
+  const DU du;
+  AxisTable tx, ty, tz;
+  BuildAxis(0, axes[0], xf, 8, [](int e) { return e; }, tx);
+  BuildAxis(1, axes[1], xf, 64, [](int e) { return (e >> 3) & 7; }, ty);
+  BuildAxis(2, axes[2], xf, 64, [](int e) { return e & 7; }, tz);
+  const uint32_t seed = mixSeed(xf.seed);
+  for (size_t i = 0; i < detail::kChunk; i += hn::Lanes(df)) {
+    const size_t ix = i >> 6, e = i & 63;
+    // x is constant over a vector (at most 16 lanes inside one 64-voxel slab).
+    const VU sx[2] = {hn::Set(du, seed ^ tx.k0[ix]), hn::Set(du, seed ^ tx.k1[ix])};
+    const VF fx[2] = {hn::Set(df, tx.f0[ix]), hn::Set(df, tx.f1[ix])};
+    const VF wx = hn::Set(df, tx.w[ix]);
+    const VU ky[2] = {hn::LoadU(du, ty.k0 + e), hn::LoadU(du, ty.k1 + e)};
+    const VU kz[2] = {hn::LoadU(du, tz.k0 + e), hn::LoadU(du, tz.k1 + e)};
+    const VF fy[2] = {hn::LoadU(df, ty.f0 + e), hn::LoadU(df, ty.f1 + e)};
+    const VF fz[2] = {hn::LoadU(df, tz.f0 + e), hn::LoadU(df, tz.f1 + e)};
+    VF c[2][2][2];
+    for (int cz = 0; cz < 2; ++cz)
+      for (int cy = 0; cy < 2; ++cy) {
+        const VU kyz = hn::Xor(ky[cy], kz[cz]);
+        for (int cx = 0; cx < 2; ++cx)
+          c[cz][cy][cx] = GradientDot(Mix32(hn::Xor(sx[cx], kyz)), fx[cx], fy[cy], fz[cz]);
+      }
+    const VF wy = hn::LoadU(df, ty.w + e), wz = hn::LoadU(df, tz.w + e);
+    const VF y0 = Lerp(Lerp(c[0][0][0], c[0][0][1], wx), Lerp(c[0][1][0], c[0][1][1], wx), wy);
+    const VF y1 = Lerp(Lerp(c[1][0][0], c[1][0][1], wx), Lerp(c[1][1][0], c[1][1][1], wx), wy);
+    hn::StoreU(Lerp(y0, y1, wz), df, out + i);
+  }
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace vdbake::noise
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace vdbake::noise::detail {
+
+HWY_EXPORT(PerlinGrid);
+
+void perlinGridChunk(const double* const axes[3], const NoiseTransform& xf, float* out) {
+  HWY_DYNAMIC_DISPATCH(PerlinGrid)(axes, xf, out);
+}
+
+}  // namespace vdbake::noise::detail
+#endif  // HWY_ONCE
