@@ -73,6 +73,10 @@ target_include_directories(vdbake_core PUBLIC src)
 target_compile_options(vdbake_core PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
 target_link_libraries(vdbake_core PUBLIC hwy::hwy tomlplusplus::tomlplusplus TBB::tbb)
 
+# The executable's allocator (see src/cli/allocator.cpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(jemalloc REQUIRED IMPORTED_TARGET jemalloc)
+
 # Everything that touches OpenVDB / OpenEXR.
 add_library(vdbake_vdb STATIC
   src/bake/baker.cpp
@@ -94,6 +98,7 @@ target_link_libraries(vdbake_vdb PUBLIC vdbake_core OpenVDB::openvdb TBB::tbb Im
 
 add_executable(vdbake
   src/cli/main.cpp
+  src/cli/allocator.cpp
   src/cli/cmd_bake.cpp
   src/cli/cmd_list.cpp
   src/cli/cmd_info.cpp
@@ -103,7 +108,7 @@ add_executable(vdbake
 )
 target_compile_options(vdbake PRIVATE ${VDBAKE_WARNINGS})
 target_compile_definitions(vdbake PRIVATE VDBAKE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vdbake PRIVATE vdbake_vdb CLI11::CLI11)
+target_link_libraries(vdbake PRIVATE vdbake_vdb CLI11::CLI11 PkgConfig::jemalloc)
 set_target_properties(vdbake PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_definitions(vdbake_vdb PUBLIC VDBAKE_VERSION_STRING="${PROJECT_VERSION}")
 

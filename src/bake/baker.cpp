@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <openvdb/tools/Prune.h>
 
@@ -171,16 +172,57 @@ class Baker {
   }
 
   /// A field buffer as grid values: float, with values beyond float range (the program already
-  /// zeroed NaN/Inf) replaced by 0 and counted inside the domain.
+  /// zeroed NaN/Inf) replaced by 0 and counted inside the domain. The conversion loop has no
+  /// branch, so it vectorises; the repair runs only for a block that needs it.
   static void toGridValues(const double* v, const LeafMask& inside, float* out, uint64_t& nonFinite) {
+    uint32_t bad = 0;
     for (size_t i = 0; i < kBlockSize; ++i) {
-      float value = static_cast<float>(v[i]);
-      if (!std::isfinite(value)) {
-        if (inside.isOn(static_cast<openvdb::Index>(i))) ++nonFinite;
-        value = 0.0f;
-      }
-      out[i] = value;
+      out[i] = static_cast<float>(v[i]);
+      bad |= static_cast<uint32_t>(!(std::fabs(out[i]) <= std::numeric_limits<float>::max()));
     }
+    if (!bad) return;
+    for (size_t i = 0; i < kBlockSize; ++i) {
+      if (std::fabs(out[i]) <= std::numeric_limits<float>::max()) continue;
+      if (inside.isOn(static_cast<openvdb::Index>(i))) ++nonFinite;
+      out[i] = 0.0f;
+    }
+  }
+
+  /// Clears the voxels of `mask` whose value is below `threshold` (or NaN), 64 at a time.
+  static void applyThreshold(const float* values, double threshold, LeafMask& mask) {
+    for (openvdb::Index w = 0; w < LeafMask::WORD_COUNT; ++w) {
+      uint64_t keep = 0;
+      for (size_t b = 0; b < 64; ++b) keep |= static_cast<uint64_t>(values[w * 64 + b] >= threshold) << b;
+      mask.getWord<uint64_t>(w) &= keep;
+    }
+  }
+
+  /// Voxel centres of the leaf at `origin` into `pos`, and `inside` = those in the bake's range.
+  /// Positions are per axis (8 values each, broadcast in leaf order), so every axis value is the
+  /// same double wherever it appears, which the noise kernels' leaf-grid path relies on.
+  void leafPositions(const openvdb::Coord& origin, field::BlockPositions& pos, LeafMask& inside) const {
+    double axis[3][kBlockDim];
+    bool in[3][kBlockDim];
+    bool whole = true;
+    for (int a = 0; a < 3; ++a)
+      for (int j = 0; j < kBlockDim; ++j) {
+        const int64_t index = static_cast<int64_t>(origin[a]) + j;
+        axis[a][j] = mDomain.min[a] + (static_cast<double>(index) + 0.5) * mDomain.voxelSize;
+        in[a][j] = index >= mRange.lo[a] && index <= mRange.hi[a];
+        whole = whole && in[a][j];
+      }
+    for (size_t i = 0; i < kBlockSize; ++i) {
+      pos.x[i] = axis[0][i >> 6];
+      pos.y[i] = axis[1][(i >> 3) & 7];
+      pos.z[i] = axis[2][i & 7];
+    }
+    if (whole) {
+      inside.setOn();
+      return;
+    }
+    inside.setOff();
+    for (size_t i = 0; i < kBlockSize; ++i)
+      if (in[0][i >> 6] && in[1][(i >> 3) & 7] && in[2][i & 7]) inside.setOn(static_cast<openvdb::Index>(i));
   }
 
   /// Evaluates leaf `index` (x fastest over the domain's leaves) into slot `slot` of `slots`
@@ -194,15 +236,7 @@ class Baker {
                                 static_cast<int>(lz * kBlockDim));
     field::BlockPositions& pos = scratch.positions;
     LeafMask inside;
-    for (size_t i = 0; i < kBlockSize; ++i) {
-      const int64_t ix = origin.x() + static_cast<int64_t>(i >> 6);
-      const int64_t iy = origin.y() + static_cast<int64_t>((i >> 3) & 7);
-      const int64_t iz = origin.z() + static_cast<int64_t>(i & 7);
-      pos.x[i] = mDomain.min[0] + (static_cast<double>(ix) + 0.5) * mDomain.voxelSize;
-      pos.y[i] = mDomain.min[1] + (static_cast<double>(iy) + 0.5) * mDomain.voxelSize;
-      pos.z[i] = mDomain.min[2] + (static_cast<double>(iz) + 0.5) * mDomain.voxelSize;
-      if (mRange.contains(ix, iy, iz)) inside.setOn(static_cast<openvdb::Index>(i));
-    }
+    leafPositions(origin, pos, inside);
     sampleChannels(pos, scratch);
 
     std::vector<LeafMask>& active = scratch.active;
@@ -215,15 +249,16 @@ class Baker {
         toGridValues(scratch.values[mChannelStart[g] + c], inside, values[c], nonFinite);
       LeafMask& mask = active[g];
       mask = spec.mask >= 0 ? active[spec.mask] : inside;
-      if (spec.hasThreshold)
-        for (size_t i = 0; i < kBlockSize; ++i)
-          if (!(values[0][i] >= spec.threshold)) mask.setOff(static_cast<openvdb::Index>(i));
+      if (spec.hasThreshold) applyThreshold(values[0], spec.threshold, mask);
       if (mask.isOff()) continue;
+      const bool full = mask.isOn();
       const auto on = [&mask](size_t i) { return mask.isOn(static_cast<openvdb::Index>(i)); };
       if (spec.kind == GridKind::kScalar) {
         auto leaf = unfilledLeaf<FloatLeaf>(origin);
         float* data = leaf->buffer().data();
-        for (size_t i = 0; i < kBlockSize; ++i) data[i] = on(i) ? values[0][i] : 0.0f;
+        if (full) std::copy_n(values[0], kBlockSize, data);
+        else
+          for (size_t i = 0; i < kBlockSize; ++i) data[i] = on(i) ? values[0][i] : 0.0f;
         leaf->setValueMask(mask);
         slots.scalar[g * slotCount + slot] = std::move(leaf);
         continue;

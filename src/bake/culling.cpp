@@ -21,6 +21,15 @@ class Planner {
     for (int pass = 0; pass < 2; ++pass)
       for (size_t g = 0; g < recipe.grids.size(); ++g)
         if ((recipe.grids[g].mask < 0) == (pass == 0)) mOrder.push_back(static_cast<int>(g));
+    // A box is culled only when every grid is empty there, and a grid with neither a threshold
+    // nor a thresholded mask is never empty: then no bound can cull anything, so none is computed
+    // (for an all-active fBm the bounds pass was 4% of the bake).
+    std::vector<bool> cullable(recipe.grids.size(), false);
+    for (int g : mOrder) {
+      const GridSpec& spec = recipe.grids[g];
+      cullable[g] = spec.hasThreshold || (spec.mask >= 0 && cullable[spec.mask]);
+      if (!cullable[g]) mCull = false;
+    }
   }
 
   LeafPlan run() {
@@ -67,10 +76,12 @@ class Planner {
       mDeferred.push_back(leaf);
       return;
     }
-    ++plan.stats.tested[level];
-    if (mCull && provenEmpty(first, end)) {
-      ++plan.stats.culled[level];
-      return;
+    if (mCull) {
+      ++plan.stats.tested[level];
+      if (provenEmpty(first, end)) {
+        ++plan.stats.culled[level];
+        return;
+      }
     }
     if (level == kCullLevels - 1) {
       plan.leaves.push_back(static_cast<uint64_t>((leaf[2] * mLeafDims[1] + leaf[1]) * mLeafDims[0] + leaf[0]));
