@@ -307,10 +307,55 @@ void expectSameGrids(const BakeResult& a, const BakeResult& b, const std::string
   }
 }
 
+TEST_F(Bake, ProvenConstantNodesBecomeTilesBeforeEvaluation) {
+  // A ball whose core saturates the clamp at exactly 1: the bounds prove the core constant, so
+  // it is planned as tiles and never evaluated; the shell and the outside are evaluated/culled.
+  const char* ball = R"toml(
+[domain]
+min = [0, 0, 0]
+max = [1, 1, 1]
+resolution = 160
+[fields.n]
+type = "fbm"
+frequency = 3.0
+octaves = 3
+[fields.ball]
+type = "expr"
+expr = "clamp(8 * (0.4 + 0.03 * n - length(vec3(x - 0.5, y - 0.5, z - 0.5))), 0, 1)"
+[grids.density]
+field = "ball"
+threshold = 0.01
+[grids.color]
+field = "ball"
+mask = "density"
+ramp = [[0.0, "#000000"], [1.0, "#ff8000"]]
+[quality]
+supersample = 1
+)toml";
+  for (const char* set : {"quality.supersample=1", "quality.supersample=2", "quality.supersample=3"}) {
+    const Recipe r = parseRecipe(ball, "ball.toml", {set});
+    BakeOptions dense;
+    dense.cull = false;
+    const BakeResult culled = bake(r, {}), all = bake(r, dense);
+    expectSameGrids(culled, all, set);
+    uint64_t tiles = 0;
+    for (uint64_t t : culled.stats.cull.tiles) tiles += t;
+    if (r.quality.supersample == 3) {
+      EXPECT_EQ(tiles, 0u) << "a 27-sample average need not reproduce the constant exactly";
+    } else {
+      EXPECT_GT(tiles, 0u) << set;
+      // Tiles are not evaluated: fewer leaves than culling alone would leave.
+      EXPECT_LT(culled.stats.leavesEvaluated + tiles, culled.stats.cull.leavesTotal) << set;
+      EXPECT_GT(floatGrid(culled, "density")->tree().activeTileCount(), 0u);
+    }
+  }
+}
+
 TEST_F(Bake, CulledBakeEqualsDenseBakeForEveryBundledRecipe) {
   size_t recipes = 0;
   uint64_t culled = 0;
-  for (const auto& dir : {std::string(VDBAKE_SOURCE_DIR) + "/recipes", std::string(VDBAKE_SOURCE_DIR) + "/recipes/gallery"}) {
+  for (const auto& dir : {std::string(VDBAKE_SOURCE_DIR) + "/recipes", std::string(VDBAKE_SOURCE_DIR) + "/recipes/gallery",
+                          std::string(VDBAKE_SOURCE_DIR) + "/recipes/bench"}) {
     if (!std::filesystem::is_directory(dir)) continue;
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
       if (entry.path().extension() != ".toml") continue;

@@ -56,15 +56,7 @@ struct LeafSlots {
 
 class Baker {
  public:
-  Baker(const Recipe& recipe, int64_t frame) : mRecipe(recipe), mDomain(recipe.domain) {
-    const Animation& a = recipe.animation;
-    if (a.enabled) {
-      mTime = a.timeOf(frame);
-      if (a.loop) {
-        mLoopPeriod = a.period();
-        mLoopFade = (mTime - a.timeOf(a.first)) / mLoopPeriod;
-      }
-    }
+  Baker(const Recipe& recipe, int64_t frame) : mRecipe(recipe), mDomain(recipe.domain), mFrame(frame) {
     leafDims(mDomain, mLeafDims);
     for (const GridSpec& g : recipe.grids) {
       mChannelStart.push_back(mChannelField.size());
@@ -81,8 +73,12 @@ class Baker {
     const auto start = std::chrono::steady_clock::now();
     mRange = options.region ? *options.region : VoxelRange::whole(mDomain);
     mQuality = options.quality ? *options.quality : mRecipe.quality;
-    const double reach = mQuality.supersample > 1 ? 0.5 * mDomain.voxelSize : 0.0;
-    const LeafPlan plan = planLeaves(mRecipe, {mTime, mLoopPeriod, reach}, options.cull, mRange);
+    const BakeTime when = bakeTimeOf(mRecipe, mFrame, mQuality);
+    mTime = when.time;
+    mLoopPeriod = when.loopPeriod;
+    if (mLoopPeriod > 0) mLoopFade = (mTime - mRecipe.animation.timeOf(mRecipe.animation.first)) / mLoopPeriod;
+    const LeafPlan plan = planLeaves(mRecipe, when, options.cull, mRange);
+    const auto planned = std::chrono::steady_clock::now();
     const uint64_t leaves = plan.leaves.size();
     if (options.progress) options.progress->setTotal(leaves);
     LeafSlots slots;
@@ -106,10 +102,11 @@ class Baker {
     arena.execute([&] { tbb::parallel_for(tbb::blocked_range<uint64_t>(0, leaves, 16), body); });
 
     const auto evaluated = std::chrono::steady_clock::now();
-    BakeResult result = assemble(slots, leaves, options);
+    BakeResult result = assemble(slots, leaves, plan.tiles, options);
     const auto end = std::chrono::steady_clock::now();
     result.stats.seconds = std::chrono::duration<double>(end - start).count();
-    result.stats.evaluateSeconds = std::chrono::duration<double>(evaluated - start).count();
+    result.stats.planSeconds = std::chrono::duration<double>(planned - start).count();
+    result.stats.evaluateSeconds = std::chrono::duration<double>(evaluated - planned).count();
     result.stats.assembleSeconds = std::chrono::duration<double>(end - evaluated).count();
     result.stats.domainVoxels = 1;
     for (int a = 0; a < 3; ++a)
@@ -280,8 +277,10 @@ class Baker {
     }
   }
 
-  /// Attaches the leaves in slot order (deterministic), then collapses constant regions to tiles.
-  BakeResult assemble(LeafSlots& slots, uint64_t leaves, const BakeOptions& options) const {
+  /// Attaches the planned tiles and the leaves in slot order (deterministic), then collapses
+  /// constant regions to tiles.
+  BakeResult assemble(LeafSlots& slots, uint64_t leaves, const std::vector<PlannedTile>& tiles,
+                      const BakeOptions& options) const {
     BakeResult result;
     const auto transform = domainTransform(mDomain);
     for (size_t g = 0; g < mRecipe.grids.size(); ++g) {
@@ -290,6 +289,8 @@ class Baker {
       if (spec.kind == GridKind::kScalar) {
         auto fg = openvdb::FloatGrid::create(0.0f);
         auto& tree = fg->tree();
+        for (const PlannedTile& t : tiles)
+          if (t.grids[g].active) tree.addTile(tileLevel(t), tileOrigin(t), static_cast<float>(t.grids[g].value[0]), true);
         for (uint64_t i = 0; i < leaves; ++i)
           if (auto& leaf = slots.scalar[g * leaves + i]) tree.addLeaf(leaf.release());
         openvdb::tools::prune(tree);
@@ -299,6 +300,8 @@ class Baker {
       } else {
         auto cg = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
         auto& tree = cg->tree();
+        for (const PlannedTile& t : tiles)
+          if (t.grids[g].active) tree.addTile(tileLevel(t), tileOrigin(t), tileColor(spec, t.grids[g]), true);
         for (uint64_t i = 0; i < leaves; ++i)
           if (auto& leaf = slots.color[g * leaves + i]) tree.addLeaf(leaf.release());
         openvdb::tools::prune(tree);
@@ -314,8 +317,23 @@ class Baker {
     return result;
   }
 
+  /// OpenVDB's level of a planned tile: 1 for a leaf-sized tile, up to 3 under the root.
+  static openvdb::Index tileLevel(const PlannedTile& t) { return static_cast<openvdb::Index>(kCullLevels - t.level); }
+  static openvdb::Coord tileOrigin(const PlannedTile& t) {
+    return openvdb::Coord(static_cast<int>(t.origin[0]), static_cast<int>(t.origin[1]), static_cast<int>(t.origin[2]));
+  }
+  /// The value a vec3 grid's voxels would have everywhere in the tile (as the leaf loop makes it).
+  static openvdb::Vec3s tileColor(const GridSpec& spec, const PlannedTile::Grid& t) {
+    if (spec.kind == GridKind::kColor) {
+      const field::Rgb c = spec.ramp.evaluate(static_cast<float>(t.value[0]));
+      return openvdb::Vec3s(c[0], c[1], c[2]);
+    }
+    return openvdb::Vec3s(static_cast<float>(t.value[0]), static_cast<float>(t.value[1]), static_cast<float>(t.value[2]));
+  }
+
   const Recipe& mRecipe;
   const Domain& mDomain;
+  int64_t mFrame;
   int64_t mLeafDims[3];
   VoxelRange mRange;  ///< the voxels this bake covers (the domain, or the region)
   Quality mQuality;

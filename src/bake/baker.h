@@ -26,7 +26,8 @@ struct BakeOptions {
 };
 
 struct BakeStats {
-  double seconds = 0;            ///< evaluation and assembly, no file output
+  double seconds = 0;            ///< bounds, evaluation and assembly, no file output
+  double planSeconds = 0;        ///< the bounds pass: which leaves to evaluate, which nodes are tiles
   double evaluateSeconds = 0;    ///< the parallel leaf loop: fields, thresholds, leaf buffers
   double assembleSeconds = 0;    ///< attaching leaves to trees and pruning
   uint64_t domainVoxels = 0;     ///< voxels of the domain (or of the region)

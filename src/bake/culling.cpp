@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <tbb/parallel_for.h>
 
@@ -22,13 +23,15 @@ class Planner {
       for (size_t g = 0; g < recipe.grids.size(); ++g)
         if ((recipe.grids[g].mask < 0) == (pass == 0)) mOrder.push_back(static_cast<int>(g));
     // A box is culled only when every grid is empty there, and a grid with neither a threshold
-    // nor a thresholded mask is never empty: then no bound can cull anything, so none is computed
-    // (for an all-active fBm the bounds pass was 4% of the bake).
+    // nor a thresholded mask is never empty. Then only a constant tile can spare a leaf's
+    // evaluation, and leaf-sized tiles are not worth bounding every leaf for (for an all-active
+    // fBm that was 4% of the bake; prune() still collapses constant leaves afterwards): only the
+    // large nodes are bounded.
     std::vector<bool> cullable(recipe.grids.size(), false);
     for (int g : mOrder) {
       const GridSpec& spec = recipe.grids[g];
       cullable[g] = spec.hasThreshold || (spec.mask >= 0 && cullable[spec.mask]);
-      if (!cullable[g]) mCull = false;
+      if (!cullable[g]) mBoundLeaves = false;
     }
   }
 
@@ -44,17 +47,22 @@ class Planner {
     const int64_t top = kCullNodeVoxels[0] / leaf;
     for (int64_t z = mFirstLeaf[2] / top * top; z < mEndLeaf[2]; z += top)
       for (int64_t y = mFirstLeaf[1] / top * top; y < mEndLeaf[1]; y += top)
-        for (int64_t x = mFirstLeaf[0] / top * top; x < mEndLeaf[0]; x += top) visit(0, {x, y, z}, mPlan);
+        for (int64_t x = mFirstLeaf[0] / top * top; x < mEndLeaf[0]; x += top) visit(top, {x, y, z}, mPlan);
     // The many leaf-level boxes are bounded in parallel, each internal node's into its own plan;
     // the final sort makes the result independent of the thread count.
     std::vector<LeafPlan> parts(mDeferred.size());
-    tbb::parallel_for(size_t(0), mDeferred.size(), [&](size_t i) { visit(kCullLevels - 2, mDeferred[i], parts[i]); });
+    tbb::parallel_for(size_t(0), mDeferred.size(), [&](size_t i) { visit(spanOf(kCullLevels - 2), mDeferred[i], parts[i]); });
     for (const LeafPlan& part : parts) {
       mPlan.leaves.insert(mPlan.leaves.end(), part.leaves.begin(), part.leaves.end());
+      mPlan.tiles.insert(mPlan.tiles.end(), part.tiles.begin(), part.tiles.end());
       for (int l = 0; l < kCullLevels; ++l) {
         mPlan.stats.tested[l] += part.stats.tested[l];
         mPlan.stats.culled[l] += part.stats.culled[l];
+        mPlan.stats.tiles[l] += part.stats.tiles[l];
       }
+      mPlan.stats.boxesTested += part.stats.boxesTested;
+      mPlan.stats.boxesCulled += part.stats.boxesCulled;
+      mPlan.stats.boxesTiled += part.stats.boxesTiled;
     }
     std::sort(mPlan.leaves.begin(), mPlan.leaves.end());
     mPlan.stats.leavesKept = mPlan.leaves.size();
@@ -62,41 +70,76 @@ class Planner {
   }
 
  private:
-  /// Node at `level` whose first leaf is `leaf` (leaf coordinates), into `plan`. Surviving
-  /// nodes just above the leaves are deferred when `plan` is the main one (see run()).
-  void visit(int level, const std::array<int64_t, 3>& leaf, LeafPlan& plan) const {
-    const int64_t span = kCullNodeVoxels[level] / kCullNodeVoxels[kCullLevels - 1];  // leaves per axis
+  /// Leaves per axis of the VDB node at each level (512, 16, 1).
+  static int64_t spanOf(int level) { return kCullNodeVoxels[level] / kCullNodeVoxels[kCullLevels - 1]; }
+
+  /// The box of span^3 leaves whose first leaf is `leaf` (leaf coordinates), into `plan`. Spans
+  /// are the VDB node sizes and, inside a 128^3 node, the octree boxes between it and its leaves
+  /// (64^3, 32^3, 16^3 voxels): empty space far from a surface is proven empty a few large boxes
+  /// at a time instead of leaf by leaf (on the sparse benchmark that bounds ~1/4 of the boxes).
+  /// Surviving 128^3 nodes are deferred when `plan` is the main one (see run()).
+  void visit(int64_t span, const std::array<int64_t, 3>& leaf, LeafPlan& plan) const {
     std::array<int64_t, 3> first, end;
     for (int a = 0; a < 3; ++a) {
       first[a] = std::max(leaf[a], mFirstLeaf[a]);
       end[a] = std::min(leaf[a] + span, mEndLeaf[a]);
       if (first[a] >= end[a]) return;  // outside the range
     }
-    if (level == kCullLevels - 2 && &plan == &mPlan) {
+    if (span == spanOf(kCullLevels - 2) && &plan == &mPlan) {
       mDeferred.push_back(leaf);
       return;
     }
-    if (mCull) {
-      ++plan.stats.tested[level];
-      if (provenEmpty(first, end)) {
-        ++plan.stats.culled[level];
+    int level = -1;  // the VDB level of this box, or -1 for an octree box between levels
+    for (int l = 0; l < kCullLevels; ++l)
+      if (span == spanOf(l)) level = l;
+    if (mCull && (mBoundLeaves || span > 1)) {
+      CullStats& c = plan.stats;
+      ++(level >= 0 ? c.tested[level] : c.boxesTested);
+      PlannedTile tile;
+      const Verdict verdict = classify(span, leaf, first, end, tile);
+      if (verdict == Verdict::kEmpty) {
+        ++(level >= 0 ? c.culled[level] : c.boxesCulled);
+        return;
+      }
+      if (verdict == Verdict::kTile) {
+        ++(level >= 0 ? c.tiles[level] : c.boxesTiled);
+        addTiles(std::move(tile), span, level, leaf, plan);
         return;
       }
     }
-    if (level == kCullLevels - 1) {
+    if (span == 1) {
       plan.leaves.push_back(static_cast<uint64_t>((leaf[2] * mLeafDims[1] + leaf[1]) * mLeafDims[0] + leaf[0]));
       return;
     }
     // Children are aligned to the parent's grid; visit() clips them to the range.
-    const int64_t child = kCullNodeVoxels[level + 1] / kCullNodeVoxels[kCullLevels - 1];
+    const int64_t child = span > spanOf(kCullLevels - 2) ? spanOf(kCullLevels - 2) : mBoundLeaves ? span / 2 : 1;
     for (int64_t z = leaf[2]; z < end[2]; z += child)
       for (int64_t y = leaf[1]; y < end[1]; y += child)
-        for (int64_t x = leaf[0]; x < end[0]; x += child) visit(level + 1, {x, y, z}, plan);
+        for (int64_t x = leaf[0]; x < end[0]; x += child) visit(child, {x, y, z}, plan);
   }
 
-  /// True when no grid can have an active voxel in leaves [first, end): every grid either has a
-  /// threshold its field's upper bound stays below, or is masked by such a grid.
-  bool provenEmpty(const std::array<int64_t, 3>& first, const std::array<int64_t, 3>& end) const {
+  /// A constant box as tiles: one VDB tile for a node, leaf-sized tiles for an octree box.
+  static void addTiles(PlannedTile tile, int64_t span, int level, const std::array<int64_t, 3>& leaf, LeafPlan& plan) {
+    const int64_t leafVoxels = kCullNodeVoxels[kCullLevels - 1];
+    tile.level = level >= 0 ? level : kCullLevels - 1;
+    const int64_t step = level >= 0 ? span : 1;
+    for (int64_t z = 0; z < span; z += step)
+      for (int64_t y = 0; y < span; y += step)
+        for (int64_t x = 0; x < span; x += step) {
+          tile.origin[0] = (leaf[0] + x) * leafVoxels;
+          tile.origin[1] = (leaf[1] + y) * leafVoxels;
+          tile.origin[2] = (leaf[2] + z) * leafVoxels;
+          plan.tiles.push_back(tile);
+        }
+  }
+
+  enum class Verdict { kEmpty, kTile, kEvaluate };
+
+  /// What the bounds say of the box of span^3 leaves at `leaf` (covering leaves [first, end)
+  /// of the range): every grid empty; every grid empty or one exact value (a tile: the values
+  /// into `tile`); or some grid must be evaluated.
+  Verdict classify(int64_t span, const std::array<int64_t, 3>& leaf, const std::array<int64_t, 3>& first,
+                   const std::array<int64_t, 3>& end, PlannedTile& tile) const {
     const Domain& d = mRecipe.domain;
     field::BoundsContext box;
     for (int a = 0; a < 3; ++a) {
@@ -113,13 +156,47 @@ class Planner {
       const std::vector<field::Interval> earlier = mRecipe.program->bounds(box);
       for (size_t i = 0; i < bounds.size(); ++i) bounds[i] = field::hull(bounds[i], earlier[i]);
     }
+    // A tile stands for every voxel of the node, so the node must lie wholly inside the range.
+    bool whole = mWhen.tiles;
+    const int64_t voxels = span * kCullNodeVoxels[kCullLevels - 1];
+    for (int a = 0; a < 3; ++a) {
+      const int64_t lo = leaf[a] * kCullNodeVoxels[kCullLevels - 1];
+      whole = whole && lo >= mRange.lo[a] && lo + voxels - 1 <= mRange.hi[a];
+    }
+    tile.grids.assign(mRecipe.grids.size(), {});
     std::vector<bool> empty(mRecipe.grids.size(), false);
+    bool anyActive = false;
     for (int g : mOrder) {
       const GridSpec& spec = mRecipe.grids[g];
       const field::Interval& v = bounds[spec.field];
-      empty[g] = (spec.mask >= 0 && empty[spec.mask]) ||
-                 (spec.hasThreshold && v.hi < spec.threshold - cullMargin(spec.threshold));
-      if (!empty[g]) return false;
+      const bool masked = spec.mask >= 0;
+      if ((masked && empty[spec.mask]) ||
+          (spec.hasThreshold && v.hi < spec.threshold - cullMargin(spec.threshold))) {
+        empty[g] = true;
+        continue;
+      }
+      PlannedTile::Grid& t = tile.grids[g];
+      if (!whole || (masked && !tile.grids[spec.mask].active) || !exactValues(spec, bounds, t.value))
+        return Verdict::kEvaluate;
+      // Every voxel has exactly this value: the threshold decides for all of them at once,
+      // on the float the grid would store (as the leaf loop does).
+      if (spec.hasThreshold && !(static_cast<float>(t.value[0]) >= spec.threshold)) {
+        empty[g] = true;
+        continue;
+      }
+      t.active = anyActive = true;
+    }
+    return anyActive ? Verdict::kTile : Verdict::kEmpty;
+  }
+
+  /// The single value of each channel of `spec` when its bounds pin every channel to one
+  /// finite float-representable value; false otherwise.
+  static bool exactValues(const GridSpec& spec, const std::vector<field::Interval>& bounds, double out[3]) {
+    const int channels = spec.kind == GridKind::kVector ? 3 : 1;
+    for (int c = 0; c < channels; ++c) {
+      const field::Interval& v = bounds[channels == 3 ? spec.vector[c] : spec.field];
+      if (!(v.lo == v.hi) || !(std::fabs(v.lo) <= std::numeric_limits<float>::max())) return false;
+      out[c] = v.lo;
     }
     return true;
   }
@@ -127,6 +204,7 @@ class Planner {
   const Recipe& mRecipe;
   BakeTime mWhen;
   bool mCull;
+  bool mBoundLeaves = true;  ///< bound leaf-sized nodes too (false when none could be culled)
   VoxelRange mRange;
   int64_t mLeafDims[3];
   int64_t mFirstLeaf[3], mEndLeaf[3];
@@ -139,6 +217,25 @@ class Planner {
 
 void leafDims(const Domain& domain, int64_t out[3]) {
   for (int a = 0; a < 3; ++a) out[a] = (domain.dims[a] + kCullNodeVoxels[kCullLevels - 1] - 1) / kCullNodeVoxels[kCullLevels - 1];
+}
+
+uint64_t LeafPlan::tileVoxels() const {
+  uint64_t voxels = 0;
+  for (const PlannedTile& t : tiles) voxels += static_cast<uint64_t>(kCullNodeVoxels[t.level] * kCullNodeVoxels[t.level] * kCullNodeVoxels[t.level]);
+  return voxels;
+}
+
+BakeTime bakeTimeOf(const Recipe& recipe, int64_t frame, const Quality& quality) {
+  BakeTime when;
+  const Animation& a = recipe.animation;
+  if (a.enabled) {
+    when.time = a.timeOf(frame);
+    if (a.loop) when.loopPeriod = a.period();
+  }
+  const int k = quality.supersample;
+  when.reach = k > 1 ? 0.5 * recipe.domain.voxelSize : 0.0;
+  when.tiles = when.loopPeriod <= 0 && (k & (k - 1)) == 0;
+  return when;
 }
 
 LeafPlan planLeaves(const Recipe& recipe, const BakeTime& when, bool cull, const VoxelRange& range) {

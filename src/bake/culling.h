@@ -1,6 +1,7 @@
 // Topology before evaluation: walks the VDB hierarchy top-down over the domain and keeps only
-// the leaves whose bounds say some grid can have an active voxel there. A culled bake equals
-// the dense bake voxel for voxel (tests check it on every bundled recipe).
+// the leaves whose bounds say some grid can have an active voxel there; nodes where every
+// grid's bound is a single exact value become active tiles, never evaluated. A culled bake
+// equals the dense bake voxel for voxel (tests check it on every bundled recipe).
 #pragma once
 
 #include <array>
@@ -19,21 +20,45 @@ constexpr int64_t kCullNodeVoxels[kCullLevels] = {4096, 128, 8};
 struct CullStats {
   uint64_t tested[kCullLevels] = {};  ///< boxes whose bounds were evaluated, per level
   uint64_t culled[kCullLevels] = {};  ///< of those, proven empty for every grid
+  uint64_t tiles[kCullLevels] = {};   ///< of those, baked as constant tiles (no voxel evaluated)
+  /// The octree boxes between the 128^3 nodes and their leaves (64^3, 32^3, 16^3 voxels).
+  uint64_t boxesTested = 0, boxesCulled = 0, boxesTiled = 0;
   uint64_t leavesTotal = 0;           ///< leaves covering the domain
   uint64_t leavesKept = 0;            ///< leaves left to evaluate
 };
 
+/// A node where every grid is either empty or provably one exact value: baked as an active tile
+/// of that value in each grid that has one.
+struct PlannedTile {
+  int level = 0;                ///< index into kCullNodeVoxels
+  int64_t origin[3] = {};       ///< first voxel, index space of the domain
+  struct Grid {
+    bool active = false;        ///< false: the grid is empty here
+    double value[3] = {};       ///< the field value of each channel (vector grids: three)
+  };
+  std::vector<Grid> grids;      ///< per recipe grid
+};
+
 struct LeafPlan {
-  std::vector<uint64_t> leaves;  ///< indices (x fastest) of the leaves to evaluate, ascending
+  std::vector<uint64_t> leaves;     ///< indices (x fastest) of the leaves to evaluate, ascending
+  std::vector<PlannedTile> tiles;   ///< in walk order (deterministic)
   CullStats stats;
+  uint64_t tileVoxels() const;      ///< voxels the tiles cover
 };
 
 /// The time a frame's fields see and, for seamless loops, the loop period (0: none).
 struct BakeTime {
   double time = 0;
   double loopPeriod = 0;
-  double reach = 0;  ///< how far (world) samples lie from voxel centres (supersampling)
+  double reach = 0;    ///< how far (world) samples lie from voxel centres (supersampling)
+  /// Constant nodes may become tiles: false when a voxel's value blends samples in a way that
+  /// need not reproduce a constant exactly (loop cross-fades; k^3 averages unless k is a power
+  /// of two, whose weights are exact).
+  bool tiles = true;
 };
+
+/// The BakeTime of `frame` of `recipe` sampled at `quality`.
+BakeTime bakeTimeOf(const Recipe& recipe, int64_t frame, const Quality& quality);
 
 /// Voxels [lo, hi] (inclusive, index space of the domain) a bake covers: the whole domain, or
 /// the --region sub-box (the same voxels as the full bake there).
@@ -54,7 +79,8 @@ struct VoxelRange {
 /// (hi < lo on some axis) when they do not meet.
 VoxelRange voxelsInBox(const Domain& domain, const double lo[3], const double hi[3]);
 
-/// Leaves meeting `range` to evaluate. With `cull` false, all of them (the dense bake).
+/// Leaves meeting `range` to evaluate, and constant tiles. With `cull` false, all leaves and no
+/// tiles (the dense bake).
 LeafPlan planLeaves(const Recipe& recipe, const BakeTime& when, bool cull, const VoxelRange& range);
 
 /// Leaves per axis covering the domain.

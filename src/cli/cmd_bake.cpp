@@ -52,16 +52,23 @@ void printCullStats(const CullStats& c) {
   std::printf("  culling: %llu of %llu leaves evaluated (%.1f%% of the domain's voxels skipped)\n",
               static_cast<unsigned long long>(c.leavesKept), static_cast<unsigned long long>(c.leavesTotal),
               c.leavesTotal ? 100.0 * (1.0 - static_cast<double>(c.leavesKept) / static_cast<double>(c.leavesTotal)) : 0.0);
-  for (int l = 0; l < kCullLevels; ++l)
-    std::printf("    level %d (%lld^3 voxel nodes): %llu bounded, %llu proven empty\n", l,
-                static_cast<long long>(kCullNodeVoxels[l]), static_cast<unsigned long long>(c.tested[l]),
-                static_cast<unsigned long long>(c.culled[l]));
+  const auto line = [](const char* what, uint64_t tested, uint64_t culled, uint64_t tiles) {
+    std::printf("    %s: %llu bounded, %llu proven empty, %llu constant (tiles)\n", what,
+                static_cast<unsigned long long>(tested), static_cast<unsigned long long>(culled),
+                static_cast<unsigned long long>(tiles));
+  };
+  for (int l = 0; l < kCullLevels; ++l) {
+    if (l == kCullLevels - 1) line("boxes of 64^3 to 16^3 voxels", c.boxesTested, c.boxesCulled, c.boxesTiled);
+    const std::string what = "level " + std::to_string(l) + " (" + std::to_string(kCullNodeVoxels[l]) + "^3 voxel nodes)";
+    line(what.c_str(), c.tested[l], c.culled[l], c.tiles[l]);
+  }
 }
 
 /// --dry-run: what the bounds pass alone says, before any voxel is evaluated.
 void printDryRun(const Recipe& recipe, const LeafPlan& plan, bool half) {
   const double leafVoxels = 512.0;
-  const double activeBound = std::min(static_cast<double>(plan.stats.leavesKept) * leafVoxels,
+  const double activeBound = std::min(static_cast<double>(plan.stats.leavesKept) * leafVoxels +
+                                          static_cast<double>(plan.tileVoxels()),
                                       static_cast<double>(recipe.domain.voxelCount()));
   double memory = 0, file = 0;
   for (const auto& g : recipe.grids) {
@@ -86,8 +93,8 @@ void printSummary(const Recipe& recipe, const BakeResult& result, const OutputPa
               static_cast<long long>(recipe.domain.dims[1]), static_cast<long long>(recipe.domain.dims[2]),
               recipe.domain.voxelSize, s.seconds,
               s.seconds > 0 ? static_cast<double>(s.domainVoxels) / s.seconds * 1e-6 : 0.0);
-  std::printf("  time: %.3f s evaluating leaves, %.3f s assembling trees (SIMD %s)\n", s.evaluateSeconds,
-              s.assembleSeconds, noise::activeTarget());
+  std::printf("  time: %.3f s bounding, %.3f s evaluating leaves, %.3f s assembling trees (SIMD %s)\n",
+              s.planSeconds, s.evaluateSeconds, s.assembleSeconds, noise::activeTarget());
   if (stats) printCullStats(s.cull);
   for (const auto& g : result.grids)
     std::printf("  grid %-12s %-6s %12llu active voxels  %10s in memory\n", g->getName().c_str(),
@@ -148,9 +155,8 @@ int runBake(const BakeArgs& args) {
     throw UsageError("--quality " + args.quality + ": presets are draft, preview, final, reference");
   if (args.dryRun) {
     for (int64_t frame : frames) {
-      const Animation& a = recipe.animation;
-      const BakeTime when{a.enabled ? a.timeOf(frame) : 0.0, a.enabled && a.loop ? a.period() : 0.0};
-      printDryRun(recipe, planLeaves(recipe, when, !args.noCull, regionOf(recipe, args)), half);
+      printDryRun(recipe, planLeaves(recipe, bakeTimeOf(recipe, frame, quality), !args.noCull, regionOf(recipe, args)),
+                  half);
     }
     return kExitOk;
   }

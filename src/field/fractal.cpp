@@ -271,14 +271,20 @@ Interval fbmRangeInBox(const FractalSpec& s, const double lo[3], const double hi
   const Interval basis = shapedBasisRange(s);
   const OctaveCount c = splitOctaves(s.octaves);
   Interval sum = Interval::point(0);
-  for (int o = 0; o < c.full + (c.fraction > 0 ? 1 : 0); ++o) {
+  double reach = lipschitz * maxFrequency * radius;  // of octave o, lacunarity^o times this
+  for (int o = 0; o < c.full + (c.fraction > 0 ? 1 : 0); ++o, reach *= s.lacunarity) {
     // Within `radius` of the centre an octave moves by at most L * frequency * radius (the
-    // shapes n, |n|, 1 - |n| are 1-Lipschitz in n), and never leaves the basis range.
-    const noise::NoiseTransform xf = octaveTransform(s, o, time);
-    double n = noise::evaluateReference(s.basis, center[0], center[1], center[2], xf);
-    n = s.shape == BasisShape::kSigned ? n : s.shape == BasisShape::kAbs ? std::fabs(n) : 1.0 - std::fabs(n);
-    const double reach = lipschitz * maxFrequency * std::pow(s.lacunarity, o) * radius;
-    const Interval local{std::max(basis.lo, n - reach), std::min(basis.hi, n + reach)};
+    // shapes n, |n|, 1 - |n| are 1-Lipschitz in n), and never leaves the basis range. Once the
+    // reach spans the whole range the centre value cannot narrow it, so it is not computed
+    // (for leaf-sized boxes that skips most octaves: the reference evaluations were the bulk
+    // of the bounds pass).
+    Interval local = basis;
+    if (reach < basis.hi - basis.lo) {
+      const noise::NoiseTransform xf = octaveTransform(s, o, time);
+      double n = noise::evaluateReference(s.basis, center[0], center[1], center[2], xf);
+      n = s.shape == BasisShape::kSigned ? n : s.shape == BasisShape::kAbs ? std::fabs(n) : 1.0 - std::fabs(n);
+      local = {std::max(basis.lo, n - reach), std::min(basis.hi, n + reach)};
+    }
     sum = sum + local * (fbmWeight(s, o) * (o == c.full ? c.fraction : 1.0));
   }
   return {std::max(sum.lo, global.lo), std::min(sum.hi, global.hi)};
