@@ -38,6 +38,7 @@ add_library(vdbake_core STATIC
   src/noise/worley_simd.cpp
   src/field/nodes_cellular.cpp
   src/noise/noise_batch.cpp
+  src/noise/precision.cpp
   src/noise/simplex_simd.cpp
   src/noise/simplex_reference.cpp
   src/noise/noise4_simd.cpp

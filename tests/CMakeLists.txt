@@ -11,6 +11,7 @@ add_executable(core_tests
   bounds_test.cpp
   worley_test.cpp
   expr_bounds_test.cpp
+  precision_test.cpp
 )
 target_compile_options(core_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(core_tests PRIVATE vdbake_core GTest::gtest_main)
@@ -23,7 +24,7 @@ target_link_libraries(expr_tests PRIVATE vdbake_core GTest::gtest_main)
 gtest_discover_tests(expr_tests DISCOVERY_TIMEOUT 60)
 
 # The bake, files and slices.
-add_executable(bake_tests bake_test.cpp)
+add_executable(bake_tests bake_test.cpp extremes_test.cpp determinism_test.cpp)
 target_compile_options(bake_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(bake_tests PRIVATE vdbake_vdb GTest::gtest_main)
 target_compile_definitions(bake_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -128,17 +128,17 @@ threshold = 0.1
 axis = "z"
 EOF
 
-sed 's/^octaves = 3$/octaves = 31/' "$INPUTS/good.toml" >"$INPUTS/bad_octaves.toml"
+sed 's/^octaves = 3$/octaves = 65/' "$INPUTS/good.toml" >"$INPUTS/bad_octaves.toml"
 sed 's/^octaves = 3$/octave = 3/' "$INPUTS/good.toml" >"$INPUTS/bad_key.toml"
 sed 's/^max = \[1, 1, 1\]$/max = [1, 1, 1/' "$INPUTS/good.toml" >"$INPUTS/bad_syntax.toml"
 sed 's/^type = "turbulence"$/type = "turbulance"/' "$INPUTS/good.toml" >"$INPUTS/bad_type.toml"
-sed 's/^voxel_size = 0.125$/voxel_size = 1e-5/' "$INPUTS/good.toml" >"$INPUTS/huge.toml"
+sed -e 's/^voxel_size = 0.125$/voxel_size = 1e-4/' -e 's/^max = \[1, 1, 1\]$/max = [10, 10, 10]/' "$INPUTS/good.toml" >"$INPUTS/huge.toml"
 sed 's/^voxel_size = 0.125$/voxel_size = nan/' "$INPUTS/good.toml" >"$INPUTS/bad_nan.toml"
 printf 'name = "marble"\nseed = = 7\n' >"$INPUTS/marble_broken.toml"
 
 # ---- bad input: exit 2 -------------------------------------------------------------------------
 
-bad_case recipe_out_of_range 2 'bad_octaves\.toml:13:11: fields\.turb\.octaves = 31 is out of range \[0, 30\]' \
+bad_case recipe_out_of_range 2 'bad_octaves\.toml:13:11: fields\.turb\.octaves = 65 is out of range \[0, 64\]' \
   -- bake "$INPUTS/bad_octaves.toml" -o out
 bad_case recipe_unknown_key 2 "bad_key\.toml:13:1: unknown key \`octave\` .*did you mean \`octaves\`" \
   -- bake "$INPUTS/bad_key.toml" -o out
@@ -152,8 +152,8 @@ bad_case set_unknown_key 2 "--set domain\.voxel_sise=0\.1: unknown key \`voxel_s
   -- bake "$INPUTS/good.toml" -o out --set domain.voxel_sise=0.1
 bad_case set_missing_table 2 "--set domian\.voxel_size=0\.1: the recipe has no \`domian\` \(did you mean \`domain\`\?\)" \
   -- bake "$INPUTS/good.toml" -o out --set domian.voxel_size=0.1
-bad_case set_bad_value 2 '--set fields\.turb\.octaves=31: fields\.turb\.octaves = 31 is out of range' \
-  -- bake "$INPUTS/good.toml" -o out --set fields.turb.octaves=31
+bad_case set_bad_value 2 '--set fields\.turb\.octaves=65: fields\.turb\.octaves = 65 is out of range' \
+  -- bake "$INPUTS/good.toml" -o out --set fields.turb.octaves=65
 bad_case set_without_equals 2 '--set domain\.voxel_size: expected key=value' \
   -- bake "$INPUTS/good.toml" -o out --set domain.voxel_size
 bad_case set_huge_array_index 2 '--set preview\.99999999999999999999\.at=0: ' \
@@ -181,6 +181,40 @@ if awk -v s="$SECONDS_TAKEN" 'BEGIN { exit !(s < 5) }'; then
 else
   fail_case domain_too_large_is_quick "took $SECONDS_TAKEN s to refuse"
 fi
+
+# Extreme values at the recipe boundary (issue #5): refused with file:line:col before anything is
+# baked. Line 13 is `octaves = 3`; each case replaces it by one parameter (value at col 14 for
+# `lacunarity = `, col 8 for `gain = `, col 5 for `H = `, ...). NaN and infinities in every kind of
+# number: recipe_test (NanAndInfinityAreRejectedEverywhere) and recipe_nan above.
+extreme_case() {  # extreme_case NAME LINE REGEX
+  local name=$1 line=$2 regex=$3
+  sed "s/^octaves = 3\$/$line/" "$INPUTS/good.toml" >"$INPUTS/$name.toml"
+  bad_case "$name" 2 "$name\.toml:13:$regex" -- bake "$INPUTS/$name.toml" -o out
+}
+extreme_case extreme_lacunarity_zero 'lacunarity = 0' '14: fields\.turb\.lacunarity = 0 is out of range \[1, 16\]'
+extreme_case extreme_lacunarity_below_one 'lacunarity = 0.9' '14: fields\.turb\.lacunarity = 0\.9 is out of range \[1, 16\]'
+extreme_case extreme_gain_negative 'gain = -0.5' '8: fields\.turb\.gain = -0\.5 is out of range \[0, 2\]'
+extreme_case extreme_h_below_limit 'H = -3' '5: fields\.turb\.H = -3 is out of range \[-2, 4\]'
+extreme_case extreme_octaves_fractional_beyond 'octaves = 64.5' '11: fields\.turb\.octaves = 64\.5 is out of range \[0, 64\]'
+# The other kinds' edges: multifractal offset, Worley jitter, warp amplitude (their own lines).
+printf '[domain]\nmin = [0, 0, 0]\nmax = [1, 1, 1]\nvoxel_size = 0.25\n[fields.m]\ntype = "ridged_multifractal"\noffset = 11\n[grids.density]\nfield = "m"\n' >"$INPUTS/extreme_offset.toml"
+bad_case extreme_offset_large 2 'extreme_offset\.toml:7:10: fields\.m\.offset = 11 is out of range \[-10, 10\]' \
+  -- bake "$INPUTS/extreme_offset.toml" -o out
+printf '[domain]\nmin = [0, 0, 0]\nmax = [1, 1, 1]\nvoxel_size = 0.25\n[fields.w]\ntype = "worley"\njitter = 1.5\n[grids.density]\nfield = "w"\n' >"$INPUTS/extreme_jitter.toml"
+bad_case extreme_jitter_above_one 2 'extreme_jitter\.toml:7:10: fields\.w\.jitter = 1\.5 is out of range \[0, 1\]' \
+  -- bake "$INPUTS/extreme_jitter.toml" -o out
+printf '[domain]\nmin = [0, 0, 0]\nmax = [1, 1, 1]\nvoxel_size = 0.25\n[fields.n]\ntype = "perlin"\n[fields.w]\ntype = "warp"\nsource = "n"\namplitude = 1e8\n[grids.density]\nfield = "w"\n' >"$INPUTS/extreme_warp.toml"
+bad_case extreme_warp_amplitude 2 'extreme_warp\.toml:10:13: fields\.w\.amplitude = 100000000 is out of range \[-10000000, 10000000\]' \
+  -- bake "$INPUTS/extreme_warp.toml" -o out
+# 1e12 voxels (10^4 per axis): refused from the memory estimate, quickly.
+sed 's/^voxel_size = 0.125$/voxel_size = 1e-4/' "$INPUTS/good.toml" >"$INPUTS/tera.toml"
+bad_case domain_1e12_voxels 2 'tera\.toml:4:1: this bake may need up to [0-9.]+ [KMGTPE]iB \(10000 x 10000 x 10000 voxels, 1 grids\)' \
+  -- bake "$INPUTS/tera.toml" -o out
+bad_case precision_unknown 2 'precision' \
+  -- bake "$INPUTS/good.toml" -o out --precision half
+sed 's/^octaves = 3$/octaves = 3\n[quality]\nprecision = "quad"/' "$INPUTS/good.toml" >"$INPUTS/bad_precision.toml"
+bad_case precision_unknown_in_recipe 2 'bad_precision\.toml:15:13: quality\.precision = "quad" is not one of: float, double' \
+  -- bake "$INPUTS/bad_precision.toml" -o out
 
 # ---- I/O failures: exit 1 ----------------------------------------------------------------------
 
@@ -253,7 +287,7 @@ keep_case keep_after_unknown_set_key 2 "did you mean \`octaves\`" \
 keep_case keep_after_syntax_error 2 'marble_broken\.toml:2:' \
   bake "$INPUTS/marble_broken.toml" -o out --force
 keep_case keep_after_too_large 2 'may need up to .*--max-memory' \
-  bake "$MARBLE" -o out --force --set domain.voxel_size=1e-5
+  bake "$MARBLE" -o out --force --set domain.voxel_size=1e-4
 
 # A write that fails after the bake (a preview's path is taken by a directory) must not have
 # replaced the good .vdb either; and re-running the same failing command must not claim that the
@@ -298,6 +332,20 @@ finish_case force_rebakes
 run_in "$KEEP" bake "$MARBLE" -o out --set domain.voxel_size=0.1 --set seed=9
 [ "$STATUS" -eq 0 ] && printf '%s\n' "$OUT" | grep -q '^baked marble: ' || CASE_ERRORS+=("status $STATUS, stdout: $OUT")
 finish_case changed_set_rebakes
+
+# One voxel: the smallest domain bakes (one active voxel at most).
+mkdir -p "$WORK/one"
+printf '[domain]\nmin = [0, 0, 0]\nmax = [0.1, 0.1, 0.1]\nvoxel_size = 0.1\n[fields.c]\ntype = "constant"\nvalue = 0.5\n[grids.density]\nfield = "c"\n' >"$INPUTS/one.toml"
+run_in "$WORK/one" bake "$INPUTS/one.toml" -o out
+[ "$STATUS" -eq 0 ] && [ -s "$WORK/one/out/one.vdb" ] || CASE_ERRORS+=("status $STATUS: $ERR")
+printf '%s\n' "$OUT" | grep -q '^baked one: 1 x 1 x 1 voxels' || CASE_ERRORS+=("summary: $OUT")
+finish_case single_voxel_domain_bakes
+# The precision lever: --precision double is a different bake (rebakes) and says so in the file.
+run_in "$KEEP" bake "$MARBLE" -o out --set domain.voxel_size=0.1 --set seed=9 --precision double
+[ "$STATUS" -eq 0 ] && printf '%s\n' "$OUT" | grep -q '^baked marble: ' || CASE_ERRORS+=("status $STATUS, stdout: $OUT")
+run_in "$KEEP" info "$KEEP/out/marble.vdb" --no-recipe
+printf '%s\n' "$OUT" | grep -q 'double kernels' || CASE_ERRORS+=("metadata does not name the double kernels: $OUT")
+finish_case precision_double_rebakes_and_is_recorded
 
 # slice and info on the good file.
 VDB=$KEEP/out/marble.vdb

@@ -408,14 +408,15 @@ TEST(RecipeParse, Vec3AcceptsOneNumberForParameters) {
 
 TEST(RecipeErrors, OctavesOutOfRange) {
   const std::string templ = kMinimalHead + "[fields.f]\ntype = \"turbulence\"\noctaves = @@{}\n[grids.density]\nfield = \"f\"\n";
-  expectErrorAt(fill(templ, "-0.5"), {"fields.f.octaves = -0.5 is out of range [0, 30]"});
-  expectErrorAt(fill(templ, "31"), {"fields.f.octaves = 31 is out of range [0, 30]"});
+  expectErrorAt(fill(templ, "-0.5"), {"fields.f.octaves = -0.5 is out of range [0, 64]"});
+  expectErrorAt(fill(templ, "65"), {"fields.f.octaves = 65 is out of range [0, 64]"});
+  expectErrorAt(fill(templ, "64.5"), {"fields.f.octaves = 64.5 is out of range [0, 64]"});
   expectErrorAt(fill(templ, "-1"), {"out of range"});
-  EXPECT_EQ(errorOf(mark(fill(templ, "30")).text), "<parsed without error>");
+  EXPECT_EQ(errorOf(mark(fill(templ, "64")).text), "<parsed without error>");
   EXPECT_EQ(errorOf(mark(fill(templ, "2.5")).text), "<parsed without error>");  // fractional octaves
   // The multifractals need at least one whole octave.
   const std::string multi = kMinimalHead + "[fields.f]\ntype = \"ridged_multifractal\"\noctaves = @@{}\n[grids.density]\nfield = \"f\"\n";
-  expectErrorAt(fill(multi, "0.5"), {"fields.f.octaves = 0.5 is out of range [1, 30]"});
+  expectErrorAt(fill(multi, "0.5"), {"fields.f.octaves = 0.5 is out of range [1, 64]"});
 }
 
 TEST(RecipeErrors, VoxelSizeNotPositive) {
@@ -730,7 +731,7 @@ TEST(RecipeOverrides, OverrideCanSwitchVoxelSizeToResolution) {
 }
 
 TEST(RecipeOverrides, BadValue) {
-  expectSetError(kValid, "fields.turb.octaves=-1", {"fields.turb.octaves = -1 is out of range [0, 30]"});
+  expectSetError(kValid, "fields.turb.octaves=-1", {"fields.turb.octaves = -1 is out of range [0, 64]"});
   expectSetError(kValid, "domain.voxel_size=abc", {"domain.voxel_size must be a number, not a string"});
   expectSetError(kValid, "domain.voxel_size=-1", {"out of range"});
   expectSetError(kValid, "domain.voxel_size=nan", {"domain.voxel_size must be finite"});

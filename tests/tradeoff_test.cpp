@@ -51,6 +51,13 @@ TEST(Tradeoff, MarbleErrorFallsFromDraftToFinalAndReferenceIsExact) {
   EXPECT_GT(preview, fin);
   EXPECT_GT(fin, 0.0);
   EXPECT_LT(row(rep, "reference-2", "density").rmse, preview);
+  // The precision lever at the same sampling: double kernels change the error by kernel rounding
+  // only (the sampling error dominates), and do change it (the rows are really different bakes).
+  for (const char* s : {"preview", "final"}) {
+    const double f = row(rep, s, "density").rmse, d = row(rep, std::string(s) + "-double", "density").rmse;
+    EXPECT_NE(f, d) << s;
+    EXPECT_NEAR(f, d, 1e-4) << s;
+  }
 }
 
 TEST(Tradeoff, DefaultRegion) {

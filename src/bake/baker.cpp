@@ -118,6 +118,7 @@ class Baker {
   void sampleChannels(field::BlockPositions& pos, LeafScratch& scratch) const {
     const int k = mQuality.supersample;
     pos.bandLimitSpacing = mQuality.bandLimit ? mDomain.voxelSize * mQuality.bandScale / k : 0.0;
+    pos.precision = scratch.subPositions.precision = mQuality.precision;
     if (k <= 1) return sampleAt(pos, scratch);
     // k^3 stratified samples at the centres of the voxel's sub-cells, averaged per channel.
     const size_t channels = mChannelField.size();

@@ -109,6 +109,15 @@ std::vector<TradeoffSetting> defaultTradeoffSettings() {
     qualityPreset(p, &s.quality);
     out.push_back(s);
   }
+  // The precision lever at the same sampling as preview and final: what double kernels buy and cost.
+  for (const char* p : {"preview", "final"}) {
+    TradeoffSetting s;
+    s.name = std::string(p) + "-double";
+    qualityPreset(p, &s.quality);
+    s.quality.preset = "custom";
+    s.quality.precision = noise::Precision::kDouble;
+    out.push_back(s);
+  }
   out.push_back(supersampleSetting(2, "ss2"));
   out.push_back(supersampleSetting(3, "ss3"));
   TradeoffSetting band;
@@ -144,11 +153,18 @@ TradeoffReport measureTradeoff(const Recipe& recipe, const std::vector<TradeoffS
   for (int a = 0; a < 3; ++a) report.voxels *= static_cast<uint64_t>(r.hi[a] - r.lo[a] + 1);
 
   const int k = options.referenceSamples;
-  const Baked ref = bakeWith(recipe, supersampleSetting(k, "reference").quality, options);
+  // The references are double throughout (double kernels as well as double sums), so the float
+  // rows' error includes their kernels' rounding.
+  auto reference = [](int samples, const std::string& name) {
+    TradeoffSetting s = supersampleSetting(samples, name);
+    s.quality.precision = noise::Precision::kDouble;
+    return s;
+  };
+  const Baked ref = bakeWith(recipe, reference(k, "reference").quality, options);
   for (const auto& s : settings) addRows(recipe, s.name, ref, bakeWith(recipe, s.quality, options), report.voxels, r, &report.rows);
   if (k > 2) {
     const std::string name = "reference-" + std::to_string(k - 2);
-    addRows(recipe, name, ref, bakeWith(recipe, supersampleSetting(k - 2, name).quality, options), report.voxels, r,
+    addRows(recipe, name, ref, bakeWith(recipe, reference(k - 2, name).quality, options), report.voxels, r,
             &report.rows);
   }
   addRows(recipe, "reference-" + std::to_string(k), ref, ref, report.voxels, r, &report.rows);

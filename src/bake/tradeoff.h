@@ -46,13 +46,14 @@ struct TradeoffReport {
 
 /// The supersample-k, no band limit setting ("supersample-k").
 TradeoffSetting supersampleSetting(int k, const std::string& name);
-/// draft, preview, final, supersample-2, supersample-3, band-limit.
+/// draft, preview, final, preview-double, final-double (the same sampling with the double
+/// kernels), supersample-2, supersample-3, band-limit.
 std::vector<TradeoffSetting> defaultTradeoffSettings();
 
 /// The default region: the whole domain up to 96^3 voxels, else a centred box of at most 64^3.
 VoxelRange defaultTradeoffRegion(const Domain& domain, bool* shrunk);
 
-/// Bakes the reference (supersample K), a convergence reference (K-2, if K > 2) and each
+/// Bakes the reference (supersample K, double kernels), a convergence reference (K-2, if K > 2) and each
 /// setting over options.region and compares their float grids. Throws std::invalid_argument on
 /// an empty region or K < 1.
 TradeoffReport measureTradeoff(const Recipe& recipe, const std::vector<TradeoffSetting>& settings,

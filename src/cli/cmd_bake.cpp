@@ -13,6 +13,7 @@
 #include "io/atomic_file.h"
 #include "io/bake_output.h"
 #include "noise/noise.h"
+#include "noise/precision.h"
 
 namespace vdbake::cli {
 namespace {
@@ -31,6 +32,7 @@ struct BakeArgs {
   bool noCull = false;
   std::string region;
   std::string quality;
+  std::string precision;  ///< "float" | "double", overriding the preset's
 };
 
 void refuseIfTooLarge(const Recipe& recipe, const BakeArgs& args) {
@@ -146,6 +148,10 @@ int runBake(const BakeArgs& args) {
   Quality quality = recipe.quality;
   if (!args.quality.empty() && !qualityPreset(args.quality, &quality))
     throw UsageError("--quality " + args.quality + ": presets are draft, preview, final, reference");
+  if (!args.precision.empty()) {
+    noise::parsePrecision(args.precision, &quality.precision);  // CLI11 checked the name
+    quality.preset = "custom";
+  }
   if (args.dryRun) {
     for (int64_t frame : frames) {
       const Animation& a = recipe.animation;
@@ -156,7 +162,7 @@ int runBake(const BakeArgs& args) {
   }
   refuseIfTooLarge(recipe, args);
   makeDirectories(args.outDir);
-  const std::string key = bakeKey(recipe, half, args.region + " quality " + args.quality);
+  const std::string key = bakeKey(recipe, half, args.region + " quality " + args.quality + " precision " + args.precision);
   const uint64_t leaves = static_cast<uint64_t>((recipe.domain.dims[0] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[1] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[2] + 7) / 8);
@@ -199,6 +205,9 @@ Command addBakeCommand(CLI::App& app) {
   cmd->add_flag("--no-cull", args->noCull, "Evaluate every leaf of the domain (the dense bake; same voxels, slower)");
   cmd->add_option("--quality", args->quality, "Preset: draft, preview (default), final, reference")
       ->check(CLI::IsMember({"draft", "preview", "final", "reference"}));
+  cmd->add_option("--precision", args->precision,
+                  "Noise kernels: float (SIMD, default) or double (the reference kernels; the reference preset)")
+      ->check(CLI::IsMember({"float", "double"}));
   cmd->add_option("--region", args->region, "Bake only the world box x0,y0,z0,x1,y1,z1 (same voxels as the full bake there)");
   cmd->add_option("--frames", args->frames, "Bake these frames of an animated recipe: 12 or 10-20");
   cmd->add_option("--max-memory", args->maxMemory, "Memory the bake may use (default 80% of RAM), e.g. 16G");

@@ -3,6 +3,8 @@
 
 #include <cstddef>
 
+#include "noise/precision.h"
+
 namespace vdbake::field {
 
 constexpr int kBlockDim = 8;
@@ -19,6 +21,17 @@ struct BlockPositions {
   /// Band limit: the spacing (world units) of the samples this block stands for; fractals drop
   /// the octaves finer than it can hold. 0: no band limit, every octave.
   double bandLimitSpacing = 0.0;
+  /// Evaluation precision of every noise kernel the block's nodes call (noise/precision.h).
+  noise::Precision precision = noise::Precision::kFloat;
+
+  /// Takes every setting that is not a position (time, band limit, precision) from `other`: for
+  /// nodes that evaluate fields at positions of their own (warps, flames), so their sources are
+  /// sampled with the same settings as the block that asked.
+  void copySettingsFrom(const BlockPositions& other) {
+    time = other.time;
+    bandLimitSpacing = other.bandLimitSpacing;
+    precision = other.precision;
+  }
 };
 
 /// What a node sees while it evaluates one block: the positions and the outputs of the fields

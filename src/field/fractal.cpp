@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "noise/precision.h"
 #include "noise/worley.h"
 
 namespace vdbake::field {
@@ -50,23 +51,24 @@ noise::NoiseTransform4 octaveTransform4(const FractalSpec& s, int o, double time
 
 noise::Basis4 basis4(noise::Basis b) { return b == noise::Basis::kSimplex ? noise::Basis4::kSimplex : noise::Basis4::kPerlin; }
 
-/// Applies the basis shape to raw samples; `slope` (if given) gets d shape / d raw. One loop
+/// Applies the basis shape to raw samples (n may be raw: in place); `slope` (if given) gets
+/// d shape / d raw. One loop
 /// per shape, so each vectorises (a switch per element cost more than the Perlin kernel).
-void shapeSamples(BasisShape shape, const float* raw, double* n, double* slope) {
+void shapeSamples(BasisShape shape, const double* raw, double* n, double* slope) {
   switch (shape) {
     case BasisShape::kSigned:
-      for (size_t i = 0; i < kBlockSize; ++i) n[i] = raw[i];
+      if (n != raw) std::copy(raw, raw + kBlockSize, n);
       if (slope) std::fill(slope, slope + kBlockSize, 1.0);
       return;
-    case BasisShape::kAbs:
-      for (size_t i = 0; i < kBlockSize; ++i) n[i] = std::fabs(static_cast<double>(raw[i]));
+    case BasisShape::kAbs:  // slopes first: n may be raw itself
       if (slope)
         for (size_t i = 0; i < kBlockSize; ++i) slope[i] = raw[i] < 0 ? -1.0 : 1.0;
+      for (size_t i = 0; i < kBlockSize; ++i) n[i] = std::fabs(raw[i]);
       return;
     case BasisShape::kRidge:
-      for (size_t i = 0; i < kBlockSize; ++i) n[i] = 1.0 - std::fabs(static_cast<double>(raw[i]));
       if (slope)
         for (size_t i = 0; i < kBlockSize; ++i) slope[i] = raw[i] < 0 ? 1.0 : -1.0;
+      for (size_t i = 0; i < kBlockSize; ++i) n[i] = 1.0 - std::fabs(raw[i]);
       return;
   }
 }
@@ -76,7 +78,9 @@ void shapeSamples(BasisShape shape, const float* raw, double* n, double* slope) 
 bool usesEvolve(const FractalSpec& s) { return s.evolve != 0.0 && s.cellular == CellularBasis::kNone; }
 
 void evaluateOctave(const FractalSpec& s, int o, const BlockPositions& p, double* n) {
-  alignas(64) float raw[kBlockSize];
+  // The kernels write n itself; the shape is applied in place (every shape reads raw[i] only
+  // to write n[i]).
+  double* raw = n;
   if (s.cellular != CellularBasis::kNone) {
     noise::WorleyParams w;
     w.squared = s.cellular == CellularBasis::kF1Squared;
@@ -84,15 +88,15 @@ void evaluateOctave(const FractalSpec& s, int o, const BlockPositions& p, double
     for (int a = 0; a < 3; ++a) w.period[a] = xf.period[a];
     noise::NoiseTransform plain = xf;
     for (uint32_t& per : plain.period) per = 0;
-    noise::evaluateWorley(w, p.x, p.y, p.z, kBlockSize, plain, raw);
+    noise::evaluateWorley(p.precision, w, p.x, p.y, p.z, kBlockSize, plain, raw);
   } else if (usesEvolve(s)) {
     double w;
     const noise::NoiseTransform4 xf = octaveTransform4(s, o, p.time, &w);
     alignas(64) double ws[kBlockSize];
     std::fill(ws, ws + kBlockSize, w);
-    noise::evaluate4(basis4(s.basis), p.x, p.y, p.z, ws, kBlockSize, xf, raw);
+    noise::evaluate4(p.precision, basis4(s.basis), p.x, p.y, p.z, ws, kBlockSize, xf, raw);
   } else {
-    noise::evaluate(s.basis, p.x, p.y, p.z, kBlockSize, octaveTransform(s, o, p.time), raw);
+    noise::evaluate(p.precision, s.basis, p.x, p.y, p.z, kBlockSize, octaveTransform(s, o, p.time), raw);
   }
   shapeSamples(s.shape, raw, n, nullptr);
 }
@@ -212,19 +216,19 @@ void ridged(const FractalSpec& s, const BlockPositions& p, double* out) {
 void evaluateFbmGradient(const FractalSpec& s, const BlockPositions& p, double* value, double* const d[3]) {
   const OctaveCount c = splitOctaves(s.octaves);
   for (size_t i = 0; i < kBlockSize; ++i) value[i] = d[0][i] = d[1][i] = d[2][i] = 0.0;
-  alignas(64) float raw[kBlockSize], g[3][kBlockSize];
-  alignas(64) double n[kBlockSize], slope[kBlockSize];
+  alignas(64) double raw[kBlockSize], g[3][kBlockSize], n[kBlockSize], slope[kBlockSize];
+  double* const grad[3] = {g[0], g[1], g[2]};
   for (int o = 0; o < c.full + (c.fraction > 0 ? 1 : 0); ++o) {
     noise::NoiseTransform xf = octaveTransform(s, o, p.time);
     if (usesEvolve(s)) {
       double w;
       const noise::NoiseTransform4 xf4 = octaveTransform4(s, o, p.time, &w);
-      alignas(64) double ws[kBlockSize];
-      alignas(64) float dw[kBlockSize];
+      alignas(64) double ws[kBlockSize], dw[kBlockSize];
       std::fill(ws, ws + kBlockSize, w);
-      noise::evaluate4Gradient(basis4(s.basis), p.x, p.y, p.z, ws, kBlockSize, xf4, raw, g[0], g[1], g[2], dw);
+      double* const grad4[4] = {g[0], g[1], g[2], dw};
+      noise::evaluate4Gradient(p.precision, basis4(s.basis), p.x, p.y, p.z, ws, kBlockSize, xf4, raw, grad4);
     } else {
-      noise::evaluateGradient(s.basis, p.x, p.y, p.z, kBlockSize, xf, raw, g[0], g[1], g[2]);
+      noise::evaluateGradient(p.precision, s.basis, p.x, p.y, p.z, kBlockSize, xf, raw, grad);
     }
     shapeSamples(s.shape, raw, n, slope);
     const double w = fbmWeight(s, o) * (o == c.full ? c.fraction : 1.0);

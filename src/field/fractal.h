@@ -41,6 +41,15 @@ struct FractalSpec {
   uint32_t seed = 0;
 };
 
+/// Most octaves any fractal accepts (more is a recipe error). Why 64: octave o has frequency
+/// f lacunarity^o, and at the smallest lacunarity worth summing octaves for (about 1.4) octave 64
+/// is 2^31 times finer than octave 0, the whole index range of a VDB grid: past it no domain
+/// resolves another octave. At lacunarity 2 octaves past about 30 are already finer than any
+/// voxel; they cost time (linear, no stall: tests/bench) and alias unless band limited (draft and
+/// final drop them), and where an octave's noise coordinate passes kMaxLatticeCoord it is clamped
+/// to a constant, never NaN. Amplitudes are double, so gain^64 is far from subnormal.
+constexpr double kMaxOctaves = 64;
+
 /// Octaves left after band limiting for samples `spacing` apart (pbrt's rule: drop octaves
 /// above the Nyquist frequency, fade the last by its fraction); spec.octaves when spacing is 0.
 double bandLimitedOctaves(const FractalSpec& spec, double spacing);

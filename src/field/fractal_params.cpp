@@ -31,7 +31,7 @@ ParamSpec shapeParam() {
                      "each octave's basis as n, |n| or 1 - |n| (ridges, slickrock)");
 }
 ParamSpec octavesParam(double def, double min) {
-  return floatParam("octaves", def, min, 30, "number of octaves; a fraction fades the last one in");
+  return floatParam("octaves", def, min, kMaxOctaves, "number of octaves; a fraction fades the last one in");
 }
 ParamSpec lacunarityParam() {
   return floatParam("lacunarity", 2.0, 1.0, 16.0, "frequency ratio between octaves (octaves are shifted, so 2 is safe)");

@@ -6,6 +6,7 @@
 #include "field/fractal.h"
 #include "field/param_builders.h"
 #include "field/registry.h"
+#include "noise/precision.h"
 #include "noise/worley.h"
 
 namespace vdbake::field {
@@ -30,9 +31,7 @@ class WorleyNode final : public FieldNode {
   }
   void evaluate(const BlockContext& ctx, double* out) const override {
     const BlockPositions& p = ctx.positions();
-    alignas(64) float values[kBlockSize];
-    noise::evaluateWorley(mParams, p.x, p.y, p.z, kBlockSize, mTransform, values);
-    for (size_t i = 0; i < kBlockSize; ++i) out[i] = values[i];
+    noise::evaluateWorley(p.precision, mParams, p.x, p.y, p.z, kBlockSize, mTransform, out);
   }
   Interval bounds(const BoundsContext&) const override {
     const noise::WorleyRange r = noise::worleyOutputRange(mParams);
@@ -61,11 +60,12 @@ class WorleyFractalNode final : public FieldNode {
   }
   void evaluate(const BlockContext& ctx, double* out) const override {
     const BlockPositions& p = ctx.positions();
-    alignas(64) float octave[kBlockSize];
+    alignas(64) double octave[kBlockSize];
     for (size_t i = 0; i < kBlockSize; ++i) out[i] = 0.0;
     double weight = mScale;
     for (int o = 0; o < mOctaves; ++o, weight *= mGain) {
-      noise::evaluateWorley(mParams, p.x, p.y, p.z, kBlockSize, octaveTransform(mOctaveSpec, o, p.time), octave);
+      noise::evaluateWorley(p.precision, mParams, p.x, p.y, p.z, kBlockSize, octaveTransform(mOctaveSpec, o, p.time),
+                            octave);
       for (size_t i = 0; i < kBlockSize; ++i) out[i] += weight * octave[i];
     }
   }
@@ -188,7 +188,7 @@ void registerCellularKinds(std::vector<NodeKind>& kinds) {
     k.range = "the worley output range times sum(gain^i) (times 1 with normalize); e.g. euclidean f1, "
               "jitter 1: [0, 1.7321 * sum(gain^i)]";
     k.params = cellParams();
-    k.params.push_back(intParam("octaves", 3, 1, 30, "number of octaves"));
+    k.params.push_back(intParam("octaves", 3, 1, static_cast<int64_t>(kMaxOctaves), "number of octaves"));
     k.params.push_back(floatParam("lacunarity", 2.0, 1.0, 16.0,
                                   "frequency ratio between octaves (octaves are shifted, so 2 is safe)"));
     k.params.push_back(floatParam("gain", 0.5, 0.0, 1.0, "amplitude ratio between octaves"));

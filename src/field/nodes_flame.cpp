@@ -47,9 +47,11 @@ class FlameNode final : public FieldNode {
       q.y[i] = p.y[i] + mF.distortion * dy[i];
       q.z[i] = p.z[i];
     }
-    q.time = p.time;
+    q.copySettingsFrom(p);  // time, band limit and precision reach the source
     evaluateFractal(FractalKind::kFbm, mNoise, q, out);
-    const double noiseScale = 1.0 / fractalRange(FractalKind::kFbm, mNoise).hi;
+    // With 0 octaves the noise and its range are 0: no noise, rather than 0 * (1 / 0) = NaN.
+    const double noiseHi = fractalRange(FractalKind::kFbm, mNoise).hi;
+    const double noiseScale = noiseHi > 0 ? 1.0 / noiseHi : 0.0;
     for (size_t i = 0; i < kBlockSize; ++i) {
       const double h = (p.z[i] - mF.base[2]) / mF.height;
       const double r = mF.radius * (1.0 - kTaper * std::clamp(h, 0.0, 1.0));
@@ -113,7 +115,7 @@ void registerFlameKinds(std::vector<NodeKind>& kinds) {
       floatParam("height", 1.4, 1e-9, 1e12, "height of the tip above the base (world units)"),
       floatParam("speed", 1.2, -1e6, 1e6, "upward scroll of the noise (world units per second)"),
       vec3Param("frequency", {3, 3, 1.5}, 0.0, 1e12, "flame noise frequency (stretched upward by default)"),
-      floatParam("octaves", 4, 0, 30, "flame noise octaves"),
+      floatParam("octaves", 4, 0, kMaxOctaves, "flame noise octaves"),
       floatParam("noise_amount", 1.5, 0.0, 100.0, "how far the noise pushes the surface"),
       floatParam("distortion", 0.4, 0.0, 1e6, "domain distortion amplitude (world units)"),
       vec3Param("distortion_frequency", {1.5, 1.5, 1.5}, 0.0, 1e12, "frequency of the distortion noise"),

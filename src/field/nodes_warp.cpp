@@ -68,7 +68,7 @@ class WarpNode final : public FieldNode {
       else da = ctx.field(mVector[a]);
       for (size_t i = 0; i < kBlockSize; ++i) to[a][i] = from[a][i] + mAmplitude * da[i];
     }
-    q.time = p.time;
+    q.copySettingsFrom(p);  // time, band limit and precision reach the source
     mProgram->evaluateField(mSource, q, depth.level().scratch, out);
   }
 
@@ -126,7 +126,7 @@ void registerWarpKinds(std::vector<NodeKind>& kinds) {
   }
   k.params.push_back(choiceParam("basis", "perlin", fractalBasisNames(), "basis of the fBm displacement"));
   k.params.push_back(vec3Param("frequency", {2, 2, 2}, 0.0, 1e12, "fBm displacement frequency"));
-  k.params.push_back(floatParam("octaves", 4, 0, 30, "fBm displacement octaves"));
+  k.params.push_back(floatParam("octaves", 4, 0, kMaxOctaves, "fBm displacement octaves"));
   k.params.push_back(floatParam("lacunarity", 2.0, 1.0, 16.0, "fBm displacement lacunarity"));
   k.params.push_back(floatParam("gain", 0.5, 0.0, 2.0, "fBm displacement gain"));
   k.params.push_back(intParam("seed", 0, 0, 4294967295, "added to the recipe seed"));

@@ -70,7 +70,7 @@ openvdb::MetaMap fileMetadata(const Recipe& recipe, const std::string& key, bool
                openvdb::StringMetadata("preset " + q.preset + ", " + std::to_string(q.supersample) + "^3 samples per voxel, " +
                                        (q.bandLimit ? "band limited at " + formatNumber(q.bandScale) + " sample spacing"
                                                     : std::string("every octave")) +
-                                       ", float kernels"));
+                                       ", " + std::string(noise::precisionName(q.precision)) + " kernels"));
   m.insertMeta(meta::kHalf, openvdb::BoolMetadata(half));
   if (recipe.animation.enabled) {
     m.insertMeta(meta::kFrame, openvdb::Int64Metadata(frame));

@@ -147,11 +147,15 @@ class RecipeBuilder {
       d.dims[a] = std::max<int64_t>(1, static_cast<int64_t>(whole));
       d.max[a] = d.min[a] + static_cast<double>(d.dims[a]) * d.voxelSize;
     }
+    if (d.voxelSize < kMinVoxelSize)
+      mRead.fail(sizeNode, "the voxel size is " + formatNumber(d.voxelSize) + "; OpenVDB transforms need at least " +
+                               formatNumber(kMinVoxelSize) + " (a voxel volume of 3e-15): bake in larger units " +
+                               "(e.g. millimetres) and scale the volume where it is used");
   }
 
   void readQuality(const toml::node& node) {
     const auto& t = mRead.table(node, "quality");
-    mRead.checkKeys(t, {"preset", "supersample", "band_limit"}, "[quality]");
+    mRead.checkKeys(t, {"preset", "supersample", "band_limit", "precision"}, "[quality]");
     Quality& q = mRecipe.quality;
     if (const auto* p = t.get("preset")) qualityPreset(mRead.choice(*p, "quality.preset", qualityPresetNames()), &q);
     if (const auto* k = t.get("supersample")) {
@@ -160,6 +164,10 @@ class RecipeBuilder {
     }
     if (const auto* b = t.get("band_limit")) {
       q.bandLimit = mRead.boolean(*b, "quality.band_limit");
+      q.preset = "custom";
+    }
+    if (const auto* p = t.get("precision")) {
+      noise::parsePrecision(mRead.choice(*p, "quality.precision", {"float", "double"}), &q.precision);
       q.preset = "custom";
     }
   }
@@ -413,6 +421,7 @@ bool qualityPreset(const std::string& name, Quality* q) {
     p.supersample = 2;
   } else if (name == "reference") {
     p.supersample = 4;
+    p.precision = noise::Precision::kDouble;
   } else {
     return false;
   }

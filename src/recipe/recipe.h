@@ -9,6 +9,7 @@
 
 #include "field/color_ramp.h"
 #include "field/program.h"
+#include "noise/precision.h"
 
 namespace vdbake {
 
@@ -62,17 +63,25 @@ struct Animation {
   double period() const { return static_cast<double>(last - first + 1) / fps; }
 };
 
+/// Smallest voxel size a recipe may ask for. OpenVDB's linear transforms refuse a voxel volume
+/// below 3e-15 (3 x its double tolerance, math/Maps.h), i.e. voxels under 1.4422e-5 world units,
+/// and would throw only when the grids are assembled, after the whole bake; refusing at the
+/// recipe boundary says so before anything is evaluated. 1.5e-5 leaves room for rounding.
+constexpr double kMinVoxelSize = 1.5e-5;
+
 /// The speed/accuracy levers of a bake, usually through a preset.
 struct Quality {
   std::string preset = "preview";
   int supersample = 1;       ///< k: each voxel the average of k^3 stratified samples of its cell
   bool bandLimit = false;    ///< fractals drop the octaves the sample spacing cannot resolve
   double bandScale = 1.0;    ///< band limit at this many sample spacings (draft: 2, one octave less)
+  /// Noise kernels: float SIMD, or the double reference kernels (reference preset; ~10x slower).
+  noise::Precision precision = noise::Precision::kFloat;
 };
 
 /// Presets, fastest first: draft (band limited at twice the voxel spacing), preview (one point
 /// sample per voxel, every octave: the default), final (band limited, 2^3 samples per voxel),
-/// reference (every octave, 4^3 samples). Returns false for an unknown name.
+/// reference (every octave, 4^3 samples, double kernels). Returns false for an unknown name.
 bool qualityPreset(const std::string& name, Quality* quality);
 const std::vector<std::string>& qualityPresetNames();
 

@@ -7,7 +7,8 @@
 //   build/tests/bench_nodes --vdbake-target              print the dispatched SIMD target, exit
 //
 // Names: node/KIND/TARGET (samples/s = voxels evaluated per second, one block = 512 samples),
-// bake/fbm8/RES/threads:N (Mvox/s of the bake without file output).
+// bake/fbm8/RES/threads:N (Mvox/s of the bake without file output), octaves/fbm/N/gain:G/PRECISION
+// (fBm at high octave counts: no denormal stall; float against double kernels).
 
 #include <benchmark/benchmark.h>
 #include <hwy/targets.h>
@@ -21,8 +22,10 @@
 #include <vector>
 
 #include "bake/baker.h"
+#include "field/fractal.h"
 #include "field/registry.h"
 #include "noise/noise.h"
+#include "noise/precision.h"
 #include "recipe/recipe.h"
 
 #ifndef VDBAKE_SOURCE_DIR
@@ -100,6 +103,30 @@ void nodeBenchmark(benchmark::State& state, const field::NodeKind* kind, int64_t
   hwy::SetSupportedTargetsForTest(0);
 }
 
+/// fBm of `octaves` Perlin octaves at `gain` on the bench block, at a precision. Denormals: the
+/// octave weights gain^o are doubles (gain 0.05: 0.05^30 = 9e-40 would be subnormal as a float,
+/// not as a double) and the kernels work on cell fractions in [0, 1), so high octave counts cost
+/// time in proportion and should not stall; ns/octave shows whether they do.
+void octaveBenchmark(benchmark::State& state, double octaves, double gain, noise::Precision precision) {
+  field::FractalSpec spec;
+  spec.octaves = octaves;
+  spec.gain = gain;
+  BlockPositions pos = benchBlock();
+  pos.precision = precision;
+  alignas(64) double out[kBlockSize];
+  for (auto _ : state) {
+    field::evaluateFractal(field::FractalKind::kFbm, spec, pos, out);
+    benchmark::DoNotOptimize(out);
+    benchmark::ClobberMemory();
+  }
+  const double samples = static_cast<double>(state.iterations()) * kBlockSize;
+  state.counters["ns/sample"] =
+      benchmark::Counter(samples, benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
+  state.counters["ns/octave"] = benchmark::Counter(samples * std::ceil(octaves), benchmark::Counter::kIsRate |
+                                                   benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
+  state.SetLabel(std::string(noise::precisionName(precision)) + " " + noise::activeTarget());
+}
+
 void bakeBenchmark(benchmark::State& state, int resolution, int threads) {
   const std::string path = std::string(VDBAKE_SOURCE_DIR) + "/recipes/bench/fbm8.toml";
   Recipe recipe;
@@ -133,6 +160,16 @@ void registerAll() {
     for (int64_t target : targets)
       benchmark::RegisterBenchmark(("node/" + kind.name + "/" + hwy::TargetName(target)).c_str(),
                                    nodeBenchmark, &kind, target);
+  // Octave counts (8 is the baseline; 30+ where amplitudes fall below float resolution) and the
+  // precision lever; names octaves/fbm/N/gain:G/PRECISION.
+  for (double gain : {0.5, 0.05})
+    for (double octaves : {8.0, 30.0, 64.0})
+      for (noise::Precision precision : {noise::Precision::kFloat, noise::Precision::kDouble}) {
+        char name[96];
+        std::snprintf(name, sizeof name, "octaves/fbm/%g/gain:%g/%s", octaves, gain,
+                      std::string(noise::precisionName(precision)).c_str());
+        benchmark::RegisterBenchmark(name, octaveBenchmark, octaves, gain, precision);
+      }
   for (int resolution : {64, 128})
     for (int threads : {1, 2})
       benchmark::RegisterBenchmark(("bake/fbm8/" + std::to_string(resolution) + "/threads:" +
