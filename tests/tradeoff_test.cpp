@@ -58,6 +58,14 @@ TEST(Tradeoff, MarbleErrorFallsFromDraftToFinalAndReferenceIsExact) {
     EXPECT_NE(f, d) << s;
     EXPECT_NEAR(f, d, 1e-4) << s;
   }
+  // Their voxel-by-voxel gap is measured too: non-zero, and within the kernels' tolerance times
+  // marble's gain over its turbulence (1/(2 w) = 2.5, sum of gains < 2).
+  ASSERT_EQ(rep.precisionGaps.size(), 2u);
+  for (const auto& g : rep.precisionGaps) {
+    EXPECT_GT(g.maxAbs, 0.0) << g.setting;
+    EXPECT_LE(g.maxAbs, 5e-5) << g.setting;
+    EXPECT_LE(g.rmse, g.maxAbs);
+  }
 }
 
 TEST(Tradeoff, DefaultRegion) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 #include <openvdb/openvdb.h>
@@ -23,11 +24,14 @@ Baked bakeWith(const Recipe& recipe, const Quality& q, const TradeoffOptions& o)
   b.region = o.region;
   b.quality = q;
   // Bakes are deterministic; bake at least 3 times (quick ones up to 5 times or about 0.5 s) and
-  // keep the fastest time, so scheduling noise on a busy machine does not decide the ranking.
+  // keep the fastest time, so scheduling noise on a busy machine does not decide the ranking. A
+  // bake of over 2 s (the double-kernel references) is timed once: its noise is small against
+  // its length, and repeats would triple the command's run time.
+  constexpr double kTimeOnceSeconds = 2.0;
   Baked out;
   out.result = bake(recipe, b);
   double best = out.result.stats.seconds, total = best;
-  for (int rep = 1; rep < 5 && (rep < 3 || total < 0.5); ++rep) {
+  for (int rep = 1; rep < 5 && (rep < 3 || total < 0.5) && best < kTimeOnceSeconds; ++rep) {
     const double s = bake(recipe, b).stats.seconds;
     best = std::min(best, s);
     total += s;
@@ -161,7 +165,23 @@ TradeoffReport measureTradeoff(const Recipe& recipe, const std::vector<TradeoffS
     return s;
   };
   const Baked ref = bakeWith(recipe, reference(k, "reference").quality, options);
-  for (const auto& s : settings) addRows(recipe, s.name, ref, bakeWith(recipe, s.quality, options), report.voxels, r, &report.rows);
+  std::map<std::string, Baked> baked;  // by setting name, for the precision gaps
+  for (const auto& s : settings) {
+    Baked b = bakeWith(recipe, s.quality, options);
+    addRows(recipe, s.name, ref, b, report.voxels, r, &report.rows);
+    baked.emplace(s.name, std::move(b));
+  }
+  const std::string suffix = "-double";
+  for (const auto& [name, doubled] : baked) {
+    if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    const auto single = baked.find(name.substr(0, name.size() - suffix.size()));
+    if (single == baked.end()) continue;
+    for (const auto& g : single->second.grids) {
+      TradeoffRow diff;
+      compare(*g, findGrid(doubled, g->getName()).get(), r, &diff);
+      report.precisionGaps.push_back({single->first, g->getName(), diff.rmse, diff.maxAbs});
+    }
+  }
   if (k > 2) {
     const std::string name = "reference-" + std::to_string(k - 2);
     addRows(recipe, name, ref, bakeWith(recipe, reference(k - 2, name).quality, options), report.voxels, r,

@@ -19,7 +19,7 @@ struct TradeoffSetting {
 struct TradeoffRow {
   std::string setting;
   std::string grid;
-  double seconds = 0;       ///< BakeStats::seconds of the setting's bake (fastest of 3 to 5 bakes)
+  double seconds = 0;       ///< BakeStats::seconds of the setting's bake (fastest of 3 to 5 bakes; one if over 2 s)
   double nsPerVoxel = 0;    ///< seconds / voxels of the region, in ns
   double speedup = 0;       ///< reference seconds / seconds
   double rmse = 0;          ///< over every voxel of the region (inactive = 0)
@@ -28,6 +28,15 @@ struct TradeoffRow {
   bool thresholded = false; ///< the grid has a threshold: gained/lost mean something
   uint64_t gained = 0;      ///< active here, inactive in the reference
   uint64_t lost = 0;        ///< active in the reference, inactive here
+};
+
+/// What the double kernels change at the same sampling: a setting NAME-double against NAME,
+/// voxel by voxel (the error against the reference cannot show it: sampling error dominates).
+struct PrecisionGap {
+  std::string setting;  ///< NAME
+  std::string grid;
+  double rmse = 0;
+  double maxAbs = 0;
 };
 
 struct TradeoffOptions {
@@ -42,6 +51,8 @@ struct TradeoffReport {
   /// One row per setting and float grid, in setting order, then the convergence check
   /// ("reference-K-2" against the reference) and the reference itself (zero error).
   std::vector<TradeoffRow> rows;
+  /// For each pair of settings NAME and NAME-double, per float grid.
+  std::vector<PrecisionGap> precisionGaps;
 };
 
 /// The supersample-k, no band limit setting ("supersample-k").

@@ -63,7 +63,7 @@ int runTradeoff(const TradeoffArgs& args) {
   options.referenceSamples = args.referenceSamples;
   options.threads = args.threads;
   const std::vector<TradeoffSetting> settings = defaultTradeoffSettings();
-  std::printf("tradeoff of %s: %zu settings and a supersample-%d reference\n", recipe.name.c_str(), settings.size(),
+  std::printf("tradeoff of %s: %zu settings and a supersample-%d double-kernel reference\n", recipe.name.c_str(), settings.size(),
               args.referenceSamples);
   const TradeoffReport report = measureTradeoff(recipe, settings, options);
   if (report.rows.empty()) throw UsageError(recipe.path + " has no float grid to measure");
@@ -103,6 +103,10 @@ int runTradeoff(const TradeoffArgs& args) {
                   plotGrid.c_str(), args.referenceSamples - 2, args.referenceSamples, r.rmse, best,
                   r.rmse > 0 ? best / r.rmse : 0.0);
     }
+
+  for (const auto& g : report.precisionGaps)
+    std::printf("double against float kernels (%s sampling, %s): rmse %.3e, max |difference| %.3e\n", g.setting.c_str(),
+                g.grid.c_str(), g.rmse, g.maxAbs);
 
   makeDirectories(args.outDir);
   const std::string stem = args.outDir + "/" + recipe.name + "_tradeoff";
