@@ -52,8 +52,8 @@ noise::NoiseTransform4 octaveTransform4(const FractalSpec& s, int o, double time
 noise::Basis4 basis4(noise::Basis b) { return b == noise::Basis::kSimplex ? noise::Basis4::kSimplex : noise::Basis4::kPerlin; }
 
 /// Applies the basis shape to raw samples (n may be raw: in place); `slope` (if given) gets
-/// d shape / d raw. One loop
-/// per shape, so each vectorises (a switch per element cost more than the Perlin kernel).
+/// d shape / d raw. One loop per shape, so each vectorises (a switch per element cost more than
+/// the Perlin kernel).
 void shapeSamples(BasisShape shape, const double* raw, double* n, double* slope) {
   switch (shape) {
     case BasisShape::kSigned:
