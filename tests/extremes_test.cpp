@@ -311,7 +311,7 @@ TEST_F(Extremes, LacunarityGainHAndOffsetsAtTheirEdges) {
   for (double H : {-2.0, -0.5, 0.0, 4.0}) {
     s.H = H;
     s.lacunarity = 16.0;
-    s.octaves = 64;  // lacunarity^(2 * 64) = 2^512 amplitude: still finite in double
+    s.octaves = 64;  // octave 63: 16^(2 * 63) = 2^504 amplitude, still finite in double
     expectSane(FractalKind::kFbm, s, "H " + number(H));
   }
   FractalSpec m;
