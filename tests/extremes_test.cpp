@@ -108,12 +108,13 @@ std::string farRecipe(double x0) {
 }
 
 TEST_F(Extremes, FarCoordinatesLookLikeTheOriginAndMatchTheDoublePath) {
-  // Voxel centres at 1e4 ... 1e12 and around +-2^31 (index halves' sign bias) and around
-  // 2^30 (lattice 2^32 at frequency 4: the low/high 32-bit split of the hash), a few voxels
-  // either side of the boundary so the domain straddles it.
+  // Voxel centres at 1e4 ... 1e12, around +-2^31 world units (where int32 casts break other
+  // noise libraries; the lattice index 2^31 itself is noise_test's FarFromOriginAsSharpAsNearIt)
+  // and around 2^32 / 6 (lattice 2^32 at frequency 6: the carry between the hash's 32-bit
+  // halves), starting a few voxels before the boundary so the domain straddles it.
   const double v = 0.03;
   const double centres[] = {1e4, 1e6, 16777216.0, 1e9, 1e12, 2147483648.0 - 3 * v, 2147483648.0 + 3 * v,
-                            -2147483648.0 - 3 * v, 1073741824.0 - 3 * v, -1e12};
+                            -2147483648.0 - 3 * v, 4294967296.0 / 6 - 3 * v, -1e12};
   const int n = 32;
   const BakeResult home = bakeAt(farRecipe(0.0), Precision::kFloat);
   for (const char* g : {"density", "temperature", "flame"}) {
