@@ -51,6 +51,21 @@ TEST(Tradeoff, MarbleErrorFallsFromDraftToFinalAndReferenceIsExact) {
   EXPECT_GT(preview, fin);
   EXPECT_GT(fin, 0.0);
   EXPECT_LT(row(rep, "reference-2", "density").rmse, preview);
+  // The precision lever at the same sampling: double kernels change the error by kernel rounding
+  // only (the sampling error dominates), and do change it (the rows are really different bakes).
+  for (const char* s : {"preview", "final"}) {
+    const double f = row(rep, s, "density").rmse, d = row(rep, std::string(s) + "-double", "density").rmse;
+    EXPECT_NE(f, d) << s;
+    EXPECT_NEAR(f, d, 1e-4) << s;
+  }
+  // Their voxel-by-voxel gap is measured too: non-zero, and within the kernels' tolerance times
+  // marble's gain over its turbulence (1/(2 w) = 2.5, sum of gains < 2).
+  ASSERT_EQ(rep.precisionGaps.size(), 2u);
+  for (const auto& g : rep.precisionGaps) {
+    EXPECT_GT(g.maxAbs, 0.0) << g.setting;
+    EXPECT_LE(g.maxAbs, 5e-5) << g.setting;
+    EXPECT_LE(g.rmse, g.maxAbs);
+  }
 }
 
 TEST(Tradeoff, DefaultRegion) {
