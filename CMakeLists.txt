@@ -85,6 +85,15 @@ add_library(vdbake_vdb STATIC
   src/io/bake_output.cpp
   src/bake/tradeoff.cpp
   src/io/plot_png.cpp
+  src/scene/mesh_file.cpp
+  src/scene/mesh_obj.cpp
+  src/scene/mesh_ply.cpp
+  src/scene/mesh_sdf.cpp
+  src/scene/grid_range.cpp
+  src/scene/sdf_mask.cpp
+  src/scene/nodes_level_set.cpp
+  src/scene/nodes_mesh.cpp
+  src/scene/scene_kinds.cpp
 )
 target_include_directories(vdbake_vdb PUBLIC src)
 target_compile_options(vdbake_vdb PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
@@ -99,6 +108,7 @@ add_executable(vdbake
   src/cli/cmd_slice.cpp
   src/cli/cmd_tradeoff.cpp
   src/cli/vdb_input.cpp
+  src/cli/cmd_levelset.cpp
 )
 target_compile_options(vdbake PRIVATE ${VDBAKE_WARNINGS})
 target_compile_definitions(vdbake PRIVATE VDBAKE_VERSION="${PROJECT_VERSION}")

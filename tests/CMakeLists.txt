@@ -70,3 +70,10 @@ set_tests_properties(blender_render_flame PROPERTIES TIMEOUT 900 LABELS blender)
 add_test(NAME golden_slices COMMAND ${CMAKE_SOURCE_DIR}/tests/golden_slices.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR})
 set_tests_properties(golden_slices PROPERTIES TIMEOUT 120)
+
+# The scene masks (level_set, mesh): readers, distance fields, bounds, errors, culled = dense.
+add_executable(scene_tests scene_test.cpp mesh_file_test.cpp)
+target_compile_options(scene_tests PRIVATE ${VDBAKE_WARNINGS})
+target_link_libraries(scene_tests PRIVATE vdbake_vdb GTest::gtest_main)
+target_compile_definitions(scene_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60)

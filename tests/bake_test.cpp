@@ -13,9 +13,14 @@
 #include "io/bake_output.h"
 #include "io/slice.h"
 #include "io/vdb_file.h"
+#include "scene/scene_kinds.h"
 
 namespace vdbake {
 namespace {
+
+// The bundled recipes use the scene masks (mesh, level_set); as in main, they join the registry
+// before anything reads it.
+[[maybe_unused]] const bool kSceneKinds = (scene::registerSceneKinds(), true);
 
 class Bake : public ::testing::Test {
  protected:

@@ -182,6 +182,38 @@ else
   fail_case domain_too_large_is_quick "took $SECONDS_TAKEN s to refuse"
 fi
 
+# Masks that read files: the error sits at the `file` (or `grid`) value, paths are relative to
+# the recipe. Line 8 is `file = ...` (value at col 8), line 9 `grid = ...`.
+mask_recipe() {  # mask_recipe NAME KIND FILE [GRID]
+  {
+    printf '[domain]\nmin = [-1, -1, -1]\nmax = [1, 1, 1]\nvoxel_size = 0.1\n\n[fields.m]\n'
+    printf 'type = "%s"\nfile = "%s"\n' "$2" "$3"
+    [ -n "${4:-}" ] && printf 'grid = "%s"\n' "$4"
+    printf '\n[grids.density]\nfield = "m"\nthreshold = 0.5\n'
+  } >"$INPUTS/$1.toml"
+}
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n' >"$INPUTS/broken.obj"
+printf 'ply\nformat binary_big_endian 1.0\nend_header\n' >"$INPUTS/big.ply"
+mask_recipe mesh_missing mesh missing.obj
+mask_recipe mesh_broken mesh broken.obj
+mask_recipe mesh_big_endian mesh big.ply
+mask_recipe level_set_not_vdb level_set broken.obj
+mask_recipe level_set_fog level_set fog/cube.vdb
+mask_recipe level_set_misspelt level_set fog/cube.vdb densty
+"$VDBAKE" bake "$INPUTS/good.toml" -o "$INPUTS/fog" >/dev/null 2>&1  # a .vdb with only a fog volume
+bad_case mesh_missing_file 2 "mesh_missing\.toml:8:8: fields\.m\.file: .*inputs/missing\.obj: cannot read the mesh \(No such file" \
+  -- bake "$INPUTS/mesh_missing.toml" -o out
+bad_case mesh_broken_obj 2 "mesh_broken\.toml:8:8: fields\.m\.file: .*inputs/broken\.obj:4: face vertex 7 does not exist \(the file has 3 vertices\)" \
+  -- bake "$INPUTS/mesh_broken.toml" -o out
+bad_case mesh_big_endian_ply 2 "mesh_big_endian\.toml:8:8: fields\.m\.file: .*big\.ply:2: binary big-endian PLY is not supported" \
+  -- bake "$INPUTS/mesh_big_endian.toml" -o out
+bad_case level_set_not_a_vdb 2 "level_set_not_vdb\.toml:8:8: fields\.m\.file: .*broken\.obj: not a readable \.vdb file" \
+  -- bake "$INPUTS/level_set_not_vdb.toml" -o out
+bad_case level_set_without_level_set 2 "level_set_fog\.toml:8:8: fields\.m\.file: .*cube\.vdb holds no float level set \(it holds \`density\` \(float, fog volume\)\)" \
+  -- bake "$INPUTS/level_set_fog.toml" -o out
+bad_case level_set_misspelt_grid 2 "level_set_misspelt\.toml:9:8: fields\.m\.grid: .*cube\.vdb has no grid \`densty\` \(did you mean \`density\`\?\)" \
+  -- bake "$INPUTS/level_set_misspelt.toml" -o out
+
 # ---- I/O failures: exit 1 ----------------------------------------------------------------------
 
 bad_case out_dir_in_proc 1 'cannot create directory /proc/forbidden' \

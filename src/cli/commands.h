@@ -26,6 +26,7 @@ Command addListCommand(CLI::App& app);
 Command addInfoCommand(CLI::App& app);
 Command addSliceCommand(CLI::App& app);
 Command addTradeoffCommand(CLI::App& app);
+Command addLevelSetCommand(CLI::App& app);
 
 constexpr int kExitOk = 0;
 constexpr int kExitRuntime = 1;

@@ -7,13 +7,16 @@
 
 #include "cli/commands.h"
 #include "recipe/recipe.h"
+#include "scene/scene_kinds.h"
 
 int main(int argc, char** argv) {
   using namespace vdbake::cli;
+  vdbake::scene::registerSceneKinds();  // before anything reads the registry
   CLI::App app{"vdbake " VDBAKE_VERSION " - bake procedural solid textures into sparse OpenVDB volumes"};
   app.require_subcommand(1);
   std::vector<Command> commands;
-  for (auto add : {addBakeCommand, addListCommand, addInfoCommand, addSliceCommand, addTradeoffCommand}) commands.push_back(add(app));
+  for (auto add : {addBakeCommand, addListCommand, addInfoCommand, addSliceCommand, addTradeoffCommand,
+                    addLevelSetCommand}) commands.push_back(add(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

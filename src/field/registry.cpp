@@ -1,5 +1,8 @@
 #include "field/registry.h"
 
+#include <algorithm>
+#include <stdexcept>
+
 namespace vdbake::field {
 
 const char* paramTypeName(ParamType type) {
@@ -40,6 +43,16 @@ void registerExprKind(std::vector<NodeKind>& kinds) {
   kinds.push_back(std::move(k));
 }
 
+/// Families added by other libraries, and whether registry() has been built from them.
+struct ExtraFamilies {
+  std::vector<KindFamily> families;
+  bool frozen = false;
+};
+ExtraFamilies& extraFamilies() {
+  static ExtraFamilies extra;
+  return extra;
+}
+
 std::vector<NodeKind> buildRegistry() {
   std::vector<NodeKind> kinds;
   registerPatternKinds(kinds);
@@ -49,11 +62,24 @@ std::vector<NodeKind> buildRegistry() {
   registerFlameKinds(kinds);
   registerVectorKinds(kinds);
   registerShapeKinds(kinds);
+  ExtraFamilies& extra = extraFamilies();
+  extra.frozen = true;
+  for (KindFamily family : extra.families) family(kinds);
   registerExprKind(kinds);
+  for (size_t i = 0; i < kinds.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (kinds[j].name == kinds[i].name) throw std::logic_error("node kind `" + kinds[i].name + "` registered twice");
   return kinds;
 }
 
 }  // namespace
+
+void addKindFamily(KindFamily family) {
+  ExtraFamilies& extra = extraFamilies();
+  if (std::find(extra.families.begin(), extra.families.end(), family) != extra.families.end()) return;
+  if (extra.frozen) throw std::logic_error("addKindFamily after the registry was built");
+  extra.families.push_back(family);
+}
 
 const std::vector<NodeKind>& registry() {
   static const std::vector<NodeKind> kinds = buildRegistry();

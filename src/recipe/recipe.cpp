@@ -44,6 +44,12 @@ bool isFileStem(const std::string& s) {
   });
 }
 
+/// "recipes/a.toml" -> "recipes"; "a.toml" -> "" (the working directory).
+std::string directoryOf(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string() : path.substr(0, slash == 0 ? 1 : slash);
+}
+
 std::string stemOf(const std::string& path) {
   const size_t slash = path.find_last_of('/');
   std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
@@ -322,6 +328,10 @@ class RecipeBuilder {
   void buildProgram(const toml::table& fields, const std::vector<std::string>& names) {
     field::BuildContext ctx;
     ctx.recipeSeed = mRecipe.seed;
+    ctx.baseDir = directoryOf(mRecipe.path);
+    ctx.voxelSize = mRecipe.domain.voxelSize;
+    for (int a = 0; a < 3; ++a) ctx.domainMin[a] = mRecipe.domain.min[a];
+    ctx.readsFile = [this](const std::string& file) { mInputFiles.push_back(file); };
     ctx.lookup.names = names;
     ctx.lookup.find = [&names](std::string_view n) -> std::optional<int> {
       const auto it = std::find(names.begin(), names.end(), n);
@@ -397,6 +407,9 @@ class RecipeBuilder {
   Recipe& mRecipe;
   const TomlReader& mRead;
   std::vector<const toml::node*> mMaskNodes;
+
+ public:
+  std::vector<std::string> mInputFiles;  ///< files the fields read (meshes, level sets), in order
 };
 
 }  // namespace
@@ -450,7 +463,16 @@ Recipe parseRecipe(const std::string& text, const std::string& path,
   SourceMap sources(path);
   applyOverrides(root, overrides, sources);
   const TomlReader reader(sources);
-  RecipeBuilder(recipe, reader).build(root);
+  RecipeBuilder builder(recipe, reader);
+  builder.build(root);
+  // A bake depends on the files its fields read as much as on its text: their contents join
+  // the hash (so `scripts/run` rebakes when a mesh changes, and not when only its mtime does).
+  for (const auto& file : builder.mInputFiles) {
+    // Not the resolved path: it depends on the working directory, the bake does not.
+    h = fnv1a64(std::string_view("\0file\0", 6), h);
+    if (!fnv1a64File(file, &h)) throw RecipeError(path + ": cannot read " + file + " (" + std::strerror(errno) + ")");
+  }
+  recipe.hash = toHex(h);
   return recipe;
 }
 

@@ -81,7 +81,7 @@ struct Recipe {
   std::string path;
   std::string text;
   std::vector<std::string> overrides;  ///< the --set arguments applied, in order
-  std::string hash;                    ///< of text and overrides (hex FNV-1a 64)
+  std::string hash;                    ///< of text, overrides and the contents of files fields read (hex FNV-1a 64)
   std::string domainLocation;          ///< file:line:col of [domain], for size errors
   uint32_t seed = 0;
   Domain domain;

@@ -1,0 +1,68 @@
+// vdbake levelset: a closed mesh -> a level set .vdb, the input a `level_set` mask reads (and a
+// way to bake a mesh's distance field once instead of in every recipe that masks by it).
+
+#include <openvdb/openvdb.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "cli/commands.h"
+#include "io/atomic_file.h"
+#include "scene/mesh_sdf.h"
+
+namespace vdbake::cli {
+namespace {
+
+struct LevelSetArgs {
+  std::string mesh;
+  std::string out;
+  double voxelSize = 0;
+  double halfWidth = 3;
+  double scale = 1;
+  std::string name = "surface";
+  bool half = false;
+};
+
+int runLevelSet(const LevelSetArgs& a) {
+  scene::MeshSdfOptions o;
+  o.voxelSize = a.voxelSize;
+  o.halfWidth = a.halfWidth;
+  o.scale = a.scale;
+  openvdb::FloatGrid::Ptr grid;
+  try {
+    grid = scene::meshToSdf(scene::readMesh(a.mesh), o);
+  } catch (const scene::MeshError& e) {
+    throw UsageError(e.what());
+  }
+  grid->setName(a.name);
+  grid->setSaveFloatAsHalf(a.half);
+  AtomicFile file(a.out);
+  openvdb::io::File out(file.tempPath());
+  out.setCompression(openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK);
+  out.write({grid});
+  out.close();
+  file.commit();
+  std::printf("wrote %s: level set `%s`, %llu active voxels, voxel size %g, band +-%g world units\n", a.out.c_str(),
+              a.name.c_str(), static_cast<unsigned long long>(grid->activeVoxelCount()), a.voxelSize,
+              static_cast<double>(grid->background()));
+  return kExitOk;
+}
+
+}  // namespace
+
+Command addLevelSetCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("levelset", "Convert a closed OBJ/PLY mesh into a level set .vdb (for level_set masks)");
+  auto args = std::make_shared<LevelSetArgs>();
+  cmd->add_option("mesh", args->mesh, "The mesh (.obj or .ply)")->required();
+  cmd->add_option("-o,--output", args->out, "The .vdb to write")->required();
+  cmd->add_option("--voxel-size", args->voxelSize, "Voxel size in world units")->required()->check(CLI::PositiveNumber);
+  cmd->add_option("--half-width", args->halfWidth, "Narrow band on each side of the surface, in voxels (default 3)")
+      ->check(CLI::Range(1.0, 1000.0));
+  cmd->add_option("--scale", args->scale, "Mesh units to world (default 1)")->check(CLI::PositiveNumber);
+  cmd->add_option("--name", args->name, "Grid name (default surface)");
+  cmd->add_flag("--half", args->half, "Store the distances as half floats (half the file)");
+  return {cmd, [args]() { return runLevelSet(*args); }};
+}
+
+}  // namespace vdbake::cli

@@ -1,0 +1,52 @@
+// A mask from a signed distance grid (negative inside): 1 inside, fading to 0 over `falloff`
+// world units outside, like the `shape` masks. The `level_set` and `mesh` kinds both end here.
+#pragma once
+
+#include <string>
+
+#include <openvdb/openvdb.h>
+
+#include "field/node.h"
+#include "field/param_builders.h"
+#include "scene/grid_range.h"
+
+namespace vdbake::scene {
+
+struct SdfMaskParams {
+  double falloff = 0.05;  ///< world units outside the surface over which the mask fades to 0
+  double offset = 0;      ///< world units the surface moves outward (negative: inward)
+  bool invert = false;    ///< 1 outside, 0 inside
+};
+
+/// The parameters every SDF mask kind shares (falloff, offset, invert), for the registry.
+std::vector<field::ParamSpec> sdfMaskParamSpecs();
+SdfMaskParams sdfMaskParams(const field::ParamValues& v);
+
+/// Throws ParamError at `falloff` or `offset` when the grid's narrow band is too thin for them:
+/// outside the band the grid holds its background (+b outside, -b inside for a level set), and
+/// the mask must already be 0 (1) there, or it would not fade to 0 away from the surface.
+void checkBandCovers(const openvdb::FloatGrid& grid, const SdfMaskParams& p);
+
+class SdfMaskNode final : public field::FieldNode {
+ public:
+  /// `grid`: signed distances in world units with a linear transform.
+  SdfMaskNode(openvdb::FloatGrid::ConstPtr grid, const SdfMaskParams& p);
+  /// Trilinear (BoxSampler) in index space of the grid, through an accessor of this call's own.
+  void evaluate(const field::BlockContext& ctx, double* out) const override;
+  /// Trilinear values are convex combinations of the 8 voxels around them, so over a box they
+  /// lie within the range of the voxels its index-space footprint (expanded by one) touches —
+  /// whether or not the grid is an exact distance. The mask is monotonic in the distance.
+  field::Interval bounds(const field::BoundsContext& box) const override;
+
+  /// The distance the node samples at a world point (tests compare it with known shapes).
+  double distance(double x, double y, double z) const;
+
+ private:
+  double maskOf(double distance) const;
+
+  openvdb::FloatGrid::ConstPtr mGrid;
+  GridRange mRange;
+  SdfMaskParams mP;
+};
+
+}  // namespace vdbake::scene
