@@ -15,22 +15,30 @@ namespace {
 /// sees the same background.
 constexpr double kFarIndex = 1073741824.0;
 
-openvdb::Vec3d indexOf(const openvdb::math::Transform& xf, double x, double y, double z) {
-  openvdb::Vec3d i = xf.worldToIndex(openvdb::Vec3d(x, y, z));
-  for (int a = 0; a < 3; ++a) i[a] = std::clamp(i[a], -kFarIndex, kFarIndex);
-  return i;
-}
-
 /// Trilinear in double over the 8 voxels around index point `i` (BoxSampler's cell and order;
 /// double lerps so the result stays inside the 8 values' range up to double rounding).
 double sampleAt(const openvdb::FloatGrid::ConstAccessor& acc, const openvdb::Vec3d& i) {
+  using Leaf = openvdb::FloatTree::LeafNodeType;
   const openvdb::Coord ijk = openvdb::Coord::floor(i);
-  float f[2][2][2];
-  openvdb::tools::BoxSampler::probeValues(f, acc, ijk);
   double d[2][2][2];
-  for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b)
-      for (int c = 0; c < 2; ++c) d[a][b][c] = f[a][b][c];
+  constexpr int kLast = static_cast<int>(Leaf::DIM) - 1;
+  const openvdb::Coord local = ijk & kLast;
+  const bool oneBlock = local[0] < kLast && local[1] < kLast && local[2] < kLast;
+  const Leaf* leaf = oneBlock ? acc.probeConstLeaf(ijk) : nullptr;
+  // All 8 in one 8^3 block without a leaf: a tile or the background, one value (most of space).
+  if (oneBlock && !leaf) return acc.getValue(ijk);
+  if (leaf) {  // all 8 in one leaf: read straight from its buffer
+    const openvdb::Index o = Leaf::coordToOffset(ijk);
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b)
+        for (int c = 0; c < 2; ++c) d[a][b][c] = leaf->getValue(o + (a << 2 * Leaf::LOG2DIM) + (b << Leaf::LOG2DIM) + c);
+  } else {
+    float f[2][2][2];
+    openvdb::tools::BoxSampler::probeValues(f, acc, ijk);
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b)
+        for (int c = 0; c < 2; ++c) d[a][b][c] = f[a][b][c];
+  }
   return openvdb::tools::BoxSampler::trilinearInterpolation(d, i - ijk.asVec3d());
 }
 
@@ -69,7 +77,20 @@ void checkBandCovers(const openvdb::FloatGrid& grid, const SdfMaskParams& p) {
 }
 
 SdfMaskNode::SdfMaskNode(openvdb::FloatGrid::ConstPtr grid, const SdfMaskParams& p)
-    : mGrid(std::move(grid)), mRange(*mGrid), mP(p) {}
+    : mGrid(std::move(grid)), mRange(*mGrid), mP(p) {
+  // Every linear map is affine: one matrix, applied inline rather than through the map's
+  // virtual worldToIndex for each of a block's 512 points.
+  const openvdb::Mat4d inv = mGrid->transform().baseMap()->getAffineMap()->getConstMat4().inverse();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 3; ++c) mToIndex[r][c] = inv(r, c);
+}
+
+openvdb::Vec3d SdfMaskNode::indexOf(double x, double y, double z) const {
+  openvdb::Vec3d i;
+  for (int a = 0; a < 3; ++a)  // row vector times matrix, OpenVDB's convention
+    i[a] = std::clamp(x * mToIndex[0][a] + y * mToIndex[1][a] + z * mToIndex[2][a] + mToIndex[3][a], -kFarIndex, kFarIndex);
+  return i;
+}
 
 double SdfMaskNode::maskOf(double distance) const {
   // As `shape`: 1 inside, 1 - smoothstep(0, falloff, d) outside.
@@ -86,23 +107,21 @@ double SdfMaskNode::maskOf(double distance) const {
 
 double SdfMaskNode::distance(double x, double y, double z) const {
   const auto acc = mGrid->getConstAccessor();
-  return sampleAt(acc, indexOf(mGrid->transform(), x, y, z));
+  return sampleAt(acc, indexOf(x, y, z));
 }
 
 void SdfMaskNode::evaluate(const field::BlockContext& ctx, double* out) const {
   // One accessor per call: blocks are evaluated concurrently, and an accessor caches the path
   // to the last node it visited, which a block's 512 neighbouring points share.
   const auto acc = mGrid->getConstAccessor();
-  const openvdb::math::Transform& xf = mGrid->transform();
   const field::BlockPositions& p = ctx.positions();
-  for (size_t i = 0; i < field::kBlockSize; ++i) out[i] = maskOf(sampleAt(acc, indexOf(xf, p.x[i], p.y[i], p.z[i])));
+  for (size_t i = 0; i < field::kBlockSize; ++i) out[i] = maskOf(sampleAt(acc, indexOf(p.x[i], p.y[i], p.z[i])));
 }
 
 field::Interval SdfMaskNode::bounds(const field::BoundsContext& box) const {
-  const openvdb::math::Transform& xf = mGrid->transform();
   openvdb::Vec3d lo(kFarIndex), hi(-kFarIndex);
   for (int c = 0; c < 8; ++c) {  // an affine map takes the box into the hull of its corners
-    const openvdb::Vec3d i = indexOf(xf, (c & 1) ? box.hi[0] : box.lo[0], (c & 2) ? box.hi[1] : box.lo[1],
+    const openvdb::Vec3d i = indexOf((c & 1) ? box.hi[0] : box.lo[0], (c & 2) ? box.hi[1] : box.lo[1],
                                      (c & 4) ? box.hi[2] : box.lo[2]);
     lo = openvdb::math::minComponent(lo, i);
     hi = openvdb::math::maxComponent(hi, i);

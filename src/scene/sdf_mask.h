@@ -43,10 +43,13 @@ class SdfMaskNode final : public field::FieldNode {
 
  private:
   double maskOf(double distance) const;
+  /// World to the grid's index space, each coordinate clamped to +-2^30.
+  openvdb::Vec3d indexOf(double x, double y, double z) const;
 
   openvdb::FloatGrid::ConstPtr mGrid;
   GridRange mRange;
   SdfMaskParams mP;
+  double mToIndex[4][3];  ///< the inverse of the grid's affine map, rows of OpenVDB's Mat4d
 };
 
 }  // namespace vdbake::scene
