@@ -213,6 +213,23 @@ bad_case level_set_without_level_set 2 "level_set_fog\.toml:8:8: fields\.m\.file
   -- bake "$INPUTS/level_set_fog.toml" -o out
 bad_case level_set_misspelt_grid 2 "level_set_misspelt\.toml:9:8: fields\.m\.grid: .*cube\.vdb has no grid \`densty\` \(did you mean \`density\`\?\)" \
   -- bake "$INPUTS/level_set_misspelt.toml" -o out
+bad_case levelset_missing_mesh 2 'missing\.obj: cannot read the mesh \(No such file' \
+  -- levelset missing.obj -o ls.vdb --voxel-size 0.1
+bad_case levelset_bad_voxel_size 2 'voxel-size' \
+  -- levelset "$SRC/recipes/assets/torus.obj" -o ls.vdb --voxel-size 0
+
+# vdbake levelset writes a level set that a level_set mask reads back.
+LSDIR=$WORK/levelset
+mkdir -p "$LSDIR"
+run_in "$LSDIR" levelset "$SRC/recipes/assets/torus.obj" -o ring.vdb --voxel-size 0.05 --half-width 3
+[ "$STATUS" -eq 0 ] || CASE_ERRORS+=("exit status $STATUS: $ERR")
+run_in "$LSDIR" info ring.vdb --no-recipe
+printf '%s\n' "$OUT" | grep -Eq '^grid surface: float, class level set, [1-9][0-9]* active' || CASE_ERRORS+=("info: $OUT")
+mask_recipe ring level_set ring.vdb
+mv "$INPUTS/ring.toml" "$LSDIR/ring.toml"
+run_in "$LSDIR" bake ring.toml -o out --set fields.m.falloff=0.1
+[ "$STATUS" -eq 0 ] && printf '%s\n' "$OUT" | grep -q '^baked ring: ' || CASE_ERRORS+=("bake: status $STATUS, $OUT $ERR")
+finish_case levelset_round_trip
 
 # ---- I/O failures: exit 1 ----------------------------------------------------------------------
 
