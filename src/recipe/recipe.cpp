@@ -407,9 +407,10 @@ class RecipeBuilder {
   Recipe& mRecipe;
   const TomlReader& mRead;
   std::vector<const toml::node*> mMaskNodes;
+  std::vector<std::string> mInputFiles;  ///< files the fields read (meshes, level sets), in order
 
  public:
-  std::vector<std::string> mInputFiles;  ///< files the fields read (meshes, level sets), in order
+  const std::vector<std::string>& inputFiles() const { return mInputFiles; }
 };
 
 }  // namespace
@@ -467,7 +468,7 @@ Recipe parseRecipe(const std::string& text, const std::string& path,
   builder.build(root);
   // A bake depends on the files its fields read as much as on its text: their contents join
   // the hash (so `scripts/run` rebakes when a mesh changes, and not when only its mtime does).
-  for (const auto& file : builder.mInputFiles) {
+  for (const auto& file : builder.inputFiles()) {
     // Not the resolved path: it depends on the working directory, the bake does not.
     h = fnv1a64(std::string_view("\0file\0", 6), h);
     if (!fnv1a64File(file, &h)) throw RecipeError(path + ": cannot read " + file + " (" + std::strerror(errno) + ")");
