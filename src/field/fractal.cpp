@@ -122,8 +122,8 @@ double fbmWeight(const FractalSpec& s, int o) {
 /// of a Perlin octave, and every octave samples the same points. Only Perlin has a grid path.
 struct OctavePoints {
   OctavePoints(const FractalSpec& s, const BlockPositions& positions) : p(positions) {
-    grid = s.basis == noise::Basis::kPerlin && s.cellular == CellularBasis::kNone && !usesEvolve(s) &&
-           noise::findLeafGrid(p.x, p.y, p.z, &leaf);
+    grid = p.precision == noise::Precision::kFloat && s.basis == noise::Basis::kPerlin &&
+           s.cellular == CellularBasis::kNone && !usesEvolve(s) && noise::findLeafGrid(p.x, p.y, p.z, &leaf);
   }
   const BlockPositions& p;
   bool grid = false;
@@ -135,7 +135,8 @@ void sampleOctave(const FractalSpec& s, int o, const OctavePoints& points, doubl
   if (!points.grid) return evaluateOctave(s, o, points.p, n);
   alignas(64) float raw[kBlockSize];
   noise::evaluate(s.basis, points.leaf, octaveTransform(s, o, points.p.time), raw);
-  shapeSamples(s.shape, raw, n, nullptr);
+  std::copy(raw, raw + kBlockSize, n);
+  shapeSamples(s.shape, n, n, nullptr);
 }
 
 void fbm(const FractalSpec& s, const OctavePoints& p, double* out) {
