@@ -267,6 +267,21 @@ finish_case levelset_round_trip
 
 # ---- I/O failures: exit 1 ----------------------------------------------------------------------
 
+# A sequence writes each frame while the next bakes: a failed write (frame 2's path is a
+# directory) still stops it with that error and exit 1, after frame 1's files are complete and
+# before frame 3 is written; summaries come in frame order.
+SEQ=$WORK/sequence
+mkdir -p "$SEQ/out/flame_0002.vdb"
+run_in "$SEQ" bake "$SRC/recipes/flame.toml" --frames 1-3 --set domain.voxel_size=0.05 -o out
+[ "$STATUS" -eq 1 ] || CASE_ERRORS+=("exit status $STATUS, expected 1")
+printf '%s\n' "$ERR" | grep -q 'cannot write out/flame_0002.vdb: it is a directory' || CASE_ERRORS+=("stderr: $ERR")
+[ "$(printf '%s\n' "$OUT" | grep -c '^  wrote ')" -eq 1 ] && printf '%s\n' "$OUT" | grep -q 'wrote out/flame_0001.vdb' ||
+  CASE_ERRORS+=("expected only frame 1's summary: $OUT")
+"$VDBAKE" info "$SEQ/out/flame_0001.vdb" >/dev/null 2>&1 || CASE_ERRORS+=("frame 1 is not a readable .vdb")
+[ ! -e "$SEQ/out/flame_0003.vdb" ] || CASE_ERRORS+=("frame 3 was written after the failure")
+finish_case sequence_write_failure_stops_it
+
+
 bad_case out_dir_in_proc 1 'cannot create directory /proc/forbidden' \
   -- bake "$INPUTS/good.toml" -o /proc/forbidden
 bad_case out_dir_under_a_file 1 'cannot create directory a_file/sub: Not a directory' \

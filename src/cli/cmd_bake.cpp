@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,12 +36,22 @@ struct BakeArgs {
   std::string precision;  ///< "float" | "double", overriding the preset's
 };
 
-void refuseIfTooLarge(const Recipe& recipe, const BakeArgs& args) {
+/// A baked frame whose files are being written.
+struct FrameWrite {
+  FrameWrite(BakeResult r, OutputPaths p) : result(std::move(r)), paths(std::move(p)) {}
+  BakeResult result;
+  OutputPaths paths;
+  std::future<WriteStats> done;
+};
+
+/// Refuses a bake whose one-frame estimate exceeds the memory limit; returns true when two
+/// frames fit too (then a frame's write may overlap the next frame's bake).
+bool refuseIfTooLarge(const Recipe& recipe, const BakeArgs& args) {
   uint64_t limit = defaultMemoryLimit();
   if (!args.maxMemory.empty() && !parseByteSize(args.maxMemory, &limit))
     throw UsageError("--max-memory " + args.maxMemory + ": expected a size like 512M, 20G or 2T");
   const uint64_t need = estimateBakeBytes(recipe);
-  if (need <= limit) return;
+  if (need <= limit) return need <= limit / 2;
   const Domain& d = recipe.domain;
   throw RecipeError(recipe.domainLocation + ": this bake may need up to " + formatBytes(static_cast<double>(need)) +
                     " (" + std::to_string(d.dims[0]) + " x " + std::to_string(d.dims[1]) + " x " +
@@ -166,18 +177,30 @@ int runBake(const BakeArgs& args) {
     }
     return kExitOk;
   }
-  refuseIfTooLarge(recipe, args);
+  const bool twoFramesFit = refuseIfTooLarge(recipe, args);
   makeDirectories(args.outDir);
   const std::string key = bakeKey(recipe, half, args.region + " quality " + args.quality + " precision " + args.precision);
   const uint64_t leaves = static_cast<uint64_t>((recipe.domain.dims[0] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[1] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[2] + 7) / 8);
+  // OpenVDB writes a grid serially (~0.4 GB/s of float input), so a sequence writes each frame
+  // on its own thread while the next frame bakes: at most one write in flight, so at most two
+  // frames' grids in memory (when the estimate says two fit; otherwise frame by frame). Summaries
+  // print in frame order; a failed write stops the sequence with its error.
+  std::unique_ptr<FrameWrite> writing;
+  const auto finishWrite = [&] {
+    if (!writing) return;
+    const WriteStats written = writing->done.get();
+    printSummary(recipe, writing->result, writing->paths, written, args.stats);
+    writing.reset();
+  };
   for (int64_t frame : frames) {
     const OutputPaths paths = outputPaths(recipe, args.outDir, frame);
     if (!args.force && outputsUpToDate(paths, key)) {
       std::printf("%s is up to date (same recipe, settings and version); --force bakes it again\n", paths.vdb.c_str());
       continue;
     }
+    if (!twoFramesFit) finishWrite();
     BakeOptions options;
     options.threads = args.threads;
     options.half = half;
@@ -187,11 +210,16 @@ int runBake(const BakeArgs& args) {
     options.quality = quality;
     Progress progress("baking " + recipe.name, leaves);
     options.progress = &progress;
-    const BakeResult result = bake(recipe, options);
+    BakeResult result = bake(recipe, options);
     progress.finish();
-    const WriteStats written = writeBakeOutputs(recipe, result, paths, key, half, frame, quality);
-    printSummary(recipe, result, paths, written, args.stats);
+    finishWrite();
+    writing = std::make_unique<FrameWrite>(std::move(result), paths);
+    FrameWrite& w = *writing;
+    w.done = std::async(std::launch::async, [&recipe, &w, &key, half, frame, &quality] {
+      return writeBakeOutputs(recipe, w.result, w.paths, key, half, frame, quality);
+    });
   }
+  finishWrite();
   return kExitOk;
 }
 
