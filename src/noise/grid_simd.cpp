@@ -6,7 +6,8 @@
 // kernel's instructions; here they cost ~2%.
 //
 // Every per-lane value is produced by the same Highway operations as the general path in
-// noise_simd.cpp (SplitLattice, AxisKeys, Quintic, GradientDot, Lerp in the same order), so the
+// noise_simd.cpp (SplitLattice, AxisKeys, Quintic, GradientDot, Lerp in the same order; the
+// hash's first xorshift applied per key before combining, which gives the same bits), so the
 // output is bit-identical to it; a test checks that on every target.
 
 #undef HWY_TARGET_INCLUDE
@@ -30,9 +31,13 @@ struct AxisTable {
   alignas(64) float f0[64];   ///< fraction in the cell
   alignas(64) float f1[64];   ///< fraction - 1 (offset from the upper corner)
   alignas(64) float w[64];    ///< quintic fade of the fraction
-  alignas(64) uint32_t k0[64];  ///< hash key of the cell
-  alignas(64) uint32_t k1[64];  ///< hash key of the next cell
+  alignas(64) uint32_t k0[64];  ///< hash key of the cell, pre-shifted (see Mix32Tail)
+  alignas(64) uint32_t k1[64];  ///< hash key of the next cell, pre-shifted
 };
+
+/// k ^ (k >> 16): mix32's first step, applied to a key before it is xor-combined.
+HWY_INLINE VU PreShift(VU k) { return hn::Xor(k, hn::ShiftRight<16>(k)); }
+constexpr uint32_t preShift(uint32_t k) { return k ^ (k >> 16); }
 
 /// Splits one axis' 8 coordinates and spreads them by `entryOf` (entry -> coordinate index).
 template <typename EntryOf>
@@ -58,8 +63,8 @@ void BuildAxis(int axis, const double* coords, const NoiseTransform& xf, int ent
     hn::StoreU(f, df, f0 + j);
     hn::StoreU(hn::Sub(f, hn::Set(df, 1.0f)), df, f1 + j);
     hn::StoreU(Quintic(f), df, w + j);
-    hn::StoreU(k[0], du, k0 + j);
-    hn::StoreU(k[1], du, k1 + j);
+    hn::StoreU(PreShift(k[0]), du, k0 + j);
+    hn::StoreU(PreShift(k[1]), du, k1 + j);
   }
   for (int e = 0; e < entries; ++e) {
     const int j = entryOf(e);
@@ -80,7 +85,7 @@ void PerlinGrid(const double* const axes[3], const NoiseTransform& xf, float* ou
   BuildAxis(0, axes[0], xf, 8, [](int e) { return e; }, tx);
   BuildAxis(1, axes[1], xf, 64, [](int e) { return (e >> 3) & 7; }, ty);
   BuildAxis(2, axes[2], xf, 64, [](int e) { return e & 7; }, tz);
-  const uint32_t seed = mixSeed(xf.seed);
+  const uint32_t seed = preShift(mixSeed(xf.seed));
   for (size_t i = 0; i < detail::kChunk; i += hn::Lanes(df)) {
     const size_t ix = i >> 6, e = i & 63;
     // x is constant over a vector (at most 16 lanes inside one 64-voxel slab).
@@ -96,7 +101,7 @@ void PerlinGrid(const double* const axes[3], const NoiseTransform& xf, float* ou
       for (int cy = 0; cy < 2; ++cy) {
         const VU kyz = hn::Xor(ky[cy], kz[cz]);
         for (int cx = 0; cx < 2; ++cx)
-          c[cz][cy][cx] = GradientDot(Mix32(hn::Xor(sx[cx], kyz)), fx[cx], fy[cy], fz[cz]);
+          c[cz][cy][cx] = GradientDot(Mix32Tail(hn::Xor(sx[cx], kyz)), fx[cx], fy[cy], fz[cz]);
       }
     const VF wy = hn::LoadU(df, ty.w + e), wz = hn::LoadU(df, tz.w + e);
     const VF y0 = Lerp(Lerp(c[0][0][0], c[0][0][1], wx), Lerp(c[0][1][0], c[0][1][1], wx), wy);

@@ -185,14 +185,17 @@ HWY_INLINE void AxisKeys(int axis, VI lo, VI hi, const AxisWrap& wrap, int d0, i
   }
 }
 
-HWY_INLINE VU Mix32(VU h) {
+/// mix32() after its first xorshift. That step distributes over xor, so a hash of xor-combined
+/// keys can take each key pre-shifted (the leaf-grid path does, per axis, once per leaf).
+HWY_INLINE VU Mix32Tail(VU h) {
   const DU du;
-  h = hn::Xor(h, hn::ShiftRight<16>(h));
   h = hn::Mul(h, hn::Set(du, 0x7feb352du));
   h = hn::Xor(h, hn::ShiftRight<15>(h));
   h = hn::Mul(h, hn::Set(du, 0x846ca68bu));
   return hn::Xor(h, hn::ShiftRight<16>(h));
 }
+
+HWY_INLINE VU Mix32(VU h) { return Mix32Tail(hn::Xor(h, hn::ShiftRight<16>(h))); }
 
 HWY_INLINE VF HashToValue(VU h) {
   const DF df;
