@@ -356,6 +356,37 @@ supersample = 1
   }
 }
 
+TEST_F(Bake, TilesNeverTrustTheDoubleReferenceOverTheFloatKernels) {
+  // fBm at frequency 0 is one value everywhere, but the float kernels' value is not the double
+  // reference's: its bounds carry the float tolerance, so no tile holds the reference value,
+  // and a single-voxel region under band limiting bounds the octaves really evaluated.
+  const Recipe r = parseRecipe(R"toml(
+[domain]
+min = [0, 0, 0]
+max = [1, 1, 1]
+resolution = 64
+[fields.flat]
+type = "fbm"
+frequency = [0.0, 0.0, 0.0]
+shift = [0.3, 0.1, 0.7]
+[grids.density]
+field = "flat"
+)toml", "flat.toml", {});
+  BakeOptions dense;
+  dense.cull = false;
+  const BakeResult culled = bake(r, {}), all = bake(r, dense);
+  expectSameGrids(culled, all, "frequency 0");
+  for (uint64_t t : culled.stats.cull.tiles) EXPECT_EQ(t, 0u);
+  Quality draft;
+  ASSERT_TRUE(qualityPreset("draft", &draft));
+  const Recipe bumps = parseRecipe(kMarble, "m.toml", {});
+  BakeOptions one, oneDense;
+  one.quality = oneDense.quality = draft;
+  one.region = oneDense.region = VoxelRange{{20, 21, 22}, {20, 21, 22}};
+  oneDense.cull = false;
+  expectSameGrids(bake(bumps, one), bake(bumps, oneDense), "one voxel, band limited");
+}
+
 TEST_F(Bake, CulledBakeEqualsDenseBakeForEveryBundledRecipe) {
   size_t recipes = 0;
   uint64_t culled = 0;

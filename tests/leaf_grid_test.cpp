@@ -44,6 +44,18 @@ TEST(LeafGrid, FoundExactlyWhenThePointsFormOne) {
     v = std::nextafter(v, 1e9);
     EXPECT_FALSE(findLeafGrid(moved.x.data(), moved.y.data(), moved.z.data(), &found)) << trial;
   }
+  // Every slab alike but y varying along z inside a row (a warp by z could do it): not a grid.
+  Leaf sheared = leaf;
+  for (size_t i = 0; i < 512; ++i) sheared.y[i] += 1e-3 * static_cast<double>(i & 7);
+  EXPECT_FALSE(findLeafGrid(sheared.x.data(), sheared.y.data(), sheared.z.data(), &found));
+  // Likewise x varying inside a slab, z varying between rows.
+  Leaf slabs = leaf, rows = leaf;
+  for (size_t i = 0; i < 512; ++i) {
+    slabs.x[i] += 1e-3 * static_cast<double>(i & 63);
+    rows.z[i] += 1e-3 * static_cast<double>(i >> 3);
+  }
+  EXPECT_FALSE(findLeafGrid(slabs.x.data(), slabs.y.data(), slabs.z.data(), &found));
+  EXPECT_FALSE(findLeafGrid(rows.x.data(), rows.y.data(), rows.z.data(), &found));
 }
 
 TEST(LeafGrid, BitIdenticalToTheGeneralPathOnEveryTarget) {

@@ -76,6 +76,7 @@ class Baker {
     const BakeTime when = bakeTimeOf(mRecipe, mFrame, mQuality);
     mTime = when.time;
     mLoopPeriod = when.loopPeriod;
+    mBandLimitSpacing = when.bandLimitSpacing;
     if (mLoopPeriod > 0) mLoopFade = (mTime - mRecipe.animation.timeOf(mRecipe.animation.first)) / mLoopPeriod;
     const LeafPlan plan = planLeaves(mRecipe, when, options.cull, mRange);
     const auto planned = std::chrono::steady_clock::now();
@@ -124,7 +125,7 @@ class Baker {
   /// period for seamless loops. Channel c of grid g is at scratch.values[mChannelStart[g] + c].
   void sampleChannels(field::BlockPositions& pos, LeafScratch& scratch) const {
     const int k = mQuality.supersample;
-    pos.bandLimitSpacing = mQuality.bandLimit ? mDomain.voxelSize * mQuality.bandScale / k : 0.0;
+    pos.bandLimitSpacing = mBandLimitSpacing;
     pos.precision = scratch.subPositions.precision = mQuality.precision;
     if (k <= 1) return sampleAt(pos, scratch);
     // k^3 stratified samples at the centres of the voxel's sub-cells, averaged per channel.
@@ -318,7 +319,8 @@ class Baker {
     return result;
   }
 
-  /// OpenVDB's level of a planned tile: 1 for a leaf-sized tile, up to 3 under the root.
+  /// OpenVDB's level of a planned tile: 1 for a leaf-sized tile, 2 for 128^3, 3 for a 4096^3
+  /// tile in the root.
   static openvdb::Index tileLevel(const PlannedTile& t) { return static_cast<openvdb::Index>(kCullLevels - t.level); }
   static openvdb::Coord tileOrigin(const PlannedTile& t) {
     return openvdb::Coord(static_cast<int>(t.origin[0]), static_cast<int>(t.origin[1]), static_cast<int>(t.origin[2]));
@@ -344,6 +346,7 @@ class Baker {
   double mTime = 0;        ///< seconds
   double mLoopPeriod = 0;  ///< > 0 for seamless loops
   double mLoopFade = 0;    ///< weight of the earlier period, (t - t_first) / period
+  double mBandLimitSpacing = 0;  ///< world spacing the fractals band-limit to (0: every octave)
 };
 
 }  // namespace

@@ -150,6 +150,7 @@ class Planner {
       box.hi[a] = d.min[a] + (static_cast<double>(i1) + 0.5) * d.voxelSize + mWhen.reach;
     }
     box.time = mWhen.time;
+    box.bandLimitSpacing = mWhen.bandLimitSpacing;
     std::vector<field::Interval> bounds = mRecipe.program->bounds(box);
     if (mWhen.loopPeriod > 0) {  // a loop blends two moments: either one's values may show
       box.time = mWhen.time - mWhen.loopPeriod;
@@ -176,7 +177,7 @@ class Planner {
         continue;
       }
       PlannedTile::Grid& t = tile.grids[g];
-      if (!whole || (masked && !tile.grids[spec.mask].active) || !exactValues(spec, bounds, t.value))
+      if (!whole || (masked && !tile.grids[spec.mask].active) || !exactValues(spec, bounds, mWhen.reach > 0, t.value))
         return Verdict::kEvaluate;
       // Every voxel has exactly this value: the threshold decides for all of them at once,
       // on the float the grid would store (as the leaf loop does).
@@ -190,12 +191,17 @@ class Planner {
   }
 
   /// The single value of each channel of `spec` when its bounds pin every channel to one
-  /// finite float-representable value; false otherwise.
-  static bool exactValues(const GridSpec& spec, const std::vector<field::Interval>& bounds, double out[3]) {
+  /// finite float-representable value; false otherwise. With supersampling (`averaged`) the
+  /// value must be a float itself: then every partial sum of the 2^3 or 4^3 equal weighted
+  /// samples (multiples of v / k^3, at most 24 + 6 significant bits) is exact in double and the
+  /// average reproduces it bit for bit.
+  static bool exactValues(const GridSpec& spec, const std::vector<field::Interval>& bounds, bool averaged,
+                          double out[3]) {
     const int channels = spec.kind == GridKind::kVector ? 3 : 1;
     for (int c = 0; c < channels; ++c) {
       const field::Interval& v = bounds[channels == 3 ? spec.vector[c] : spec.field];
       if (!(v.lo == v.hi) || !(std::fabs(v.lo) <= std::numeric_limits<float>::max())) return false;
+      if (averaged && static_cast<double>(static_cast<float>(v.lo)) != v.lo) return false;
       out[c] = v.lo;
     }
     return true;
@@ -234,6 +240,7 @@ BakeTime bakeTimeOf(const Recipe& recipe, int64_t frame, const Quality& quality)
   }
   const int k = quality.supersample;
   when.reach = k > 1 ? 0.5 * recipe.domain.voxelSize : 0.0;
+  when.bandLimitSpacing = quality.bandLimit ? recipe.domain.voxelSize * quality.bandScale / k : 0.0;
   when.tiles = when.loopPeriod <= 0 && (k & (k - 1)) == 0;
   return when;
 }

@@ -51,9 +51,10 @@ struct BakeTime {
   double time = 0;
   double loopPeriod = 0;
   double reach = 0;    ///< how far (world) samples lie from voxel centres (supersampling)
+  double bandLimitSpacing = 0;  ///< the band limit the fields are sampled with (0: none)
   /// Constant nodes may become tiles: false when a voxel's value blends samples in a way that
   /// need not reproduce a constant exactly (loop cross-fades; k^3 averages unless k is a power
-  /// of two, whose weights are exact).
+  /// of two, and then only for constants that are floats: see the planner).
   bool tiles = true;
 };
 
@@ -69,9 +70,6 @@ struct VoxelRange {
     VoxelRange r;
     for (int a = 0; a < 3; ++a) r.hi[a] = d.dims[a] - 1;
     return r;
-  }
-  bool contains(int64_t x, int64_t y, int64_t z) const {
-    return x >= lo[0] && x <= hi[0] && y >= lo[1] && y <= hi[1] && z >= lo[2] && z <= hi[2];
   }
 };
 

@@ -210,7 +210,19 @@ int runBake(const BakeArgs& args) {
     options.quality = quality;
     Progress progress("baking " + recipe.name, leaves);
     options.progress = &progress;
-    BakeResult result = bake(recipe, options);
+    BakeResult result;
+    try {
+      result = bake(recipe, options);
+    } catch (...) {
+      // The frame still being written finishes first: its summary, or its own error, is reported
+      // before this bake's error.
+      try {
+        finishWrite();
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+      }
+      throw;
+    }
     progress.finish();
     finishWrite();
     writing = std::make_unique<FrameWrite>(std::move(result), paths);

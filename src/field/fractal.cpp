@@ -288,7 +288,10 @@ Interval fbmRangeInBox(const FractalSpec& s, const double lo[3], const double hi
       const noise::NoiseTransform xf = octaveTransform(s, o, time);
       double n = noise::evaluateReference(s.basis, center[0], center[1], center[2], xf);
       n = s.shape == BasisShape::kSigned ? n : s.shape == BasisShape::kAbs ? std::fabs(n) : 1.0 - std::fabs(n);
-      local = {std::max(basis.lo, n - reach), std::min(basis.hi, n + reach)};
+      // The float kernels may differ from the reference by kFloatKernelTolerance: with it the
+      // bound holds for them too (and a zero reach never pins the octave to a single value).
+      const double slack = reach + noise::kFloatKernelTolerance;
+      local = {std::max(basis.lo, n - slack), std::min(basis.hi, n + slack)};
     }
     sum = sum + local * (fbmWeight(s, o) * (o == c.full ? c.fraction : 1.0));
   }
@@ -305,17 +308,17 @@ double bandLimitedOctaves(const FractalSpec& s, double spacing) {
   return std::clamp(limit, 0.0, s.octaves);
 }
 
+FractalSpec bandLimitedSpec(FractalKind kind, const FractalSpec& spec, double spacing) {
+  if (!(spacing > 0)) return spec;
+  FractalSpec limited = spec;
+  // The multifractals need their first whole octave.
+  limited.octaves = std::max(kind == FractalKind::kFbm ? 0.0 : std::min(1.0, spec.octaves),
+                             bandLimitedOctaves(spec, spacing));
+  return limited;
+}
+
 void evaluateFractal(FractalKind kind, const FractalSpec& specIn, const BlockPositions& p, double* out) {
-  FractalSpec limited;
-  const FractalSpec* use = &specIn;
-  if (p.bandLimitSpacing > 0) {
-    limited = specIn;
-    // The multifractals need their first whole octave.
-    limited.octaves = std::max(kind == FractalKind::kFbm ? 0.0 : std::min(1.0, specIn.octaves),
-                               bandLimitedOctaves(specIn, p.bandLimitSpacing));
-    use = &limited;
-  }
-  const FractalSpec& spec = *use;
+  const FractalSpec spec = bandLimitedSpec(kind, specIn, p.bandLimitSpacing);
   const OctavePoints points(spec, p);
   switch (kind) {
     case FractalKind::kFbm: return fbm(spec, points, out);
@@ -337,6 +340,9 @@ Interval shapedBasisRange(const FractalSpec& s) {
     const noise::WorleyRange r = noise::worleyOutputRange(w);
     raw = {r.lo, r.hi};
   }
+  // The exact function's range, widened by what the float kernels may differ from it, so the
+  // fractal bounds hold for float bakes too (scaled by the octave weights as they sum).
+  raw = {raw.lo - noise::kFloatKernelTolerance, raw.hi + noise::kFloatKernelTolerance};
   switch (s.shape) {
     case BasisShape::kSigned: return raw;
     case BasisShape::kAbs: return absolute(raw);

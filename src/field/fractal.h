@@ -58,6 +58,10 @@ double bandLimitedOctaves(const FractalSpec& spec, double spacing);
 /// p.bandLimitSpacing is set.
 void evaluateFractal(FractalKind kind, const FractalSpec& spec, const BlockPositions& p, double* out);
 
+/// The spec evaluateFractal() really sums for samples `spacing` apart (band limiting; spacing 0:
+/// `spec` itself). Bounds use it too, so they describe the octaves that are evaluated.
+FractalSpec bandLimitedSpec(FractalKind kind, const FractalSpec& spec, double spacing);
+
 /// Worst-case output interval, by interval arithmetic over the octaves from the basis bound.
 /// Exact for fBm; conservative for the multifractals, whose products of octaves grow
 /// exponentially with the octave count (they are unbounded as octaves grow).

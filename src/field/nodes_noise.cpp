@@ -25,7 +25,8 @@ class FractalNode final : public FieldNode {
       for (size_t i = 0; i < kBlockSize; ++i) out[i] = out[i] * mScale + mBias;
   }
   Interval bounds(const BoundsContext& box) const override {
-    const Interval r = mKind == FractalKind::kFbm ? fbmRangeInBox(mSpec, box.lo, box.hi, box.time) : fractalRange(mKind, mSpec);
+    const FractalSpec spec = bandLimitedSpec(mKind, mSpec, box.bandLimitSpacing);
+    const Interval r = mKind == FractalKind::kFbm ? fbmRangeInBox(spec, box.lo, box.hi, box.time) : fractalRange(mKind, spec);
     return r * mScale + mBias;
   }
 

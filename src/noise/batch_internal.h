@@ -29,9 +29,8 @@ void noise4Chunk(Basis4 basis, const double* const pos[4], size_t n, const Noise
 void noise4GradientChunk(Basis4 basis, const double* const pos[4], size_t n,
                          const NoiseTransform4& xf, float* const out[5]);  // noise4_simd.cpp
 const char* targetName();                                               // noise_simd.cpp
-/// Perlin at the kChunk points of a leaf grid (see leafGridAxes): axes[a] holds its 8 coordinates.
+/// Perlin at the kChunk points of a leaf grid (noise::LeafGrid): axes[a] holds its 8 coordinates.
 void perlinGridChunk(const double* const axes[3], const NoiseTransform& xf, float* out);  // grid_simd.cpp
-
 
 /// Calls chunk(pos, count, out) over n points with D input axes and O output arrays: whole
 /// chunks in place, the tail through zero-padded scratch (so every call sees a multiple of kPad).

@@ -220,6 +220,7 @@ HWY_INLINE VF GradientDot(VU h, VF x, VF y, VF z) {
   const DF df;
   const DI di;
 #if HWY_TARGET <= HWY_AVX3
+  static_assert(HWY_MAX_BYTES == 64, "the 16-entry tables need 16 float lanes");
   // gradientVector() for k = 0..15 (the cross-target tests compare this with the selects below).
   alignas(64) static constexpr float kGx[16] = {1, -1, 1, -1, 1, -1, 1, -1, 0, 0, 0, 0, 1, 0, -1, 0};
   alignas(64) static constexpr float kGy[16] = {1, 1, -1, -1, 0, 0, 0, 0, 1, -1, 1, -1, 1, -1, 1, -1};

@@ -25,7 +25,7 @@ bool findLeafGrid(const double* x, const double* y, const double* z, LeafGrid* g
   for (size_t s = 0; s < 8; ++s) {
     const uint64_t x0 = bits(x, s * 64);
     for (size_t i = 0; i < 64; ++i) diff |= bits(x, s * 64 + i) ^ x0;
-    for (size_t i = 0; i < 64; ++i) diff |= bits(y, s * 64 + i) ^ bits(y, i);
+    for (size_t i = 0; i < 64; ++i) diff |= bits(y, s * 64 + i) ^ bits(y, i & ~size_t(7));  // one y per row
     for (size_t i = 0; i < 64; ++i) diff |= bits(z, s * 64 + i) ^ bits(z, i & 7);
   }
   if (diff != 0) return false;
