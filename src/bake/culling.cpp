@@ -9,8 +9,9 @@
 namespace vdbake {
 namespace {
 
-/// Float kernels may exceed their double-derived bounds by rounding; a box is culled only when
-/// its bound stays this far below the threshold.
+/// Float kernels may exceed double-derived bounds by rounding (the fractal bounds carry the
+/// kernels' tolerance; this covers the rest): a box is culled only when its bound stays this far
+/// below the threshold.
 double cullMargin(double threshold) { return 1e-5 * std::max(1.0, std::fabs(threshold)); }
 
 class Planner {
