@@ -108,13 +108,7 @@ void registerWarpKinds(std::vector<NodeKind>& kinds) {
   k.doc = "Domain distortion: `source` sampled at p + amplitude * d(p); d is three decorrelated fBm, "
           "or the fields vector_x, vector_y, vector_z.";
   k.range = "the range of `source`";
-  ParamSpec source;
-  source.name = "source";
-  source.type = ParamType::kString;
-  source.required = true;
-  source.defaultValue = std::string();
-  source.doc = "the field to distort (may itself be a warp)";
-  k.params.push_back(source);
+  k.params.push_back(requiredStringParam("source", "the field to distort (may itself be a warp)"));
   k.params.push_back(floatParam("amplitude", 0.1, -1e7, 1e7, "displacement scale in world units"));
   for (const char* axis : {"vector_x", "vector_y", "vector_z"}) {
     ParamSpec c;

@@ -50,6 +50,23 @@ inline ParamSpec vec3Param(std::string name, Vec3 def, double min, double max, s
   return p;
 }
 
+/// A string parameter (a field name, a file, an expression), empty by default.
+inline ParamSpec stringParam(std::string name, std::string doc) {
+  ParamSpec p;
+  p.name = std::move(name);
+  p.type = ParamType::kString;
+  p.defaultValue = std::string();
+  p.doc = std::move(doc);
+  return p;
+}
+
+/// A string parameter the recipe must set.
+inline ParamSpec requiredStringParam(std::string name, std::string doc) {
+  ParamSpec p = stringParam(std::move(name), std::move(doc));
+  p.required = true;
+  return p;
+}
+
 /// A parameter with no default: present only when the recipe sets it.
 inline ParamSpec optionalParam(ParamSpec p) {
   p.optional = true;

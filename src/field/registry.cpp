@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "field/param_builders.h"
+
 namespace vdbake::field {
 
 const char* paramTypeName(ParamType type) {
@@ -30,13 +32,7 @@ void registerExprKind(std::vector<NodeKind>& kinds) {
   k.name = "expr";
   k.doc = "Arithmetic over coordinates (x y z r t p) and other fields by name.";
   k.range = "any (non-finite results become 0 in grids)";
-  ParamSpec e;
-  e.name = "expr";
-  e.type = ParamType::kString;
-  e.required = true;
-  e.defaultValue = std::string();
-  e.doc = "the expression, e.g. \"(1 + sin(8*x + turb/0.2)) / 2\"";
-  k.params.push_back(e);
+  k.params.push_back(requiredStringParam("expr", "the expression, e.g. \"(1 + sin(8*x + turb/0.2)) / 2\""));
   k.factory = [](const ParamValues& v, const BuildContext& ctx) {
     return compileExpr(v.string("expr"), ctx.lookup);
   };

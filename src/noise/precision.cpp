@@ -12,8 +12,16 @@ namespace {
 /// Points per float scratch chunk: one leaf, so a block is one kernel call as before.
 constexpr size_t kChunk = 512;
 
-void widen(const float* in, size_t n, double* out) {
-  for (size_t i = 0; i < n; ++i) out[i] = in[i];
+/// The float path of every entry point: kernel(i, m, raw) writes the float results of points
+/// [i, i + m) into raw[0..Outputs), which are widened into out[k] + i.
+template <int Outputs, typename Kernel>
+void widenedChunks(size_t n, double* const out[Outputs], Kernel&& kernel) {
+  alignas(64) float raw[Outputs][kChunk];
+  for (size_t i = 0; i < n; i += kChunk) {
+    const size_t m = std::min(kChunk, n - i);
+    kernel(i, m, raw);
+    for (int k = 0; k < Outputs; ++k) std::copy(raw[k], raw[k] + m, out[k] + i);
+  }
 }
 
 }  // namespace
@@ -35,12 +43,10 @@ void evaluate(Precision precision, Basis basis, const double* x, const double* y
     for (size_t i = 0; i < n; ++i) out[i] = evaluateReference(basis, x[i], y[i], z[i], xf);
     return;
   }
-  alignas(64) float raw[kChunk];
-  for (size_t i = 0; i < n; i += kChunk) {
-    const size_t m = std::min(kChunk, n - i);
-    evaluate(basis, x + i, y + i, z + i, m, xf, raw);
-    widen(raw, m, out + i);
-  }
+  double* const outs[1] = {out};
+  widenedChunks<1>(n, outs, [&](size_t i, size_t m, float (*raw)[kChunk]) {
+    evaluate(basis, x + i, y + i, z + i, m, xf, raw[0]);
+  });
 }
 
 void evaluate4(Precision precision, Basis4 basis, const double* x, const double* y, const double* z,
@@ -49,12 +55,10 @@ void evaluate4(Precision precision, Basis4 basis, const double* x, const double*
     for (size_t i = 0; i < n; ++i) out[i] = evaluate4Reference(basis, x[i], y[i], z[i], w[i], xf);
     return;
   }
-  alignas(64) float raw[kChunk];
-  for (size_t i = 0; i < n; i += kChunk) {
-    const size_t m = std::min(kChunk, n - i);
-    evaluate4(basis, x + i, y + i, z + i, w + i, m, xf, raw);
-    widen(raw, m, out + i);
-  }
+  double* const outs[1] = {out};
+  widenedChunks<1>(n, outs, [&](size_t i, size_t m, float (*raw)[kChunk]) {
+    evaluate4(basis, x + i, y + i, z + i, w + i, m, xf, raw[0]);
+  });
 }
 
 void evaluateGradient(Precision precision, Basis basis, const double* x, const double* y, const double* z,
@@ -67,13 +71,10 @@ void evaluateGradient(Precision precision, Basis basis, const double* x, const d
     }
     return;
   }
-  alignas(64) float raw[4][kChunk];
-  for (size_t i = 0; i < n; i += kChunk) {
-    const size_t m = std::min(kChunk, n - i);
+  double* const outs[4] = {value, d[0], d[1], d[2]};
+  widenedChunks<4>(n, outs, [&](size_t i, size_t m, float (*raw)[kChunk]) {
     evaluateGradient(basis, x + i, y + i, z + i, m, xf, raw[0], raw[1], raw[2], raw[3]);
-    widen(raw[0], m, value + i);
-    for (int a = 0; a < 3; ++a) widen(raw[a + 1], m, d[a] + i);
-  }
+  });
 }
 
 void evaluate4Gradient(Precision precision, Basis4 basis, const double* x, const double* y, const double* z,
@@ -86,13 +87,10 @@ void evaluate4Gradient(Precision precision, Basis4 basis, const double* x, const
     }
     return;
   }
-  alignas(64) float raw[5][kChunk];
-  for (size_t i = 0; i < n; i += kChunk) {
-    const size_t m = std::min(kChunk, n - i);
+  double* const outs[5] = {value, d[0], d[1], d[2], d[3]};
+  widenedChunks<5>(n, outs, [&](size_t i, size_t m, float (*raw)[kChunk]) {
     evaluate4Gradient(basis, x + i, y + i, z + i, w + i, m, xf, raw[0], raw[1], raw[2], raw[3], raw[4]);
-    widen(raw[0], m, value + i);
-    for (int a = 0; a < 4; ++a) widen(raw[a + 1], m, d[a] + i);
-  }
+  });
 }
 
 void evaluateWorley(Precision precision, const WorleyParams& params, const double* x, const double* y,
@@ -101,12 +99,10 @@ void evaluateWorley(Precision precision, const WorleyParams& params, const doubl
     for (size_t i = 0; i < n; ++i) out[i] = evaluateWorleyReference(params, x[i], y[i], z[i], xf);
     return;
   }
-  alignas(64) float raw[kChunk];
-  for (size_t i = 0; i < n; i += kChunk) {
-    const size_t m = std::min(kChunk, n - i);
-    evaluateWorley(params, x + i, y + i, z + i, m, xf, raw);
-    widen(raw, m, out + i);
-  }
+  double* const outs[1] = {out};
+  widenedChunks<1>(n, outs, [&](size_t i, size_t m, float (*raw)[kChunk]) {
+    evaluateWorley(params, x + i, y + i, z + i, m, xf, raw[0]);
+  });
 }
 
 }  // namespace vdbake::noise

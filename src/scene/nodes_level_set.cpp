@@ -76,18 +76,8 @@ void registerLevelSetKind(std::vector<field::NodeKind>& kinds) {
   k.doc = "A mask from a signed distance grid (negative inside) in a .vdb file: 1 inside, fading to 0 over `falloff` outside; "
           "sampled trilinearly.";
   k.range = "[0, 1]";
-  field::ParamSpec file;
-  file.name = "file";
-  file.type = field::ParamType::kString;
-  file.required = true;
-  file.defaultValue = std::string();
-  file.doc = "the .vdb file, relative to the recipe's directory";
-  field::ParamSpec grid = file;
-  grid.required = false;
-  grid.optional = true;
-  grid.name = "grid";
-  grid.doc = "the grid's name (default: the file's first float level set)";
-  k.params = {file, grid};
+  k.params = {field::requiredStringParam("file", "the .vdb file, relative to the recipe's directory"),
+              field::optionalParam(field::stringParam("grid", "the grid's name (default: the file's first float level set)"))};
   for (auto& p : sdfMaskParamSpecs()) k.params.push_back(p);
   k.factory = [](const field::ParamValues& v, const field::BuildContext& ctx) -> field::FieldNodePtr {
     const std::string path = resolveInput(ctx, v.string("file"));

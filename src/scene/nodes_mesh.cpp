@@ -15,13 +15,7 @@ void registerMeshKind(std::vector<field::NodeKind>& kinds) {
   k.doc = "A mask from a closed triangle/quad mesh (OBJ or PLY, ASCII or binary little-endian): its signed distance "
           "field (OpenVDB mesh-to-volume), 1 inside, fading to 0 over `falloff` outside.";
   k.range = "[0, 1]";
-  field::ParamSpec file;
-  file.name = "file";
-  file.type = field::ParamType::kString;
-  file.required = true;
-  file.defaultValue = std::string();
-  file.doc = "the .obj or .ply file, relative to the recipe's directory";
-  k.params = {file,
+  k.params = {field::requiredStringParam("file", "the .obj or .ply file, relative to the recipe's directory"),
               field::optionalParam(field::floatParam("voxel_size", 0.0, 1e-9, 1e15,
                                                      "voxel size (world) of the distance field (default: the domain's)")),
               field::floatParam("scale", 1.0, 1e-12, 1e15, "mesh units to world: scaled by this, then translated"),
