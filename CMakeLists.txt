@@ -69,6 +69,7 @@ add_library(vdbake_core STATIC
   src/recipe/suggest.cpp
   src/recipe/string_location.cpp
   src/recipe/hash.cpp
+  src/util/json.cpp
 )
 target_include_directories(vdbake_core PUBLIC src)
 target_compile_options(vdbake_core PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})

@@ -13,6 +13,7 @@ add_executable(core_tests
   worley_test.cpp
   expr_bounds_test.cpp
   precision_test.cpp
+  json_test.cpp
 )
 target_compile_options(core_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(core_tests PRIVATE vdbake_core GTest::gtest_main)
