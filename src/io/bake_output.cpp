@@ -12,9 +12,10 @@
 
 namespace vdbake {
 
-OutputPaths outputPaths(const Recipe& recipe, const std::string& outDir, int64_t frame) {
+OutputPaths outputPaths(const Recipe& recipe, const std::string& outDir, int64_t frame,
+                        const std::string& stemSuffix) {
   const std::filesystem::path dir(outDir);
-  std::string base = recipe.name;
+  std::string base = recipe.name + stemSuffix;
   if (recipe.animation.enabled) {
     char number[32];
     std::snprintf(number, sizeof number, "_%04lld", static_cast<long long>(frame));

@@ -16,7 +16,11 @@ struct OutputPaths {
 
 /// Where a bake of `recipe` into `outDir` writes its files; animated recipes get the frame
 /// number, zero-padded to 4 digits (`flame_0001.vdb`), which Blender and Houdini read as a sequence.
-OutputPaths outputPaths(const Recipe& recipe, const std::string& outDir, int64_t frame);
+/// `stemSuffix` names a piece of the domain between the name and the frame, so the frame number
+/// stays last (Blender reads a file name's last number as the frame): `.region` for a --region
+/// bake, `.part03of04` for a farm part (`flame.part03of04_0001.vdb`).
+OutputPaths outputPaths(const Recipe& recipe, const std::string& outDir, int64_t frame,
+                        const std::string& stemSuffix = "");
 
 /// Identifies what a bake produces: recipe, overrides, options (half, --region) and program
 /// version. Two bakes with the same key produce the same file.
