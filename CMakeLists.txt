@@ -70,6 +70,9 @@ add_library(vdbake_core STATIC
   src/recipe/string_location.cpp
   src/recipe/hash.cpp
   src/util/json.cpp
+  src/field/param_json.cpp
+  src/recipe/recipe_json.cpp
+  src/recipe/recipe_edit.cpp
 )
 target_include_directories(vdbake_core PUBLIC src)
 target_compile_options(vdbake_core PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
@@ -117,6 +120,10 @@ add_executable(vdbake
   src/cli/cmd_tradeoff.cpp
   src/cli/vdb_input.cpp
   src/cli/cmd_levelset.cpp
+  src/cli/cmd_recipe.cpp
+  src/cli/cmd_set.cpp
+  src/cli/recipe_input.cpp
+  src/cli/bake_events.cpp
 )
 target_compile_options(vdbake PRIVATE ${VDBAKE_WARNINGS})
 target_compile_definitions(vdbake PRIVATE VDBAKE_VERSION="${PROJECT_VERSION}")

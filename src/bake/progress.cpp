@@ -7,10 +7,9 @@
 
 namespace vdbake {
 
-Progress::Progress(std::string label, uint64_t total)
-    : mLabel(std::move(label)), mTotal(total), mStart(std::chrono::steady_clock::now()),
-      mTerminal(isatty(STDERR_FILENO) != 0) {
-  mThread = std::thread([this] { run(); });
+Progress::Progress(ProgressSink* sink, uint64_t total)
+    : mSink(sink), mTotal(total), mStart(std::chrono::steady_clock::now()) {
+  if (mSink) mThread = std::thread([this] { run(); });
 }
 
 Progress::~Progress() { finish(); }
@@ -21,34 +20,48 @@ void Progress::finish() {
     if (mStop) return;
     mStop = true;
   }
+  if (!mSink) return;
   mWake.notify_all();
   mThread.join();
-  if (mShown) print(true);
+  if (mShown || mSink->reportsFinalAlways()) mSink->report(snapshot(true));
 }
 
 void Progress::run() {
-  using namespace std::chrono_literals;
-  const auto firstReport = mStart + 1s;
-  const auto period = mTerminal ? std::chrono::milliseconds(250) : std::chrono::milliseconds(5000);
+  const auto firstReport = mStart + mSink->firstDelay();
+  const auto period = mSink->period();
   std::unique_lock<std::mutex> lock(mMutex);
   if (mWake.wait_until(lock, firstReport, [this] { return mStop; })) return;
   while (true) {
-    print(false);
+    mShown = true;
+    mSink->report(snapshot(false));
     if (mWake.wait_for(lock, period, [this] { return mStop; })) return;
   }
 }
 
-void Progress::print(bool final) {
-  mShown = true;
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - mStart).count();
-  const uint64_t total = mTotal.load(std::memory_order_relaxed);
-  const uint64_t done = final ? total : std::min(total, mDone.load(std::memory_order_relaxed));
-  const double pct = total ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0;
-  const double eta = done ? secs * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
+ProgressEvent Progress::snapshot(bool final) const {
+  ProgressEvent e;
+  e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - mStart).count();
+  e.total = mTotal.load(std::memory_order_relaxed);
+  e.done = final ? e.total : std::min(e.total, mDone.load(std::memory_order_relaxed));
+  e.final = final;
+  e.totalKnown = mTotalKnown.load(std::memory_order_relaxed);
+  return e;
+}
+
+TextProgressSink::TextProgressSink(std::string label)
+    : mLabel(std::move(label)), mTerminal(isatty(STDERR_FILENO) != 0) {}
+
+std::chrono::milliseconds TextProgressSink::period() const {
+  return mTerminal ? std::chrono::milliseconds(250) : std::chrono::milliseconds(5000);
+}
+
+void TextProgressSink::report(const ProgressEvent& e) {
+  const double pct = e.total ? 100.0 * static_cast<double>(e.done) / static_cast<double>(e.total) : 100.0;
+  const double eta = e.done ? e.seconds * static_cast<double>(e.total - e.done) / static_cast<double>(e.done) : 0.0;
   std::fprintf(stderr, "%s%s %5.1f%%  %llu/%llu leaves  %.1fs elapsed  ~%.1fs left%s",
-               mTerminal ? "\r" : "", mLabel.c_str(), pct, static_cast<unsigned long long>(done),
-               static_cast<unsigned long long>(total), secs, eta,
-               mTerminal && !final ? "   " : "\n");
+               mTerminal ? "\r" : "", mLabel.c_str(), pct, static_cast<unsigned long long>(e.done),
+               static_cast<unsigned long long>(e.total), e.seconds, eta,
+               mTerminal && !e.final ? "   " : "\n");
   std::fflush(stderr);
 }
 

@@ -1,6 +1,7 @@
 // vdbake bake: recipe -> sparse VDB grids + preview slices.
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <future>
 #include <memory>
@@ -10,7 +11,9 @@
 #include "bake/baker.h"
 #include "bake/memory_estimate.h"
 #include "bake/progress.h"
+#include "cli/bake_events.h"
 #include "cli/commands.h"
+#include "cli/recipe_input.h"
 #include "io/atomic_file.h"
 #include "io/bake_output.h"
 #include "noise/noise.h"
@@ -20,7 +23,9 @@ namespace vdbake::cli {
 namespace {
 
 struct BakeArgs {
-  std::string recipe;
+  RecipeInput input;
+  std::string progress = "text";  ///< text | json | none
+  bool noPreviews = false;
   std::string outDir = "out";
   int threads = 0;
   std::vector<std::string> sets;
@@ -38,9 +43,10 @@ struct BakeArgs {
 
 /// A baked frame whose files are being written.
 struct FrameWrite {
-  FrameWrite(BakeResult r, OutputPaths p) : result(std::move(r)), paths(std::move(p)) {}
+  FrameWrite(BakeResult r, OutputPaths p, int64_t f) : result(std::move(r)), paths(std::move(p)), frame(f) {}
   BakeResult result;
   OutputPaths paths;
+  int64_t frame;
   std::future<WriteStats> done;
 };
 
@@ -61,12 +67,12 @@ bool refuseIfTooLarge(const Recipe& recipe, const BakeArgs& args) {
                     std::to_string(need / (uint64_t{1} << 30) + 1) + "G) to try anyway");
 }
 
-void printCullStats(const CullStats& c) {
-  std::printf("  culling: %llu of %llu leaves evaluated (%.1f%% of the domain's voxels skipped)\n",
+void printCullStats(std::FILE* out, const CullStats& c) {
+  std::fprintf(out, "  culling: %llu of %llu leaves evaluated (%.1f%% of the domain's voxels skipped)\n",
               static_cast<unsigned long long>(c.leavesKept), static_cast<unsigned long long>(c.leavesTotal),
               c.leavesTotal ? 100.0 * (1.0 - static_cast<double>(c.leavesKept) / static_cast<double>(c.leavesTotal)) : 0.0);
-  const auto line = [](const char* what, uint64_t tested, uint64_t culled, uint64_t tiles) {
-    std::printf("    %s: %llu bounded, %llu proven empty, %llu constant (tiles)\n", what,
+  const auto line = [out](const char* what, uint64_t tested, uint64_t culled, uint64_t tiles) {
+    std::fprintf(out, "    %s: %llu bounded, %llu proven empty, %llu constant (tiles)\n", what,
                 static_cast<unsigned long long>(tested), static_cast<unsigned long long>(culled),
                 static_cast<unsigned long long>(tiles));
   };
@@ -78,7 +84,7 @@ void printCullStats(const CullStats& c) {
 }
 
 /// --dry-run: what the bounds pass alone says, before any voxel is evaluated.
-void printDryRun(const Recipe& recipe, const LeafPlan& plan, bool half) {
+void printDryRun(std::FILE* out, const Recipe& recipe, const LeafPlan& plan, bool half) {
   const double leafVoxels = 512.0;
   const double activeBound = std::min(static_cast<double>(plan.stats.leavesKept) * leafVoxels +
                                           static_cast<double>(plan.tileVoxels()),
@@ -89,31 +95,31 @@ void printDryRun(const Recipe& recipe, const LeafPlan& plan, bool half) {
     memory += static_cast<double>(plan.stats.leavesKept) * (leafVoxels * bytes + 112.0);
     file += activeBound * bytes * (half ? 0.5 : 1.0);
   }
-  std::printf("dry run of %s: %lld x %lld x %lld voxels; the bounds leave %llu of %llu leaves\n", recipe.name.c_str(),
+  std::fprintf(out, "dry run of %s: %lld x %lld x %lld voxels; the bounds leave %llu of %llu leaves\n", recipe.name.c_str(),
               static_cast<long long>(recipe.domain.dims[0]), static_cast<long long>(recipe.domain.dims[1]),
               static_cast<long long>(recipe.domain.dims[2]), static_cast<unsigned long long>(plan.stats.leavesKept),
               static_cast<unsigned long long>(plan.stats.leavesTotal));
-  std::printf("  active voxels <= %.0f per grid, memory <= %s, file <= %s before compression\n", activeBound,
+  std::fprintf(out, "  active voxels <= %.0f per grid, memory <= %s, file <= %s before compression\n", activeBound,
               formatBytes(memory).c_str(), formatBytes(file).c_str());
-  printCullStats(plan.stats);
+  printCullStats(out, plan.stats);
 }
 
-void printSummary(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
+void printSummary(std::FILE* out, const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
                   const WriteStats& written, bool stats) {
   const BakeStats& s = result.stats;
-  std::printf("baked %s: %lld x %lld x %lld voxels (voxel size %g) in %.3f s, %.1f Mvox/s\n",
+  std::fprintf(out, "baked %s: %lld x %lld x %lld voxels (voxel size %g) in %.3f s, %.1f Mvox/s\n",
               recipe.name.c_str(), static_cast<long long>(recipe.domain.dims[0]),
               static_cast<long long>(recipe.domain.dims[1]), static_cast<long long>(recipe.domain.dims[2]),
               recipe.domain.voxelSize, s.seconds,
               s.seconds > 0 ? static_cast<double>(s.domainVoxels) / s.seconds * 1e-6 : 0.0);
-  std::printf("  time: %.3f s bounding, %.3f s evaluating leaves, %.3f s assembling trees (SIMD %s)\n",
+  std::fprintf(out, "  time: %.3f s bounding, %.3f s evaluating leaves, %.3f s assembling trees (SIMD %s)\n",
               s.planSeconds, s.evaluateSeconds, s.assembleSeconds, noise::activeTarget());
-  if (stats) printCullStats(s.cull);
+  if (stats) printCullStats(out, s.cull);
   for (const auto& g : result.grids)
-    std::printf("  grid %-12s %-6s %12llu active voxels  %10s in memory\n", g->getName().c_str(),
+    std::fprintf(out, "  grid %-12s %-6s %12llu active voxels  %10s in memory\n", g->getName().c_str(),
                 g->valueType().c_str(), static_cast<unsigned long long>(g->activeVoxelCount()),
                 formatBytes(static_cast<double>(g->memUsage())).c_str());
-  std::printf("  wrote %s (%s) and %zu previews in %.3f s\n", paths.vdb.c_str(),
+  std::fprintf(out, "  wrote %s (%s) and %zu previews in %.3f s\n", paths.vdb.c_str(),
               formatBytes(static_cast<double>(written.vdbBytes)).c_str(), paths.previews.size() / 2,
               written.seconds);
   if (s.nonFinite)
@@ -159,8 +165,12 @@ std::vector<int64_t> framesToBake(const Recipe& recipe, const std::string& arg) 
   return frames;
 }
 
-int runBake(const BakeArgs& args) {
-  const Recipe recipe = loadRecipe(args.recipe, args.sets);
+int runBake(const BakeArgs& args, JsonBakeEvents* events) {
+  // Human text goes to stderr when stdout carries the JSON events.
+  std::FILE* out = events ? stderr : stdout;
+  const auto started = std::chrono::steady_clock::now();
+  Recipe recipe = loadRecipe(args.input, args.sets);
+  if (args.noPreviews) recipe.previews.clear();
   const std::vector<int64_t> frames = framesToBake(recipe, args.frames);
   const bool half = args.half || recipe.half;
   Quality quality = recipe.quality;
@@ -172,7 +182,7 @@ int runBake(const BakeArgs& args) {
   }
   if (args.dryRun) {
     for (int64_t frame : frames) {
-      printDryRun(recipe, planLeaves(recipe, bakeTimeOf(recipe, frame, quality), !args.noCull, regionOf(recipe, args)),
+      printDryRun(out, recipe, planLeaves(recipe, bakeTimeOf(recipe, frame, quality), !args.noCull, regionOf(recipe, args)),
                   half);
     }
     return kExitOk;
@@ -183,6 +193,10 @@ int runBake(const BakeArgs& args) {
   const uint64_t leaves = static_cast<uint64_t>((recipe.domain.dims[0] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[1] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[2] + 7) / 8);
+  if (events) events->start(recipe, frames, quality, args.outDir);
+  uint64_t baked = 0, upToDate = 0;
+  TextProgressSink textSink("baking " + recipe.name);
+  ProgressSink* sink = events ? static_cast<ProgressSink*>(events) : args.progress == "text" ? &textSink : nullptr;
   // OpenVDB writes a grid serially (~0.4 GB/s of float input), so a sequence writes each frame
   // on its own thread while the next frame bakes: at most one write in flight, so at most two
   // frames' grids in memory (when the estimate says two fit; otherwise frame by frame). Summaries
@@ -191,13 +205,17 @@ int runBake(const BakeArgs& args) {
   const auto finishWrite = [&] {
     if (!writing) return;
     const WriteStats written = writing->done.get();
-    printSummary(recipe, writing->result, writing->paths, written, args.stats);
+    printSummary(out, recipe, writing->result, writing->paths, written, args.stats);
+    if (events) events->frame(writing->frame, writing->paths, writing->result, written);
+    ++baked;
     writing.reset();
   };
   for (int64_t frame : frames) {
     const OutputPaths paths = outputPaths(recipe, args.outDir, frame);
     if (!args.force && outputsUpToDate(paths, key)) {
-      std::printf("%s is up to date (same recipe, settings and version); --force bakes it again\n", paths.vdb.c_str());
+      std::fprintf(out, "%s is up to date (same recipe, settings and version); --force bakes it again\n", paths.vdb.c_str());
+      if (events) events->upToDate(frame, paths);
+      ++upToDate;
       continue;
     }
     if (!twoFramesFit) finishWrite();
@@ -208,7 +226,8 @@ int runBake(const BakeArgs& args) {
     options.cull = !args.noCull;
     options.region = regionOf(recipe, args);
     options.quality = quality;
-    Progress progress("baking " + recipe.name, leaves);
+    if (events) events->beginFrame(frame);
+    Progress progress(sink, leaves);
     options.progress = &progress;
     BakeResult result;
     try {
@@ -225,14 +244,28 @@ int runBake(const BakeArgs& args) {
     }
     progress.finish();
     finishWrite();
-    writing = std::make_unique<FrameWrite>(std::move(result), paths);
+    writing = std::make_unique<FrameWrite>(std::move(result), paths, frame);
     FrameWrite& w = *writing;
     w.done = std::async(std::launch::async, [&recipe, &w, &key, half, frame, &quality] {
       return writeBakeOutputs(recipe, w.result, w.paths, key, half, frame, quality);
     });
   }
   finishWrite();
+  if (events)
+    events->summary(baked, upToDate, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   return kExitOk;
+}
+
+/// In JSON mode every failure is an error event too (main still prints it on stderr).
+int runBakeReporting(const BakeArgs& args) {
+  if (args.progress != "json") return runBake(args, nullptr);
+  JsonBakeEvents events;
+  try {
+    return runBake(args, &events);
+  } catch (const std::exception& e) {
+    events.error(e.what());
+    throw;
+  }
 }
 
 }  // namespace
@@ -240,7 +273,7 @@ int runBake(const BakeArgs& args) {
 Command addBakeCommand(CLI::App& app) {
   auto args = std::make_shared<BakeArgs>();
   auto* cmd = app.add_subcommand("bake", "Bake a recipe into a .vdb and preview slices");
-  cmd->add_option("recipe", args->recipe, "Recipe file (TOML)")->required();
+  addRecipeInputOptions(cmd, args->input);
   cmd->add_option("-o,--out", args->outDir, "Output directory")->capture_default_str();
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 4096));
   cmd->add_option("--set", args->sets, "Override a recipe value: --set fields.turb.octaves=4 (repeatable)");
@@ -257,7 +290,15 @@ Command addBakeCommand(CLI::App& app) {
   cmd->add_option("--region", args->region, "Bake only the world box x0,y0,z0,x1,y1,z1 (same voxels as the full bake there)");
   cmd->add_option("--frames", args->frames, "Bake these frames of an animated recipe: 12 or 10-20");
   cmd->add_option("--max-memory", args->maxMemory, "Memory the bake may use (default 80% of RAM), e.g. 16G");
-  return {cmd, [args]() { return runBake(*args); }};
+  cmd->add_option("--progress", args->progress,
+                  "text (a line on stderr), json (one JSON event a line on stdout; text then on stderr) or none")
+      ->check(CLI::IsMember({"text", "json", "none"}))
+      ->capture_default_str();
+  cmd->add_flag("--no-previews", args->noPreviews, "Skip the EXR/PNG preview slices (live previews)");
+  return {cmd, [cmd, args]() {
+    checkRecipeInput(cmd, args->input);
+    return runBakeReporting(*args);
+  }};
 }
 
 }  // namespace vdbake::cli

@@ -16,14 +16,17 @@ int main(int argc, char** argv) {
   vdbake::scene::registerSceneKinds();  // before anything reads the registry
   CLI::App app{"vdbake " VDBAKE_VERSION " - bake procedural solid textures into sparse OpenVDB volumes"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "vdbake " VDBAKE_VERSION, "Print the version (vdbake 0.1.0) and exit");
   std::vector<Command> commands;
   for (auto add : {addBakeCommand, addListCommand, addInfoCommand, addSliceCommand, addTradeoffCommand,
-                    addLevelSetCommand}) commands.push_back(add(app));
+                    addLevelSetCommand, addRecipeCommand, addSetCommand}) commands.push_back(add(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "error: %s\nRun with --help for more information.\n", e.what());

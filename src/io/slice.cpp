@@ -67,6 +67,17 @@ SliceImage sliceGrids(const openvdb::GridPtrVec& grids, const openvdb::CoordBBox
       });
     }
   }
+  // Blender's Image Editor (and most viewers) show only Y or RGB(A) layers: a slice of flame
+  // or temperature alone would read as black there. Without density, the first named float
+  // channel is repeated as Y; the named channel stays for readers that look for it.
+  const bool hasY = std::find(img.channels.begin(), img.channels.end(), "Y") != img.channels.end();
+  for (size_t c = 0; c < img.channels.size() && !hasY; ++c) {
+    const std::string& name = img.channels[c];
+    if (name == "R" || name == "G" || name == "B") continue;
+    img.channels.push_back("Y");
+    img.data.push_back(img.data[c]);
+    break;
+  }
   return img;
 }
 

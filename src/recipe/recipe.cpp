@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <optional>
 #include <sstream>
 
@@ -67,7 +68,8 @@ std::string locateInString(const std::string& text, const SourceMap& sources, co
 
 class RecipeBuilder {
  public:
-  RecipeBuilder(Recipe& recipe, const TomlReader& reader) : mRecipe(recipe), mRead(reader) {}
+  RecipeBuilder(Recipe& recipe, const TomlReader& reader, std::string baseDir)
+      : mRecipe(recipe), mRead(reader), mBaseDir(std::move(baseDir)) {}
 
   void build(const toml::table& root) {
     mRead.checkKeys(root, {"name", "seed", "domain", "fields", "grids", "preview", "output", "animation", "quality"},
@@ -336,7 +338,7 @@ class RecipeBuilder {
   void buildProgram(const toml::table& fields, const std::vector<std::string>& names) {
     field::BuildContext ctx;
     ctx.recipeSeed = mRecipe.seed;
-    ctx.baseDir = directoryOf(mRecipe.path);
+    ctx.baseDir = mBaseDir;
     ctx.voxelSize = mRecipe.domain.voxelSize;
     for (int a = 0; a < 3; ++a) ctx.domainMin[a] = mRecipe.domain.min[a];
     ctx.readsFile = [this](const std::string& file) { mInputFiles.push_back(file); };
@@ -414,6 +416,7 @@ class RecipeBuilder {
 
   Recipe& mRecipe;
   const TomlReader& mRead;
+  std::string mBaseDir;
   std::vector<const toml::node*> mMaskNodes;
   std::vector<std::string> mInputFiles;  ///< files the fields read (meshes, level sets), in order
 
@@ -455,6 +458,11 @@ const std::vector<std::string>& gridNames() {
 
 Recipe parseRecipe(const std::string& text, const std::string& path,
                    const std::vector<std::string>& overrides) {
+  return parseRecipe(text, path, overrides, directoryOf(path));
+}
+
+Recipe parseRecipe(const std::string& text, const std::string& path, const std::vector<std::string>& overrides,
+                   const std::string& baseDir) {
   Recipe recipe;
   recipe.path = path;
   recipe.text = text;
@@ -473,7 +481,7 @@ Recipe parseRecipe(const std::string& text, const std::string& path,
   SourceMap sources(path);
   applyOverrides(root, overrides, sources);
   const TomlReader reader(sources);
-  RecipeBuilder builder(recipe, reader);
+  RecipeBuilder builder(recipe, reader, baseDir);
   builder.build(root);
   // A bake depends on the files its fields read as much as on its text: their contents join
   // the hash (so `scripts/run` rebakes when a mesh changes, and not when only its mtime does).
@@ -492,6 +500,25 @@ Recipe loadRecipe(const std::string& path, const std::vector<std::string>& overr
   std::stringstream ss;
   ss << in.rdbuf();
   return parseRecipe(ss.str(), path, overrides);
+}
+
+std::string readRecipeText(const RecipeInput& input) {
+  if (!input.isStdin()) {
+    std::ifstream in(input.path, std::ios::binary);
+    if (!in) throw RecipeError(input.path + ": cannot read the recipe file (" + std::strerror(errno) + ")");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+  std::stringstream ss;
+  ss << std::cin.rdbuf();
+  if (std::cin.bad()) throw RecipeError(input.stdinName + ": cannot read the recipe from stdin");
+  return ss.str();
+}
+
+Recipe loadRecipe(const RecipeInput& input, const std::vector<std::string>& overrides) {
+  if (!input.isStdin()) return loadRecipe(input.path, overrides);
+  return parseRecipe(readRecipeText(input), input.stdinName, overrides, input.stdinBaseDir);
 }
 
 }  // namespace vdbake

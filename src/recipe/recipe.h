@@ -105,8 +105,25 @@ struct Recipe {
 /// Parses and validates a recipe. Throws RecipeError on any problem.
 Recipe parseRecipe(const std::string& text, const std::string& path,
                    const std::vector<std::string>& overrides);
+/// The same with relative asset paths (meshes, level sets) resolved against `baseDir` instead of
+/// the directory of `path` (a recipe from stdin: `path` is only its name in messages).
+Recipe parseRecipe(const std::string& text, const std::string& path, const std::vector<std::string>& overrides,
+                   const std::string& baseDir);
 /// Reads `path` then parses it. A missing or unreadable file is a RecipeError too.
 Recipe loadRecipe(const std::string& path, const std::vector<std::string>& overrides);
+
+/// Where a command's recipe comes from: a file, or "-" for standard input, named `stdinName`
+/// in messages (NAME:line:col) with relative asset paths resolved against `stdinBaseDir`.
+struct RecipeInput {
+  std::string path;
+  std::string stdinName = "stdin.toml";
+  std::string stdinBaseDir = ".";
+  bool isStdin() const { return path == "-"; }
+};
+/// Reads the recipe text of `input` (the whole of stdin for "-"). Throws RecipeError.
+std::string readRecipeText(const RecipeInput& input);
+/// Loads and parses the recipe of `input`.
+Recipe loadRecipe(const RecipeInput& input, const std::vector<std::string>& overrides);
 
 /// Grid names a recipe may ask for.
 const std::vector<std::string>& gridNames();
