@@ -80,3 +80,15 @@ target_compile_options(scene_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(scene_tests PRIVATE vdbake_vdb GTest::gtest_main)
 target_compile_definitions(scene_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60)
+
+# What the Blender add-on asks of the command line: --version, list/recipe --json, set (byte for
+# byte), a recipe on stdin, bake --progress json and --no-previews.
+add_test(NAME cli_addon_commands COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_addon.sh $<TARGET_FILE:vdbake>
+  ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_addon_commands PROPERTIES TIMEOUT 120)
+
+# The add-on in headless Blender 3.4: install the zip, bake, import, material, sequence, render,
+# parameter edits, errors, cancel (tests/blender_addon.py).
+add_test(NAME blender_addon COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_addon.sh
+  $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
+set_tests_properties(blender_addon PROPERTIES TIMEOUT 600 LABELS blender)

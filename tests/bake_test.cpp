@@ -488,5 +488,33 @@ TEST_F(Bake, SliceSamplesTheGridPlane) {
   EXPECT_EQ(img.data[yChannel][10 * 50 + 3], d->tree().getValue(openvdb::Coord(3, 39, 27)));
 }
 
+TEST_F(Bake, SliceOfFireAloneAlsoHasY) {
+  // Blender shows only Y / RGB layers of an EXR: flame without density gets a Y copy.
+  const Recipe r = parseRecipe(R"toml(
+[domain]
+min = [-1, -1, -1]
+max = [1, 1, 1]
+resolution = 16
+[fields.fire]
+type = "expr"
+expr = "0.5 + 0.5 * x"
+[fields.heat]
+type = "expr"
+expr = "0.25 + 0.25 * y"
+[grids.flame]
+field = "fire"
+[grids.temperature]
+field = "heat"
+)toml", "f.toml", {});
+  const BakeResult res = bake(r, {});
+  const SliceImage img = sliceGrids(res.grids, domainIndexBox(r.domain), 2, 0.0);
+  ASSERT_EQ(img.channels, (std::vector<std::string>{"flame", "temperature", "Y"}));
+  EXPECT_EQ(img.data[2], img.data[0]);
+  // With density, Y stays density's and nothing is added.
+  const Recipe m = parseRecipe(kMarble, "m.toml", {});
+  const SliceImage mi = sliceGrids(bake(m, {}).grids, domainIndexBox(m.domain), 2, 0.0);
+  EXPECT_EQ(std::count(mi.channels.begin(), mi.channels.end(), "Y"), 1);
+}
+
 }  // namespace
 }  // namespace vdbake

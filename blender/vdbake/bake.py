@@ -1,0 +1,182 @@
+"""What a bake needs from the scene settings, and what happens when it ends: the command
+line, the recipe source (file, bundled, or a Text datablock on stdin), the output folder, and
+the import of the frames the bake reported."""
+
+import os
+import re
+import tempfile
+import time
+
+import bpy
+
+from . import importer, runner
+
+ADDON_DIR = os.path.dirname(__file__)
+BUNDLED_DIR = os.path.join(ADDON_DIR, "recipes")
+LIVE_RESOLUTION_CAP = 128
+
+
+def executable():
+    prefs = bpy.context.preferences.addons[__package__].preferences
+    exe = runner.find_executable(prefs.executable)
+    runner.check_executable(exe)
+    return exe
+
+
+def bundled_recipes():
+    if not os.path.isdir(BUNDLED_DIR):
+        return []
+    return sorted(os.path.splitext(f)[0] for f in os.listdir(BUNDLED_DIR) if f.endswith(".toml"))
+
+
+class RecipeSource:
+    """arg: the recipe argument of a vdbake command ("-" for stdin), with its stdin text and
+    the options naming it; `path` is where errors point (a file, or the Text's name)."""
+
+    def __init__(self, arg, extra=(), stdin_text=None, display=None, text_name=None):
+        self.arg, self.extra, self.stdin_text = arg, list(extra), stdin_text
+        self.display = display or arg
+        self.text_name = text_name
+
+    def args(self):
+        return [self.arg] + self.extra
+
+    def line(self, number):
+        """Text of line `number` of the recipe (for the error display), or ""."""
+        try:
+            if self.stdin_text is not None:
+                lines = self.stdin_text.splitlines()
+            else:
+                with open(self.arg, encoding="utf-8") as f:
+                    lines = f.read().splitlines()
+            return lines[number - 1].strip() if 0 < number <= len(lines) else ""
+        except OSError:
+            return ""
+
+
+def recipe_source(settings, recipe_path=""):
+    if recipe_path:
+        return RecipeSource(bpy.path.abspath(recipe_path))
+    if settings.source == "TEXT":
+        if settings.text is None:
+            raise runner.VdbakeError("choose a Text datablock holding the recipe")
+        name = settings.text.name
+        base = os.path.dirname(bpy.data.filepath) if bpy.data.filepath else os.getcwd()
+        return RecipeSource("-", ["--recipe-name", name, "--base-dir", base], settings.text.as_string(),
+                            display=name, text_name=name)
+    if settings.source == "BUNDLED":
+        if not settings.bundled:
+            raise runner.VdbakeError("no bundled recipe chosen")
+        return RecipeSource(os.path.join(BUNDLED_DIR, settings.bundled + ".toml"))
+    if not settings.recipe_file:
+        raise runner.VdbakeError("choose a recipe file (.toml)")
+    return RecipeSource(bpy.path.abspath(settings.recipe_file))
+
+
+def output_root(settings):
+    """The folder bakes go under: the setting, else //vdbake/ beside the .blend, else (an
+    unsaved .blend) a temporary folder."""
+    if settings.output_dir:
+        return bpy.path.abspath(settings.output_dir)
+    if bpy.data.filepath:
+        return bpy.path.abspath("//vdbake/")
+    return os.path.join(tempfile.gettempdir(), "vdbake")
+
+
+def output_dir(settings, name, live=False):
+    """ROOT/NAME/ for bakes, ROOT/NAME_live/ for live previews (never over the final bake)."""
+    return os.path.join(output_root(settings), name + ("_live" if live else ""))
+
+
+def bake_args(source, out, quality, frames, resolution, overrides, live=False):
+    args = source.args() + ["-o", out, "--quality", quality]
+    if frames:
+        args += ["--frames", frames]
+    if resolution > 0:
+        args += ["--set", "domain.resolution=%d" % resolution]
+    for o in overrides:
+        args += ["--set", o]
+    if live:
+        args += ["--no-previews"]
+    return args
+
+
+ERROR_LOCATION = re.compile(r"^(?P<file>.*?):(?P<line>\d+):(?P<col>\d+): ")
+
+
+def record_error(settings, source, message):
+    """Shows `message` in the panel with the recipe line it points at."""
+    settings.last_error = message
+    settings.last_error_line = ""
+    m = ERROR_LOCATION.match(message)
+    if m and source is not None:
+        text = source.line(int(m.group("line")))
+        if text:
+            settings.last_error_line = "line %s: %s" % (m.group("line"), text)
+
+
+class Tracker:
+    """Follows one BakeJob's events: progress for the panel, the frames for the import."""
+
+    def __init__(self, job, source, name, loop, started=None):
+        self.job, self.source, self.name, self.loop = job, source, name, loop
+        self.frames = []  # (number, vdb, active voxels)
+        self.frame_events = []
+        self.error = None
+        self.progress = 0.0
+        self.frame_count = 1
+        self.started = started if started is not None else time.monotonic()
+        self.finished_at = None
+        self.animation = None  # the recipe's, as vdbake resolved it (overrides included)
+
+    def drain(self):
+        for e in self.job.events():
+            kind = e.get("event")
+            if kind == "start":
+                self.frame_count = max(1, len(e.get("frames", [])))
+                self.animation = e.get("animation")
+            elif kind == "progress" and e.get("total"):
+                done = len(self.frames) + e["done"] / e["total"]
+                self.progress = 100.0 * done / self.frame_count
+            elif kind == "frame":
+                voxels = sum(g["active_voxels"] for g in e.get("grids", [])) if not e.get("up_to_date") else 0
+                self.frames.append((e["frame"], e["vdb"], voxels))
+                self.frame_events.append(e)
+                self.progress = 100.0 * len(self.frames) / self.frame_count
+            elif kind == "error":
+                self.error = e.get("message")
+        if self.job.done.is_set() and self.finished_at is None:
+            self.finished_at = time.monotonic()
+
+    def failed_message(self):
+        if self.job.cancelled:
+            return "cancelled"
+        if self.job.returncode != 0:
+            return self.error or self.job.error_message()
+        if not self.frames:
+            return "vdbake finished without writing a frame"
+        return None
+
+
+def finish(context, tracker):
+    """Imports a successful bake; records the error of a failed one (the last good volume stays).
+    Returns (object or None, message)."""
+    settings = context.scene.vdbake
+    tracker.drain()
+    message = tracker.failed_message()
+    if message:
+        if message != "cancelled":
+            record_error(settings, tracker.source, message)
+        settings.status = "Bake " + ("cancelled" if message == "cancelled" else "failed")
+        return None, message
+    frames = sorted(tracker.frames)
+    # REPEAT only when the whole loop was baked: a loop's frame last + 1 is its frame first.
+    anim = tracker.animation
+    whole_loop = bool(anim and anim["loop"] and frames[0][0] == anim["first"] and frames[-1][0] == anim["last"])
+    ob = importer.import_bake(context, tracker.name, frames, whole_loop)
+    settings.last_error = ""
+    settings.last_error_line = ""
+    settings.status = "Baked %s: %d frame%s" % (tracker.name, len(frames), "" if len(frames) == 1 else "s")
+    settings.progress = 100.0
+    settings.last_output = os.path.dirname(frames[0][1])
+    return ob, None

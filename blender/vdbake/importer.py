@@ -1,0 +1,165 @@
+"""Bringing a bake into the scene: one Volume object per recipe, reused on every re-bake (its
+material, transform and the user's edits stay), sequences mapped so scene frame N shows file
+N, and a Principled Volume material wired to the grids the bake wrote."""
+
+import os
+import re
+
+import bpy
+
+# Above this many active voxels the viewport draws the volume's bounding box only: drawing a
+# heavy volume makes every viewport redraw slow, and the render still shows all of it.
+BOUNDS_DISPLAY_VOXELS = 32_000_000
+
+# Material defaults, the ones scripts/blender_render.py measured and documents.
+KELVIN = 2500.0          # temperature grid value 1.0
+FLAME_STRENGTH = 20.0    # Blackbody Intensity = flame x this
+DENSITY = 10.0           # density grid x this per metre (fire: 1)
+
+
+def _path_for_blender(path):
+    """Relative to the .blend (//...) when it is saved, else absolute."""
+    path = os.path.abspath(path)
+    if bpy.data.filepath:
+        try:
+            return bpy.path.relpath(path)
+        except ValueError:  # another drive (Windows)
+            pass
+    return path
+
+
+def find_object(name):
+    for ob in bpy.data.objects:
+        if ob.type == "VOLUME" and ob.get("vdbake_recipe") == name:
+            return ob
+    return None
+
+
+def import_bake(context, name, frames, loop, force_reload=True):
+    """frames: [(frame_number, vdb_path, active_voxels)] in frame order, from the bake's
+    events; an unanimated recipe has one entry with frame number 0. Returns the object."""
+    ob = find_object(name)
+    if ob is None:
+        vol = bpy.data.volumes.new(name)
+        ob = bpy.data.objects.new(name, vol)
+        ob["vdbake_recipe"] = name
+        context.scene.collection.objects.link(ob)
+    vol = ob.data
+    first_number, first_path, _ = frames[0]
+    new_path = _path_for_blender(first_path)
+    animated = len(frames) > 1 or first_number != 0
+    vol.is_sequence = animated
+    if animated:
+        numbers = [f[0] for f in frames]
+        first, last = min(numbers), max(numbers)
+        # Blender shows file (scene frame - frame_start + 1 + frame_offset); start = first and
+        # offset = first - 1 make scene frame N show file N. REPEAT for looping recipes: frame
+        # last + 1 equals frame first, so the cycle has no jump.
+        vol.frame_start = first
+        vol.frame_offset = first - 1
+        vol.frame_duration = last - first + 1
+        vol.sequence_mode = "REPEAT" if loop else "CLIP"
+    if force_reload or vol.filepath != new_path:
+        reload_file(context, vol, new_path)
+    heavy = max(f[2] for f in frames) > BOUNDS_DISPLAY_VOXELS
+    ob.display_type = "BOUNDS" if heavy else "TEXTURED"
+    grids = load_grids(context, ob)
+    if "velocity" in grids:
+        vol.velocity_grid = "velocity"  # motion blur
+    elif vol.velocity_grid:
+        vol.velocity_grid = ""
+    ensure_material(ob, grids)
+    for other in context.view_layer.objects.selected:
+        other.select_set(False)
+    if ob.name in context.view_layer.objects:
+        ob.select_set(True)
+        context.view_layer.objects.active = ob
+    return ob
+
+
+def reload_file(context, vol, path):
+    """Points `vol` at `path` and makes Blender read it from disk. Blender keeps grids in a
+    file cache keyed by path while any copy of the volume uses them, so setting the same path
+    again would show the old voxels: the volume lets go of the file first (an empty path,
+    evaluated), then takes the new one."""
+    vol.filepath = ""
+    vol.grids.unload()
+    context.view_layer.update()
+    vol.filepath = path
+
+
+def load_grids(context, ob):
+    """{grid name: data type} of what Blender loaded at the current frame; raises when it
+    cannot read the file."""
+    context.view_layer.update()  # the evaluated copy must see the new path and frame mapping
+    ev = ob.evaluated_get(context.evaluated_depsgraph_get()).data
+    if not ev.grids.load():
+        raise RuntimeError("Blender could not read %s: %s" % (ev.grids.frame_filepath, ev.grids.error_message))
+    return {g.name: g.data_type for g in ev.grids}
+
+
+def ensure_material(ob, grids):
+    """A Principled Volume driven by the grids; rebuilt only when the set of grids changed, so
+    a user's edits to the material survive re-bakes of the same recipe."""
+    key = ",".join(sorted(grids))
+    mat = ob.data.materials[0] if ob.data.materials else None
+    if mat is not None and mat.get("vdbake_grids") == key:
+        return mat
+    if mat is None:
+        mat = bpy.data.materials.new("vdbake_" + ob.get("vdbake_recipe", ob.name))
+        ob.data.materials.append(mat)
+    mat["vdbake_grids"] = key
+    build_material(mat, grids)
+    return mat
+
+
+def build_material(mat, grids):
+    mat.use_nodes = True
+    nt = mat.node_tree
+    nt.nodes.clear()
+    out = nt.nodes.new("ShaderNodeOutputMaterial")
+    out.location = (300, 0)
+    pv = nt.nodes.new("ShaderNodeVolumePrincipled")
+    nt.links.new(pv.outputs["Volume"], out.inputs["Volume"])
+    fire = "flame" in grids or "temperature" in grids
+    pv.inputs["Density Attribute"].default_value = "density"
+    pv.inputs["Density"].default_value = 1.0 if fire else DENSITY
+    # Colour through an Attribute node: the Color Attribute socket would multiply the grid by
+    # the Color input (0.5 gray) and halve it.
+    pv.inputs["Color Attribute"].default_value = ""
+    if "color" in grids:
+        attr = nt.nodes.new("ShaderNodeAttribute")
+        attr.name = attr.label = "color"
+        attr.location = (-400, 0)
+        attr.attribute_type = "GEOMETRY"
+        attr.attribute_name = "color"
+        nt.links.new(attr.outputs["Color"], pv.inputs["Color"])
+    else:
+        gray = 0.3 if fire else 0.8
+        pv.inputs["Color"].default_value = (gray, gray, gray, 1.0)
+    # Fire: blackbody emission, intensity from flame (or temperature), colour temperature from
+    # temperature (or flame) x KELVIN. docs/blender.md explains the numbers.
+    emit_by = "flame" if "flame" in grids else "temperature" if "temperature" in grids else None
+    if emit_by:
+        temp_by = "temperature" if "temperature" in grids else emit_by
+        attr = nt.nodes.new("ShaderNodeAttribute")
+        attr.name = attr.label = emit_by
+        attr.location = (-400, -300)
+        attr.attribute_type = "GEOMETRY"
+        attr.attribute_name = emit_by
+        mul = nt.nodes.new("ShaderNodeMath")
+        mul.name = "flame_strength"
+        mul.location = (-200, -300)
+        mul.operation = "MULTIPLY"
+        mul.inputs[1].default_value = FLAME_STRENGTH
+        nt.links.new(attr.outputs["Fac"], mul.inputs[0])
+        nt.links.new(mul.outputs["Value"], pv.inputs["Blackbody Intensity"])
+        pv.inputs["Temperature Attribute"].default_value = temp_by
+        pv.inputs["Temperature"].default_value = KELVIN
+    else:
+        pv.inputs["Blackbody Intensity"].default_value = 0.0
+
+
+def sequence_number(path):
+    m = re.search(r"_(\d+)\.vdb$", path)
+    return int(m.group(1)) if m else 0

@@ -1,0 +1,235 @@
+"""The Blender add-on end to end, in headless Blender (tests/blender_addon.sh runs it):
+
+    blender -b --factory-startup -noaudio --python-exit-code 1 -P tests/blender_addon.py -- \
+        --zip build/vdbake_blender.zip --vdbake build/vdbake --source . --work DIR
+
+Installs and enables the zip, bakes bundled recipes through bpy.ops.vdbake.bake, and checks
+what a user gets: the object, its grids, the material's links and values, a sequence's frame
+mapping, a Cycles render showing the volume and its colour, a parameter edit that changes the
+file and the render, errors (bad value, broken recipe, missing executable) that keep the last
+good volume, a Text datablock recipe on stdin, and a cancelled bake that leaves no file."""
+
+import argparse
+import hashlib
+import os
+import sys
+import time
+import traceback
+
+import bpy
+
+FAILURES = []
+
+
+def check(cond, what):
+    print(("  ok   " if cond else "  FAIL ") + what)
+    if not cond:
+        FAILURES.append(what)
+
+
+def args():
+    argv = sys.argv[sys.argv.index("--") + 1:]
+    p = argparse.ArgumentParser()
+    p.add_argument("--zip", required=True)
+    p.add_argument("--vdbake", required=True)
+    p.add_argument("--source", required=True)
+    p.add_argument("--work", required=True)
+    return p.parse_args(argv)
+
+
+def digest(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+def expect_error(fn, needle, what):
+    try:
+        fn()
+    except RuntimeError as e:
+        check(needle in str(e), "%s: error says %r (got %r)" % (what, needle, str(e).strip()))
+        return str(e)
+    check(False, "%s: raised an error" % what)
+    return ""
+
+
+def render(path, samples=8, size=96):
+    """Renders the scene's camera to `path`; returns the pixels."""
+    import blender_render as br  # scripts/blender_render.py: the scene and checks tests already trust
+    br.setup_render(path, samples, size)
+    bpy.ops.render.render(write_still=True)
+    img = bpy.data.images.load(path)
+    px = list(img.pixels[:])
+    bpy.data.images.remove(img)
+    return px
+
+
+def main():
+    a = args()
+    sys.path.insert(0, os.path.join(a.source, "scripts"))
+    import blender_render as br
+
+    # Install and enable the zip, as a user would (into the throw-away BLENDER_USER_SCRIPTS).
+    bpy.ops.preferences.addon_install(filepath=os.path.abspath(a.zip), overwrite=True)
+    bpy.ops.preferences.addon_enable(module="vdbake")
+    import vdbake  # noqa: F401  (installed by the line above)
+    check(hasattr(bpy.ops.vdbake, "bake"), "add-on installed from the zip and enabled")
+    prefs = bpy.context.preferences.addons["vdbake"].preferences
+    br.clear_scene()
+    scene = bpy.context.scene
+    s = scene.vdbake
+
+    # A missing executable is a clear error.
+    prefs.executable = os.path.join(a.work, "no", "vdbake")
+    expect_error(lambda: bpy.ops.vdbake.bake(), "vdbake executable not found", "missing executable")
+    check("not found" in s.last_error, "missing executable shown in the panel's error")
+    prefs.executable = os.path.abspath(a.vdbake)
+    s.output_dir = os.path.join(a.work, "out") + os.sep
+
+    # Bake a bundled recipe through the operator.
+    s.source = "BUNDLED"
+    s.bundled = "marble"
+    t0 = time.time()
+    r = bpy.ops.vdbake.bake(quality="draft", resolution=48)
+    print("  marble baked and imported in %.2f s" % (time.time() - t0))
+    check(r == {"FINISHED"}, "bake returns FINISHED")
+    ob = bpy.context.view_layer.objects.active
+    check(ob is not None and ob.type == "VOLUME" and ob.name == "marble", "the active object is the Volume `marble`")
+    vol = ob.data
+    path = bpy.path.abspath(vol.filepath)
+    check(os.path.isfile(path) and path.endswith(os.path.join("out", "marble", "marble.vdb")), "volume reads out/marble/marble.vdb")
+    ev = ob.evaluated_get(bpy.context.evaluated_depsgraph_get()).data
+    ev.grids.load()
+    grids = {g.name: g.data_type for g in ev.grids}
+    check(grids == {"density": "FLOAT", "color": "VECTOR_FLOAT"}, "grids density FLOAT, color VECTOR_FLOAT (%s)" % grids)
+    check(not vol.is_sequence, "a still recipe is no sequence")
+    mat = vol.materials[0]
+    nodes = mat.node_tree.nodes
+    pv = next(n for n in nodes if n.bl_idname == "ShaderNodeVolumePrincipled")
+    check(pv.inputs["Density Attribute"].default_value == "density", "Principled Volume reads `density`")
+    check(abs(pv.inputs["Density"].default_value - 10.0) < 1e-6, "density x 10 for a solid")
+    links = {(l.from_node.bl_idname, l.from_node.attribute_name if l.from_node.bl_idname == "ShaderNodeAttribute" else "",
+              l.to_socket.name) for l in mat.node_tree.links}
+    check(("ShaderNodeAttribute", "color", "Color") in links, "an Attribute node `color` feeds Color")
+    check(("ShaderNodeVolumePrincipled", "", "Volume") in links, "Principled Volume feeds the output's Volume")
+    check(pv.inputs["Blackbody Intensity"].default_value == 0.0, "no emission without fire grids")
+    check(ob.display_type == "TEXTURED", "a small volume is drawn, not its bounds")
+
+    # Cycles shows the volume and its colour (the checks of scripts/blender_render.py).
+    lo, hi = br.world_bbox(ob)
+    br.add_camera_and_light(lo, hi)
+    png1 = os.path.join(a.work, "marble1.png")
+    px1 = render(png1)
+    failures = br.check_image(png1)
+    check(not failures, "render shows a visible, coloured volume %s" % failures)
+    first = digest(path)
+
+    # A parameter edit: a typed property becomes an override; the re-bake changes file and render.
+    r = bpy.ops.vdbake.load_params()
+    from vdbake import params
+    idents = {e["key"]: i for i, e in params.PARAMS}
+    check("fields.turb.frequency" in idents and "seed" in idents and "grids.density.threshold" in idents,
+          "parameters loaded: field parameters, seed, grid threshold")
+    entry = dict(params.PARAMS)[idents["fields.turb.octaves"]]
+    check(entry["type"] == "float" and entry["value"] == 6 and entry["location"] == "15:11",
+          "octaves is a float 6 at 15:11 (%s %s %s)" % (entry["type"], entry["value"], entry["location"]))
+    rna = scene.vdbake_params.bl_rna.properties[idents["fields.turb.octaves"]]
+    check(rna.type == "FLOAT" and rna.hard_min == 0.0 and rna.hard_max == 64.0, "octaves property typed and ranged")
+    seed_rna = scene.vdbake_params.bl_rna.properties[idents["seed"]]
+    check(seed_rna.type == "INT", "the seed is an integer property")
+    setattr(scene.vdbake_params, idents["fields.turb.frequency"], (5.0, 5.0, 5.0))
+    check([o.name for o in s.overrides] == ["fields.turb.frequency=[5.0, 5.0, 5.0]"],
+          "the edit became one override (%s)" % [o.name for o in s.overrides])
+    r = bpy.ops.vdbake.bake(quality="draft", resolution=48)
+    check(r == {"FINISHED"}, "re-bake with the override")
+    check(bpy.context.view_layer.objects.active == ob and len([o for o in bpy.data.objects if o.type == "VOLUME"]) == 1,
+          "the re-bake reused the volume object")
+    second = digest(path)
+    check(second != first, "the re-baked file changed")
+    px2 = render(os.path.join(a.work, "marble2.png"))
+    diff = sum(abs(x - y) for x, y in zip(px1, px2)) / len(px1)
+    check(diff > 0.005, "the render changed (mean |difference| %.4f)" % diff)
+
+    # A bad value and a broken recipe: errors with their location; the last good volume stays.
+    expect_error(lambda: bpy.ops.vdbake.bake(quality="draft", resolution=48, overrides=[{"name": "fields.turb.octaves=-3"}]),
+                 "--set fields.turb.octaves=-3", "bad parameter value")
+    check(digest(path) == second and bpy.path.abspath(ob.data.filepath) == path, "bad value: the last good volume stays")
+    text = bpy.data.texts.new("broken.toml")
+    src = open(os.path.join(a.source, "recipes", "marble.toml")).read()
+    text.from_string(src.replace("octaves = 6", "octaves = \"six\""))
+    s.source = "TEXT"
+    s.text = text
+    s.overrides.clear()
+    expect_error(lambda: bpy.ops.vdbake.bake(quality="draft", resolution=48), "broken.toml:15:", "broken recipe in a Text")
+    check(s.last_error_line == 'line 15: octaves = "six"', "the panel shows the recipe line (%r)" % s.last_error_line)
+    check(digest(path) == second and ob.name in bpy.data.objects, "broken recipe: the last good volume stays")
+
+    # A Text datablock recipe that is fine bakes through stdin (name from the recipe).
+    text.from_string(src.replace("frequency = 2.0", "frequency = 3.0"))
+    r = bpy.ops.vdbake.bake(quality="draft", resolution=48)
+    check(r == {"FINISHED"} and digest(path) not in (first, second), "a Text recipe bakes on stdin")
+    check(s.last_error == "", "a good bake clears the last error")
+
+    # Apply to recipe on the Text: vdbake set rewrites the value in place.
+    bpy.ops.vdbake.load_params()
+    idents = {e["key"]: i for i, e in params.PARAMS}
+    setattr(scene.vdbake_params, idents["fields.turb.octaves"], 4.0)
+    bpy.ops.vdbake.apply_overrides()
+    want = src.replace("frequency = 2.0", "frequency = 3.0").replace("octaves = 6", "octaves = 4.0")
+    check(text.as_string().rstrip("\n") == want.rstrip("\n"), "apply to recipe rewrote only that value in the Text")
+    check(len(s.overrides) == 0, "applied overrides are cleared")
+
+    # A looping sequence: scene frame N shows file N, and past the end the loop repeats.
+    s.source = "BUNDLED"
+    s.bundled = "flame"
+    r = bpy.ops.vdbake.bake(quality="draft", resolution=24, overrides=[{"name": "animation.frames=[1, 4]"}])
+    check(r == {"FINISHED"}, "flame sequence baked")
+    fob = bpy.data.objects["flame"]
+    fv = fob.data
+    check(fv.is_sequence and fv.frame_start == 1 and fv.frame_offset == 0 and fv.frame_duration == 4,
+          "sequence start 1, offset 0, 4 frames")
+    check(fv.sequence_mode == "REPEAT", "a looping recipe repeats")
+    for frame, want in ((1, 1), (2, 2), (4, 4), (5, 1), (7, 3)):
+        scene.frame_set(frame)
+        fev = fob.evaluated_get(bpy.context.evaluated_depsgraph_get()).data
+        fev.grids.load()
+        got = os.path.basename(fev.grids.frame_filepath)
+        check(got == "flame_%04d.vdb" % want, "scene frame %d shows flame_%04d.vdb (%s)" % (frame, want, got))
+    fgrids = {g.name: g.data_type for g in fev.grids}
+    check(fgrids == {"density": "FLOAT", "flame": "FLOAT", "temperature": "FLOAT"}, "fire grids %s" % fgrids)
+    fm = fv.materials[0]
+    fpv = next(n for n in fm.node_tree.nodes if n.bl_idname == "ShaderNodeVolumePrincipled")
+    check(fpv.inputs["Temperature Attribute"].default_value == "temperature", "temperature drives the blackbody colour")
+    flinks = {(l.from_node.name, l.to_socket.name) for l in fm.node_tree.links}
+    check(("flame_strength", "Blackbody Intensity") in flinks and ("flame", "Value") in flinks,
+          "flame x strength feeds Blackbody Intensity %s" % sorted(flinks))
+    check(fv.velocity_grid == "", "no velocity grid, no motion blur")
+
+    # Cancel: SIGTERM leaves no file and no temporary behind.
+    from vdbake import runner
+    cancel_dir = os.path.join(a.work, "cancel")
+    job = runner.BakeJob(os.path.abspath(a.vdbake), [os.path.join(a.source, "recipes", "marble.toml"), "-o", cancel_dir,
+                                                     "--set", "domain.resolution=400", "--threads", "1"]).start()
+    deadline = time.time() + 30
+    seen = []
+    while time.time() < deadline and not any(e.get("event") == "progress" for e in seen):
+        seen += job.events()
+        time.sleep(0.02)
+    job.cancel()
+    job.wait(30)
+    left = sorted(os.listdir(cancel_dir)) if os.path.isdir(cancel_dir) else []
+    check(job.done.is_set() and job.returncode != 0, "a cancelled bake stops (exit %s)" % job.returncode)
+    check(left == [], "a cancelled bake leaves nothing in its folder (%s)" % left)
+
+    if FAILURES:
+        print("blender_addon: %d check(s) failed" % len(FAILURES), file=sys.stderr)
+        sys.exit(1)
+    print("blender_addon: all checks passed")
+
+
+try:
+    main()
+except SystemExit:
+    raise
+except BaseException:
+    traceback.print_exc()
+    sys.exit(1)
