@@ -154,6 +154,7 @@ class VDBAKE_PT_volume_data(bpy.types.Panel):
     bl_space_type = "PROPERTIES"
     bl_region_type = "WINDOW"
     bl_context = "data"
+    bl_order = -1  # above the built-in Volume panels: bake settings are what a vdbake volume is about
 
     @classmethod
     def poll(cls, context):

@@ -1,0 +1,146 @@
+"""Live-preview latency in a windowed Blender (the live path runs on UI timers, which -b does
+not run). scripts/bench_live starts it under Xvfb:
+
+    blender --factory-startup -noaudio --python scripts/bench_live.py -- \
+        --zip build/vdbake_blender.zip --vdbake build/vdbake --out DIR [--edits 12] [--screenshot PNG]
+
+Turns Live Preview on for the bundled marble at 128^3, then edits a parameter (turbulence
+frequency) --edits times, each after the previous preview reached the viewport, and prints per
+edit: debounce (edit -> vdbake started), vdbake's bake and write seconds, the rest of the
+process (start-up, recipe read), Blender's reload, and the first viewport redraw after it."""
+
+import argparse
+import json
+import os
+import statistics
+import sys
+import time
+import traceback
+
+import bpy
+
+A = None
+DRAWS = []
+RESULTS = []
+
+
+def parse():
+    argv = sys.argv[sys.argv.index("--") + 1:]
+    p = argparse.ArgumentParser()
+    p.add_argument("--zip", required=True)
+    p.add_argument("--vdbake", required=True)
+    p.add_argument("--out", required=True)
+    p.add_argument("--edits", type=int, default=12)
+    p.add_argument("--screenshot")
+    return p.parse_args(argv)
+
+
+def on_draw():
+    DRAWS.append(time.monotonic())
+
+
+def setup():
+    bpy.ops.preferences.addon_install(filepath=os.path.abspath(A.zip), overwrite=True)
+    bpy.ops.preferences.addon_enable(module="vdbake")
+    bpy.context.preferences.addons["vdbake"].preferences.executable = os.path.abspath(A.vdbake)
+    for ob in list(bpy.data.objects):
+        bpy.data.objects.remove(ob, do_unlink=True)
+    s = bpy.context.scene.vdbake
+    s.source = "BUNDLED"
+    s.bundled = "marble"
+    s.output_dir = os.path.join(os.path.abspath(A.out), "bake") + os.sep
+    s.live_resolution = 128
+    bpy.ops.vdbake.load_params()
+    s.live_preview = True
+    bpy.types.SpaceView3D.draw_handler_add(on_draw, (), "WINDOW", "POST_VIEW")
+    for window in bpy.context.window_manager.windows:
+        for area in window.screen.areas:
+            if area.type == "VIEW_3D":
+                area.spaces[0].show_region_ui = True
+                area.spaces[0].shading.type = "SOLID"
+            if area.type == "PROPERTIES":
+                area.spaces[0].context = "DATA"
+
+
+def driver():
+    """A generator the timer steps: one edit, wait for it in the viewport, record, repeat."""
+    from vdbake import live, params
+    ident = {e["key"]: i for i, e in params.PARAMS}["fields.turb.frequency"]
+    scene = bpy.context.scene
+    for n in range(A.edits + 1):  # edit 0 creates the object: not counted
+        before = len(live.HISTORY)
+        value = 2.0 + 0.25 * (n % 8)
+        setattr(scene.vdbake_params, ident, (value, value, value))
+        deadline = time.monotonic() + 30
+        while len(live.HISTORY) == before:
+            if time.monotonic() > deadline:
+                raise RuntimeError("no preview reached the viewport in 30 s: %s" % scene.vdbake.last_error)
+            yield 0.005
+        h = live.HISTORY[-1]
+        while not any(d > h["reloaded"] for d in DRAWS):
+            yield 0.002
+        h["drawn"] = next(d for d in DRAWS if d > h["reloaded"])
+        if n:
+            RESULTS.append(h)
+        yield 0.3  # let the viewport settle before the next edit
+    if A.screenshot:
+        # The whole window: the viewport with the live volume and the Properties editor's
+        # Object Data tab with the vdbake panel on top.
+        # Blender 3.4 has no Python way to pick the sidebar's tab or move a panel above the
+        # built-in ones, so for the picture the built-in Volume panels are unregistered and
+        # the vdbake panel is what the Object Data tab shows.
+        for name in ("DATA_PT_volume_grids", "DATA_PT_volume_file", "DATA_PT_volume_viewport_display",
+                     "DATA_PT_volume_viewport_display_slicing", "DATA_PT_volume_render", "DATA_PT_custom_props_volume"):
+            cls = getattr(bpy.types, name, None)
+            if cls is not None:
+                bpy.utils.unregister_class(cls)
+        for area in bpy.context.window_manager.windows[0].screen.areas:
+            area.tag_redraw()
+        yield 0.5
+        window = bpy.context.window_manager.windows[0]
+        with bpy.context.temp_override(window=window, screen=window.screen, area=window.screen.areas[0]):
+            bpy.ops.screen.screenshot(filepath=os.path.abspath(A.screenshot))
+    report()
+
+
+def report():
+    rows = []
+    for h in RESULTS:
+        process = (h["exited"] - h["started"]) - h["bake_seconds"] - h["write_seconds"]
+        rows.append(dict(debounce=h["started"] - h["changed"], bake=h["bake_seconds"], write=h["write_seconds"],
+                         process=process, reload=h["reloaded"] - h["exited"], draw=h["drawn"] - h["reloaded"],
+                         total=h["drawn"] - h["changed"], voxels=h["voxels"]))
+    keys = ["debounce", "bake", "write", "process", "reload", "draw", "total"]
+    print("bench_live: %d edits of marble at 128^3 (live preview, draft, no previews)" % len(rows))
+    print("  %-9s %8s %8s %8s" % ("ms", "median", "min", "max"))
+    for k in keys:
+        v = [1000 * r[k] for r in rows]
+        print("  %-9s %8.1f %8.1f %8.1f" % (k, statistics.median(v), min(v), max(v)))
+    with open(os.path.join(A.out, "bench_live.json"), "w") as f:
+        json.dump(rows, f, indent=1)
+    bpy.ops.wm.quit_blender()
+
+
+def main():
+    global A
+    A = parse()
+    os.makedirs(A.out, exist_ok=True)
+    steps = {"gen": None}
+
+    def tick():
+        try:
+            if steps["gen"] is None:
+                setup()
+                steps["gen"] = driver()
+                return 0.5
+            return next(steps["gen"])
+        except StopIteration:
+            return None
+        except BaseException:
+            traceback.print_exc()
+            os._exit(1)
+
+    bpy.app.timers.register(tick, first_interval=1.0)
+
+
+main()
