@@ -118,8 +118,8 @@ def record_error(settings, source, message):
 class Tracker:
     """Follows one BakeJob's events: progress for the panel, the frames for the import."""
 
-    def __init__(self, job, source, name, loop, started=None):
-        self.job, self.source, self.name, self.loop = job, source, name, loop
+    def __init__(self, job, source, name, started=None):
+        self.job, self.source, self.name = job, source, name
         self.frames = []  # (number, vdb, active voxels)
         self.frame_events = []
         self.error = None

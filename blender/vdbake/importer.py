@@ -3,7 +3,6 @@ material, transform and the user's edits stay), sequences mapped so scene frame 
 N, and a Principled Volume material wired to the grids the bake wrote."""
 
 import os
-import re
 
 import bpy
 
@@ -37,7 +36,8 @@ def find_object(name):
 
 def import_bake(context, name, frames, loop, force_reload=True):
     """frames: [(frame_number, vdb_path, active_voxels)] in frame order, from the bake's
-    events; an unanimated recipe has one entry with frame number 0. Returns the object."""
+    events; an unanimated recipe has one entry with frame number 0. `loop`: the frames are a
+    whole looping recipe (REPEAT). Returns the object."""
     ob = find_object(name)
     if ob is None:
         vol = bpy.data.volumes.new(name)
@@ -159,7 +159,3 @@ def build_material(mat, grids):
     else:
         pv.inputs["Blackbody Intensity"].default_value = 0.0
 
-
-def sequence_number(path):
-    m = re.search(r"_(\d+)\.vdb$", path)
-    return int(m.group(1)) if m else 0

@@ -44,7 +44,7 @@ def _start(context):
     out = bake.output_dir(settings, info["name"], live=True)
     args = bake.bake_args(source, out, "draft", frames, resolution, [o.name for o in settings.overrides], live=True)
     job = runner.BakeJob(exe, args + ["--force"], source.stdin_text).start()
-    return bake.Tracker(job, source, info["name"], bool(anim and anim.get("loop")))
+    return bake.Tracker(job, source, info["name"])
 
 
 def _tick():

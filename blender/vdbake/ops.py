@@ -36,14 +36,13 @@ class VDBAKE_OT_bake(bpy.types.Operator):
         settings = context.scene.vdbake
         exe = bake.executable()
         info = runner.run_json(exe, ["recipe"] + source.args() + ["--json"], source.stdin_text)
-        anim = info.get("animation")
         quality = self.quality or settings.quality
         frames = self.frames or settings.frames
         resolution = self.resolution if self.resolution >= 0 else settings.resolution
         overrides = ([] if self.recipe else [o.name for o in settings.overrides]) + [o.name for o in self.overrides]
         out = bake.output_dir(settings, info["name"])
         args = bake.bake_args(source, out, quality, frames, resolution, overrides)
-        return exe, source, info, bool(anim and anim.get("loop")), args
+        return exe, info, args
 
     def execute(self, context):
         settings = context.scene.vdbake
@@ -53,14 +52,14 @@ class VDBAKE_OT_bake(bpy.types.Operator):
         source = None
         try:
             source = bake.recipe_source(settings, self.recipe)
-            exe, source, info, loop, args = self._prepare(context, source)
+            exe, info, args = self._prepare(context, source)
         except runner.VdbakeError as e:
             return _fail(self, settings, source, str(e))
         if not self.recipe and not params.PARAMS:
             params.register_recipe(info)
             params.apply_overrides_to_properties(context.scene)
         job = runner.BakeJob(exe, args, source.stdin_text).start()
-        tracker = bake.Tracker(job, source, info["name"], loop)
+        tracker = bake.Tracker(job, source, info["name"])
         settings.progress = 0.0
         settings.status = "Baking %s" % info["name"]
         if bpy.app.background:
