@@ -85,6 +85,12 @@ add_library(vdbake_vdb STATIC
   src/bake/memory_estimate.cpp
   src/bake/progress.cpp
   src/io/atomic_file.cpp
+  src/io/checked_writer.cpp
+  src/io/checked_streambuf.cpp
+  src/io/fault_injection.cpp
+  src/io/output_set.cpp
+  src/io/temp_name.cpp
+  src/io/temp_registry.cpp
   src/io/vdb_file.cpp
   src/io/slice.cpp
   src/io/exr_writer.cpp
@@ -105,7 +111,7 @@ add_library(vdbake_vdb STATIC
 target_include_directories(vdbake_vdb PUBLIC src)
 target_compile_options(vdbake_vdb PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
 target_link_libraries(vdbake_vdb PUBLIC vdbake_core OpenVDB::openvdb TBB::tbb Imath::Imath
-  OpenEXR::OpenEXR PNG::PNG)
+  OpenEXR::OpenEXR OpenEXR::Iex PNG::PNG)
 
 add_executable(vdbake
   src/cli/main.cpp

@@ -13,6 +13,7 @@
 #include "cli/commands.h"
 #include "io/atomic_file.h"
 #include "io/bake_output.h"
+#include "io/temp_name.h"
 #include "noise/noise.h"
 #include "noise/precision.h"
 
@@ -31,6 +32,7 @@ struct BakeArgs {
   bool stats = false;
   bool dryRun = false;
   bool noCull = false;
+  bool noFsync = false;
   std::string region;
   std::string quality;
   std::string precision;  ///< "float" | "double", overriding the preset's
@@ -179,6 +181,10 @@ int runBake(const BakeArgs& args) {
   }
   const bool twoFramesFit = refuseIfTooLarge(recipe, args);
   makeDirectories(args.outDir);
+  setDurableWrites(!args.noFsync);
+  if (const int swept = sweepStaleTemporaries(args.outDir))
+    std::fprintf(stderr, "note: removed %d stale temporary file%s from %s (left by a killed bake)\n", swept,
+                 swept == 1 ? "" : "s", args.outDir.c_str());
   const std::string key = bakeKey(recipe, half, args.region + " quality " + args.quality + " precision " + args.precision);
   const uint64_t leaves = static_cast<uint64_t>((recipe.domain.dims[0] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[1] + 7) / 8) *
@@ -248,6 +254,9 @@ Command addBakeCommand(CLI::App& app) {
   cmd->add_flag("--force", args->force, "Bake even when the outputs are up to date");
   cmd->add_flag("--stats", args->stats, "Report how much the bounds pass culled at each level");
   cmd->add_flag("--dry-run", args->dryRun, "Estimate active voxels, memory and file size from the bounds alone; bake nothing");
+  cmd->add_flag("--no-fsync", args->noFsync,
+                "Skip fsync before each rename (faster preview bakes; a crash may lose the newest files, "
+                "a full disk never goes unnoticed: every write is still checked)");
   cmd->add_flag("--no-cull", args->noCull, "Evaluate every leaf of the domain (the dense bake; same voxels, slower)");
   cmd->add_option("--quality", args->quality, "Preset: draft, preview (default), final, reference")
       ->check(CLI::IsMember({"draft", "preview", "final", "reference"}));

@@ -9,6 +9,7 @@
 
 #include "cli/commands.h"
 #include "io/atomic_file.h"
+#include "io/vdb_file.h"
 #include "scene/mesh_sdf.h"
 
 namespace vdbake::cli {
@@ -37,13 +38,9 @@ int runLevelSet(const LevelSetArgs& a) {
   }
   grid->setName(a.name);
   grid->setSaveFloatAsHalf(a.half);
-  AtomicFile file(a.out);
-  openvdb::io::File out(file.tempPath());
-  out.setCompression(openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK);
-  out.write({grid});
-  out.close();
-  file.commit();
-  std::printf("wrote %s: level set `%s`, %llu active voxels, voxel size %g, band +-%g world units\n", a.out.c_str(),
+  writeVdb(a.out, {grid}, openvdb::MetaMap());
+  // Written to stdout itself (-o /dev/stdout), the file must not get the summary mixed in.
+  std::fprintf(writesInPlace(a.out) ? stderr : stdout, "wrote %s: level set `%s`, %llu active voxels, voxel size %g, band +-%g world units\n", a.out.c_str(),
               a.name.c_str(), static_cast<unsigned long long>(grid->activeVoxelCount()), a.voxelSize,
               static_cast<double>(grid->background()));
   return kExitOk;

@@ -8,7 +8,9 @@
 
 #include "cli/commands.h"
 #include "cli/vdb_input.h"
+#include "io/atomic_file.h"
 #include "io/image_writers.h"
+#include "io/output_set.h"
 #include "io/slice.h"
 #include "recipe/suggest.h"
 
@@ -57,11 +59,16 @@ int runSlice(const SliceArgs& args) {
     throw UsageError("--at " + std::to_string(at) + " lies outside the grid along " + args.axis + " [" +
                      std::to_string(lo) + ", " + std::to_string(hi) + "]");
   const SliceImage img = sliceGrids(chosen, box, axis, at);
-  writeExr(args.out, img);
-  if (!args.png.empty()) writePng(args.png, img.width, img.height, tonemap(img));
-  std::printf("wrote %s (%d x %d, channels", args.out.c_str(), img.width, img.height);
-  for (const auto& ch : img.channels) std::printf(" %s", ch.c_str());
-  std::printf(")\n");
+  // EXR and PNG are replaced together: a failed PNG leaves no new EXR.
+  OutputSet set;
+  writeExr(set.add(args.out), img);
+  if (!args.png.empty()) writePng(set.add(args.png), img.width, img.height, tonemap(img));
+  set.commitAll();
+  // Written to stdout itself (-o /dev/stdout), the image must not get the summary mixed in.
+  FILE* summary = writesInPlace(args.out) || (!args.png.empty() && writesInPlace(args.png)) ? stderr : stdout;
+  std::fprintf(summary, "wrote %s (%d x %d, channels", args.out.c_str(), img.width, img.height);
+  for (const auto& ch : img.channels) std::fprintf(summary, " %s", ch.c_str());
+  std::fprintf(summary, ")\n");
   return kExitOk;
 }
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <ostream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +11,8 @@
 #include "bake/tradeoff.h"
 #include "cli/commands.h"
 #include "io/atomic_file.h"
+#include "io/checked_streambuf.h"
+#include "io/output_set.h"
 #include "io/plot_png.h"
 
 namespace vdbake::cli {
@@ -111,27 +113,27 @@ int runTradeoff(const TradeoffArgs& args) {
   makeDirectories(args.outDir);
   const std::string stem = args.outDir + "/" + recipe.name + "_tradeoff";
   {
-    AtomicFile file(stem + ".csv");
-    {
-      std::ofstream csv(file.tempPath());
-      csv << "plot_index,plot_color,setting,grid,seconds,ns_per_voxel,speedup,rmse,max_abs,psnr_db,gained,lost\n";
-      char buf[512];
-      for (size_t i = 0; i < report.rows.size(); ++i) {
-        const TradeoffRow& r = report.rows[i];
-        std::snprintf(buf, sizeof buf, "%s,%s,%s,%s,%.6f,%.3f,%.4f,%.6e,%.6e,%s,%s,%s\n",
-                      index[i] ? std::to_string(index[i]).c_str() : "",
-                      index[i] ? plotColor(static_cast<size_t>(index[i] - 1)).c_str() : "", r.setting.c_str(),
-                      r.grid.c_str(), r.seconds, r.nsPerVoxel, r.speedup, r.rmse, r.maxAbs, fmtPsnr(r.psnr).c_str(),
-                      r.thresholded ? std::to_string(r.gained).c_str() : "",
-                      r.thresholded ? std::to_string(r.lost).c_str() : "");
-        csv << buf;
-      }
-      csv.flush();
-      if (!csv) throw std::runtime_error("cannot write " + stem + ".csv");
+    // The CSV and the plot are replaced together (one checked write layer, one set).
+    OutputSet set;
+    AtomicFile& file = set.add(stem + ".csv");
+    CheckedStreamBuf buf(file.open());
+    std::ostream csv(&buf);
+    csv << "plot_index,plot_color,setting,grid,seconds,ns_per_voxel,speedup,rmse,max_abs,psnr_db,gained,lost\n";
+    char line[512];
+    for (size_t i = 0; i < report.rows.size(); ++i) {
+      const TradeoffRow& r = report.rows[i];
+      std::snprintf(line, sizeof line, "%s,%s,%s,%s,%.6f,%.3f,%.4f,%.6e,%.6e,%s,%s,%s\n",
+                    index[i] ? std::to_string(index[i]).c_str() : "",
+                    index[i] ? plotColor(static_cast<size_t>(index[i] - 1)).c_str() : "", r.setting.c_str(),
+                    r.grid.c_str(), r.seconds, r.nsPerVoxel, r.speedup, r.rmse, r.maxAbs, fmtPsnr(r.psnr).c_str(),
+                    r.thresholded ? std::to_string(r.gained).c_str() : "",
+                    r.thresholded ? std::to_string(r.lost).c_str() : "");
+      csv << line;
     }
-    file.commit();
+    if (!csv) file.fail("write failed");
+    writeLogLogPlot(set.add(stem + ".png"), points);
+    set.commitAll();
   }
-  writeLogLogPlot(stem + ".png", points);
   std::printf("wrote %s.csv and %s.png (%s: rmse against ns/voxel, log-log; points numbered as in the # column, "
               "the zero-error reference is not drawn)\n",
               stem.c_str(), stem.c_str(), plotGrid.c_str());

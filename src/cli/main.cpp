@@ -2,17 +2,52 @@
 
 #include <openvdb/openvdb.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
+#include <new>
+#include <string>
 #include <vector>
 
 #include "cli/commands.h"
+#include "io/temp_registry.h"
 #include "noise/noise.h"
 #include "recipe/recipe.h"
 #include "scene/scene_kinds.h"
 
+namespace {
+
+/// The last resort for an exception nothing caught (thrown where it cannot propagate: a
+/// destructor, a noexcept function, a thread of our own): one line and exit 1 instead of
+/// "terminate called" and an abort, and no temporary left behind.
+[[noreturn]] void reportUncaught() {
+  const char* what = "unknown exception";
+  std::string text;
+  if (const std::exception_ptr e = std::current_exception()) {
+    try {
+      std::rethrow_exception(e);
+    } catch (const std::bad_alloc&) {
+      what = "out of memory";
+    } catch (const std::exception& ex) {
+      text = ex.what();
+      what = text.c_str();
+    } catch (...) {
+    }
+  }
+  std::fprintf(stderr, "error: %s\n", what);
+  std::fflush(stderr);
+  vdbake::removeRegisteredTemporaries();
+  _exit(vdbake::cli::kExitRuntime);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace vdbake::cli;
+  std::set_terminate(reportUncaught);
+  vdbake::removeTemporariesOnSignals();
   vdbake::scene::registerSceneKinds();  // before anything reads the registry
   CLI::App app{"vdbake " VDBAKE_VERSION " - bake procedural solid textures into sparse OpenVDB volumes"};
   app.require_subcommand(1);
@@ -49,6 +84,9 @@ int main(int argc, char** argv) {
       return kExitRuntime;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "error: %s\n", e.what());
+      return kExitRuntime;
+    } catch (...) {
+      std::fprintf(stderr, "error: unknown exception\n");
       return kExitRuntime;
     }
   }

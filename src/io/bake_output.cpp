@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "io/image_writers.h"
+#include "io/output_set.h"
 #include "io/slice.h"
 #include "io/vdb_file.h"
 #include "recipe/hash.h"
@@ -92,18 +93,24 @@ WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, cons
   targets.push_back(paths.vdb);
   for (const auto& t : targets)
     if (std::filesystem::is_directory(t)) throw std::runtime_error("cannot write " + t + ": it is a directory");
-  // Previews first, the .vdb last: the .vdb's bake key is what marks the outputs as current, so
-  // a failure part-way leaves the old key and the next run bakes again.
+  // Staged as one set: every file is written and synced before any is renamed, so a failure
+  // anywhere (a full disk during the .vdb) leaves the earlier .vdb and previews all as they were.
+  // The renames go previews first, the .vdb last: the .vdb's bake key is what marks the outputs
+  // as current.
+  OutputSet set;
   const openvdb::CoordBBox box = domainIndexBox(recipe.domain);
   for (size_t i = 0; i < recipe.previews.size(); ++i) {
     const SliceImage img = sliceGrids(result.grids, box, recipe.previews[i].axis, recipe.previews[i].at);
-    writeExr(paths.previews[2 * i], img);
-    writePng(paths.previews[2 * i + 1], img.width, img.height, tonemap(img));
+    writeExr(set.add(paths.previews[2 * i]), img);
+    writePng(set.add(paths.previews[2 * i + 1]), img.width, img.height, tonemap(img));
   }
-  writeVdb(paths.vdb, result.grids, fileMetadata(recipe, key, half, frame, quality));
+  AtomicFile& vdb = set.add(paths.vdb);
+  writeVdb(vdb, result.grids, fileMetadata(recipe, key, half, frame, quality));
+  const uint64_t vdbBytes = vdb.writer()->size();
+  set.commitAll();
   WriteStats s;
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  s.vdbBytes = std::filesystem::file_size(paths.vdb);
+  s.vdbBytes = vdbBytes;
   return s;
 }
 

@@ -118,4 +118,8 @@ void writeLogLogPlot(const std::string& path, const std::vector<PlotPoint>& poin
   writePng(path, width, height, renderLogLogPlot(points, width, height));
 }
 
+void writeLogLogPlot(AtomicFile& out, const std::vector<PlotPoint>& points, int width, int height) {
+  writePng(out, width, height, renderLogLogPlot(points, width, height));
+}
+
 }  // namespace vdbake

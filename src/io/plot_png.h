@@ -8,6 +8,8 @@
 
 namespace vdbake {
 
+class AtomicFile;
+
 struct PlotPoint {
   double x = 0;  ///< must be > 0 to be drawn (log scale)
   double y = 0;  ///< must be > 0 to be drawn (log scale)
@@ -22,5 +24,7 @@ std::vector<uint8_t> renderLogLogPlot(const std::vector<PlotPoint>& points, int 
 
 /// renderLogLogPlot then writePng. Throws std::runtime_error on failure.
 void writeLogLogPlot(const std::string& path, const std::vector<PlotPoint>& points, int width = 640, int height = 480);
+/// The same into a staged file (part of an OutputSet); the caller commits.
+void writeLogLogPlot(AtomicFile& out, const std::vector<PlotPoint>& points, int width = 640, int height = 480);
 
 }  // namespace vdbake

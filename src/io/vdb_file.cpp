@@ -1,21 +1,45 @@
 #include "io/vdb_file.h"
 
+#include <ostream>
 #include <stdexcept>
 
 #include "io/atomic_file.h"
+#include "io/checked_streambuf.h"
 
 namespace vdbake {
+namespace {
+
+// openvdb::io::File writes through a std::ofstream whose failures it never checks after the
+// open; openvdb::io::Stream writes a non-seekable layout that io::File cannot read back. The
+// archive's own seekable write onto our checked stream is what File::write does, minus the
+// unchecked ofstream.
+class SeekableArchive : public openvdb::io::Archive {
+ public:
+  void writeTo(std::ostream& os, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& meta) const {
+    openvdb::io::Archive::write(os, grids, /*seekable=*/true, meta);
+  }
+};
+
+}  // namespace
+
+void writeVdb(AtomicFile& out, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& fileMeta) {
+  CheckedStreamBuf buf(out.open());
+  std::ostream os(&buf);
+  os.exceptions(std::ios::badbit | std::ios::failbit);  // the first failed write stops the archive
+  try {
+    SeekableArchive archive;
+    archive.setCompression(openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK);
+    archive.writeTo(os, grids, fileMeta);
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    out.fail(e.what());
+  }
+}
 
 void writeVdb(const std::string& path, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& fileMeta) {
   AtomicFile out(path);
-  try {
-    openvdb::io::File file(out.tempPath());
-    file.setCompression(openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK);
-    file.write(grids, fileMeta);
-    file.close();
-  } catch (const openvdb::Exception& e) {
-    throw std::runtime_error("cannot write " + path + ": " + e.what());
-  }
+  writeVdb(out, grids, fileMeta);
   out.commit();
 }
 

@@ -1,4 +1,4 @@
-// .vdb files: atomic writes with Blosc and the active mask, reads for info/slice.
+// .vdb files: checked atomic writes with Blosc and the active mask, reads for info/slice.
 #pragma once
 
 #include <string>
@@ -6,6 +6,8 @@
 #include <openvdb/openvdb.h>
 
 namespace vdbake {
+
+class AtomicFile;
 
 /// File metadata keys vdbake writes (all strings unless noted).
 namespace meta {
@@ -30,6 +32,8 @@ constexpr const char* kFps = "vdbake:fps";      ///< double, animated recipes
 /// active mask compress; float grids marked saveFloatAsHalf are stored as half.
 /// Throws std::runtime_error naming the path on failure.
 void writeVdb(const std::string& path, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& fileMeta);
+/// The same into a staged file (part of an OutputSet); the caller commits.
+void writeVdb(AtomicFile& out, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& fileMeta);
 
 struct VdbContents {
   openvdb::GridPtrVec grids;
