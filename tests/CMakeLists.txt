@@ -26,7 +26,7 @@ target_link_libraries(expr_tests PRIVATE vdbake_core GTest::gtest_main)
 gtest_discover_tests(expr_tests DISCOVERY_TIMEOUT 60)
 
 # The bake, files and slices.
-add_executable(bake_tests bake_test.cpp extremes_test.cpp determinism_test.cpp)
+add_executable(bake_tests bake_test.cpp extremes_test.cpp determinism_test.cpp write_layer_test.cpp)
 target_compile_options(bake_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(bake_tests PRIVATE vdbake_vdb GTest::gtest_main)
 target_compile_definitions(bake_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -43,6 +43,15 @@ add_test(NAME cli_tradeoff COMMAND ${CMAKE_SOURCE_DIR}/tests/tradeoff_cli.sh $<T
 
 # The command line end to end: exit codes, messages, files left behind.
 add_test(NAME cli_bad_input COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_bad_input.sh $<TARGET_FILE:vdbake>)
+# The write layer end to end: injected faults (VDBAKE_FAULT) at every step of bake, slice and
+# levelset, special output files; signals during the write and the stale-temporary sweep; a
+# bake into a full file system (root only: a 2 MiB tmpfs; skipped, not passed, elsewhere).
+add_test(NAME write_faults COMMAND ${CMAKE_SOURCE_DIR}/tests/write_faults.sh $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
+set_tests_properties(write_faults PROPERTIES TIMEOUT 300)
+add_test(NAME write_signals COMMAND ${CMAKE_SOURCE_DIR}/tests/write_signals.sh $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
+set_tests_properties(write_signals PROPERTIES TIMEOUT 300)
+add_test(NAME write_full_disk COMMAND ${CMAKE_SOURCE_DIR}/tests/write_full_disk.sh $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
+set_tests_properties(write_full_disk PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 add_test(NAME cli_bundled_recipes COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_recipes.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR}/recipes)
 add_test(NAME blender_render_marble COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_marble.sh
