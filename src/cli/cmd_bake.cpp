@@ -255,8 +255,8 @@ Command addBakeCommand(CLI::App& app) {
   cmd->add_flag("--stats", args->stats, "Report how much the bounds pass culled at each level");
   cmd->add_flag("--dry-run", args->dryRun, "Estimate active voxels, memory and file size from the bounds alone; bake nothing");
   cmd->add_flag("--no-fsync", args->noFsync,
-                "Skip fsync before each rename (faster preview bakes; a crash may lose the newest files, "
-                "a full disk never goes unnoticed: every write is still checked)");
+                "Skip fsync before each rename, for preview bakes (a crash may lose the newest files); the "
+                "write checks are never skipped, so a full disk still fails the bake");
   cmd->add_flag("--no-cull", args->noCull, "Evaluate every leaf of the domain (the dense bake; same voxels, slower)");
   cmd->add_option("--quality", args->quality, "Preset: draft, preview (default), final, reference")
       ->check(CLI::IsMember({"draft", "preview", "final", "reference"}));

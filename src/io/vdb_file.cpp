@@ -10,9 +10,9 @@ namespace vdbake {
 namespace {
 
 // openvdb::io::File writes through a std::ofstream whose failures it never checks after the
-// open; openvdb::io::Stream writes a non-seekable layout that io::File cannot read back. The
-// archive's own seekable write onto our checked stream is what File::write does, minus the
-// unchecked ofstream.
+// open; openvdb::io::Stream would write the non-seekable layout (without the grid offsets
+// io::File records). The archive's own seekable write onto our checked stream is what
+// File::write does, minus the unchecked ofstream.
 class SeekableArchive : public openvdb::io::Archive {
  public:
   void writeTo(std::ostream& os, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& meta) const {
