@@ -97,7 +97,7 @@ def bake_args(source, out, quality, frames, resolution, overrides, live=False):
     for o in overrides:
         args += ["--set", o]
     if live:
-        args += ["--no-previews"]
+        args += ["--no-previews", "--no-fsync"]  # a preview is replaced by the next one: durability buys nothing
     return args
 
 
