@@ -52,7 +52,9 @@ add_library(vdbake_core STATIC
   src/field/expr_bounds.cpp
   src/field/nodes_noise.cpp
   src/field/fractal.cpp
-  src/field/fractal_params.cpp
+  src/field/fractal_bounds.cpp
+  src/field/octave_schedule.cpp
+  src/field/param_groups.cpp
   src/field/nodes_vector.cpp
   src/field/nodes_shape.cpp
   src/field/nodes_warp.cpp

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "field/fractal.h"
-#include "field/fractal_params.h"
+#include "field/param_groups.h"
 #include "field/param_builders.h"
 #include "field/registry.h"
 
@@ -13,6 +13,9 @@ namespace vdbake::field {
 namespace {
 
 using noise::Basis;
+
+constexpr ParamKey<std::string> kMode{"mode"}, kInterpolation{"interpolation"}, kAxis{"axis"};
+constexpr ParamKey<bool> kNormalize{"normalize"};
 
 /// One fractal kind (or a single octave) with a fixed spec, scaled and offset on the way out.
 class FractalNode final : public FieldNode {
@@ -111,18 +114,20 @@ std::string rangeText(Interval r) {
 
 NodeKind singleNoiseKind(std::string name, std::string doc, std::string range,
                          std::vector<ParamSpec> extra, std::function<Basis(const ParamValues&)> basis) {
+  const SpecGroups groups = {latticeGroup(4.0)};
   NodeKind k;
   k.name = std::move(name);
   k.doc = std::move(doc);
   k.range = std::move(range);
-  k.params = std::move(extra);
-  for (auto& p : latticeParams(4.0)) k.params.push_back(p);
-  k.params.push_back(choiceParam("mode", "signed", {"signed", "unsigned", "abs"},
+  k.params = concatParams({std::move(extra), groups.params()});
+  k.params.push_back(choiceParam(kMode, "signed", {"signed", "unsigned", "abs"},
                                  "signed: raw noise; unsigned: (noise + 1) / 2; abs: |noise|"));
-  k.factory = [basis](const ParamValues& v, const BuildContext& ctx) {
-    const Basis b = basis(v);
-    FractalSpec s = readSpec(v, ctx, &b);
-    const std::string& mode = v.string("mode");
+  k.factory = [basis, groups](const ParamValues& v, const BuildContext& ctx) {
+    FractalSpec single;
+    single.basis = basis(v);
+    single.octaves = 1;
+    FractalSpec s = readSpec(groups, v, ctx, single);
+    const std::string& mode = v.get(kMode);
     s.shape = mode == "abs" ? BasisShape::kAbs : BasisShape::kSigned;
     return std::make_unique<FractalNode>(FractalKind::kFbm, s, mode == "unsigned" ? 0.5 : 1.0,
                                          mode == "unsigned" ? 0.5 : 0.0);
@@ -131,23 +136,22 @@ NodeKind singleNoiseKind(std::string name, std::string doc, std::string range,
 }
 
 NodeKind fbmKind(bool turbulence) {
+  SpecGroups groups = {basisGroup()};
+  if (!turbulence) groups.add(shapeGroup());  // turbulence is |n| by definition
+  groups.add(latticeGroup(4.0)).add(octavesGroup(4, 0)).add(fbmGainGroup()).add(fbmHGroup());
   NodeKind k;
   k.name = turbulence ? "turbulence" : "fbm";
   k.doc = turbulence ? "Turbulence: sum of w_i |basis(p * frequency * lacunarity^i)|, w_i = gain^i (or lacunarity^(-H i))."
                      : "fBm: sum of w_i basis(p * frequency * lacunarity^i), w_i = gain^i (or lacunarity^(-H i)).";
   k.range = turbulence ? "[0, B sum(w_i)], B the basis bound (perlin 1.0364); normalize: [0, B]"
                        : "[-B sum(w_i), B sum(w_i)], B the basis bound; normalize: [-B, B]";
-  k.params = sumParams(4.0, 4);
-  if (!turbulence) k.params.insert(k.params.begin() + 1, shapeParam());
-  k.params.push_back(optionalParam(hParam(1.0)));
-  k.params.back().doc = "instead of gain: octave i has amplitude lacunarity^(-H i)";
-  k.params.push_back(boolParam("normalize", false, "divide by sum(w_i), keeping the basis range"));
-  k.factory = [turbulence](const ParamValues& v, const BuildContext& ctx) {
-    FractalSpec s = readSpec(v, ctx);
+  k.params = groups.params();
+  k.params.push_back(boolParam(kNormalize, false, "divide by sum(w_i), keeping the basis range"));
+  k.factory = [turbulence, groups](const ParamValues& v, const BuildContext& ctx) {
+    FractalSpec s = readSpec(groups, v, ctx);
     if (turbulence) s.shape = BasisShape::kAbs;
-    s.useH = v.has("H");
     double scale = 1.0;
-    if (v.boolean("normalize")) {
+    if (v.get(kNormalize)) {
       FractalSpec unit = s;
       unit.shape = BasisShape::kAbs;
       const Interval r = fractalRange(FractalKind::kFbm, unit);
@@ -159,29 +163,42 @@ NodeKind fbmKind(bool turbulence) {
   return k;
 }
 
-NodeKind multifractalKind(const char* name, FractalKind kind, const char* doc, double defH,
-                          double defOffset, bool withGain, double defGain, bool withShape) {
+/// One of Musgrave's multifractal kinds: its defaults, named where the kind is registered.
+struct Multifractal {
+  Multifractal(const char* name, FractalKind kind, const char* doc) : name(name), kind(kind), doc(doc) {}
+  Multifractal& withH(double h) { return H = h, *this; }
+  Multifractal& withOffset(double o) { return offset = o, *this; }
+  /// Hybrid and ridged weight each octave by the previous ones through a gain.
+  Multifractal& withGain(double g) { return gain = g, hasGain = true, *this; }
+  /// Ridged folds its octaves itself: no basis_mode.
+  Multifractal& withoutShape() { return hasShape = false, *this; }
+
+  const char* name;
+  FractalKind kind;
+  const char* doc;
+  double H = 1.0, offset = 1.0, gain = 1.0;
+  bool hasGain = false, hasShape = true;
+};
+
+NodeKind multifractalKind(const Multifractal& m) {
+  SpecGroups groups = {basisGroup()};
+  if (m.hasShape) groups.add(shapeGroup());
+  groups.add(latticeGroup(4.0)).add(octavesGroup(6, 1)).add(musgraveGroup(m.H, m.offset));
+  if (m.hasGain) groups.add(musgraveGainGroup(m.gain));
   NodeKind k;
-  k.name = name;
-  k.doc = doc;
+  k.name = m.name;
+  k.doc = m.doc;
   // The default-parameter range, as interval arithmetic gives it; `vdbake list` shows it.
   FractalSpec def;
-  def.H = defH;
-  def.offset = defOffset;
-  def.gain = defGain;
+  def.H = m.H;
+  def.offset = m.offset;
+  def.gain = m.gain;
   def.octaves = 6;
   k.range = "grows with octaves (unbounded in principle); e.g. perlin, 6 octaves, defaults: " +
-            rangeText(fractalRange(kind, def)) + "; clamp with expr if needed";
-  k.params = {basisParam()};
-  if (withShape) k.params.push_back(shapeParam());
-  for (auto& p : latticeParams(4.0)) k.params.push_back(p);
-  k.params.push_back(octavesParam(6, 1));
-  k.params.push_back(lacunarityParam());
-  k.params.push_back(hParam(defH));
-  k.params.push_back(offsetParam(defOffset));
-  if (withGain) k.params.push_back(floatParam("gain", defGain, 0.0, 10.0, "Musgrave's gain: how strongly a rough octave roughens the next"));
-  k.factory = [kind](const ParamValues& v, const BuildContext& ctx) {
-    return std::make_unique<FractalNode>(kind, readSpec(v, ctx));
+            rangeText(fractalRange(m.kind, def)) + "; clamp with expr if needed";
+  k.params = groups.params();
+  k.factory = [kind = m.kind, groups](const ParamValues& v, const BuildContext& ctx) {
+    return std::make_unique<FractalNode>(kind, readSpec(groups, v, ctx));
   };
   return k;
 }
@@ -192,9 +209,9 @@ void registerNoiseKinds(std::vector<NodeKind>& kinds) {
   kinds.push_back(singleNoiseKind(
       "value_noise", "Value noise: hashed lattice values, nearest (cell), trilinear or tricubic.",
       "signed: [-1, 1] (cell, linear), [-1.953125, 1.953125] (cubic overshoot)",
-      {choiceParam("interpolation", "linear", {"cell", "linear", "cubic"}, "cell: nearest lattice value; linear; cubic")},
+      {choiceParam(kInterpolation, "linear", {"cell", "linear", "cubic"}, "cell: nearest lattice value; linear; cubic")},
       [](const ParamValues& v) {
-        const std::string& i = v.string("interpolation");
+        const std::string& i = v.get(kInterpolation);
         return i == "cell" ? Basis::kValueCell : i == "cubic" ? Basis::kValueCubic : Basis::kValueLinear;
       }));
   kinds.push_back(singleNoiseKind("perlin", "Perlin gradient noise (12 edge gradients, quintic fade).",
@@ -205,31 +222,39 @@ void registerNoiseKinds(std::vector<NodeKind>& kinds) {
                                   [](const ParamValues&) { return Basis::kSimplex; }));
   kinds.push_back(fbmKind(false));
   kinds.push_back(fbmKind(true));
-  kinds.push_back(multifractalKind("multifractal", FractalKind::kMultifractal,
-                                   "Musgrave's multiplicative multifractal: product of (offset + w_i basis_i).",
-                                   1.0, 1.0, false, 1.0, true));
-  kinds.push_back(multifractalKind("hetero_terrain", FractalKind::kHeteroTerrain,
-                                   "Heterogeneous terrain: each octave scaled by the value so far (smooth lows, rough highs).",
-                                   1.0, 0.5, false, 1.0, true));
-  kinds.push_back(multifractalKind("hybrid_multifractal", FractalKind::kHybrid,
-                                   "Hybrid multifractal: additive octaves weighted by the previous ones (alpine hills; with basis_mode ridge: ridges).",
-                                   0.25, 0.7, true, 1.0, true));
-  kinds.push_back(multifractalKind("ridged_multifractal", FractalKind::kRidged,
-                                   "Ridged multifractal: octaves of (offset - |n|)^2 weighted by the previous octave.",
-                                   1.0, 1.0, true, 2.0, false));
+  kinds.push_back(multifractalKind(Multifractal(
+      "multifractal", FractalKind::kMultifractal,
+      "Musgrave's multiplicative multifractal: product of (offset + w_i basis_i).")));
+  kinds.push_back(multifractalKind(
+      Multifractal("hetero_terrain", FractalKind::kHeteroTerrain,
+                   "Heterogeneous terrain: each octave scaled by the value so far (smooth lows, rough highs).")
+          .withOffset(0.5)));
+  kinds.push_back(multifractalKind(
+      Multifractal("hybrid_multifractal", FractalKind::kHybrid,
+                   "Hybrid multifractal: additive octaves weighted by the previous ones (alpine hills; with basis_mode ridge: ridges).")
+          .withH(0.25)
+          .withOffset(0.7)
+          .withGain(1.0)));
+  kinds.push_back(multifractalKind(
+      Multifractal("ridged_multifractal", FractalKind::kRidged,
+                   "Ridged multifractal: octaves of (offset - |n|)^2 weighted by the previous octave.")
+          .withGain(2.0)
+          .withoutShape()));
   {
     NodeKind k;
     k.name = "marble";
     k.doc = "Marble: (1 + sin(k1 * x + turbulence(k2 * p) / w)) / 2 (k2 is `frequency`).";
     k.range = "[0, 1]";
-    k.params = sumParams(4.0, 6);
-    k.params.push_back(choiceParam("axis", "x", {"x", "y", "z"}, "axis the veins run across"));
-    k.params.push_back(floatParam("k1", 8.0, -1e12, 1e12, "stripe frequency (radians per world unit)"));
-    k.params.push_back(floatParam("w", 0.2, 1e-9, 1e12, "turbulence divisor: smaller, wilder veins"));
-    k.factory = [](const ParamValues& v, const BuildContext& ctx) {
-      FractalSpec s = readSpec(v, ctx);
+    const SpecGroups groups = sumGroups(4.0, 6);
+    static constexpr ParamKey<double> kK1{"k1"}, kW{"w"};
+    k.params = groups.params();
+    k.params.push_back(choiceParam(kAxis, "x", {"x", "y", "z"}, "axis the veins run across"));
+    k.params.push_back(softRange(floatParam(kK1, 8.0, -1e12, 1e12, "stripe frequency (radians per world unit)"), 0, 32));
+    k.params.push_back(softRange(floatParam(kW, 0.2, 1e-9, 1e12, "turbulence divisor: smaller, wilder veins"), 0.02, 2));
+    k.factory = [groups](const ParamValues& v, const BuildContext& ctx) {
+      FractalSpec s = readSpec(groups, v, ctx);
       s.shape = BasisShape::kAbs;
-      return std::make_unique<MarbleNode>(s, axisIndex(v.string("axis")), v.number("k1"), v.number("w"));
+      return std::make_unique<MarbleNode>(s, axisIndex(v.get(kAxis)), v.get(kK1), v.get(kW));
     };
     kinds.push_back(std::move(k));
   }
@@ -238,14 +263,17 @@ void registerNoiseKinds(std::vector<NodeKind>& kinds) {
     k.name = "wood";
     k.doc = "Wood: (1 + sin(ring_frequency * sqrt(u^2 + v^2) + amplitude * fBm(p))) / 2, rings around an axis.";
     k.range = "[0, 1]";
-    k.params = sumParams(2.0, 4);
-    k.params.push_back(choiceParam("axis", "z", {"x", "y", "z"}, "axis of the trunk"));
-    k.params.push_back(vec3Param("center", {0, 0, 0}, -1e15, 1e15, "a point on the trunk axis"));
-    k.params.push_back(floatParam("ring_frequency", 60.0, -1e12, 1e12, "radians per world unit of radius"));
-    k.params.push_back(floatParam("amplitude", 1.0, -1e12, 1e12, "weight of the fBm distortion (radians)"));
-    k.factory = [](const ParamValues& v, const BuildContext& ctx) {
-      return std::make_unique<WoodNode>(readSpec(v, ctx), axisIndex(v.string("axis")), v.vec3("center"),
-                                        v.number("ring_frequency"), v.number("amplitude"));
+    const SpecGroups groups = sumGroups(2.0, 4);
+    static constexpr ParamKey<Vec3> kCenter{"center"};
+    static constexpr ParamKey<double> kRingFrequency{"ring_frequency"}, kAmplitude{"amplitude"};
+    k.params = groups.params();
+    k.params.push_back(choiceParam(kAxis, "z", {"x", "y", "z"}, "axis of the trunk"));
+    k.params.push_back(softRange(vec3Param(kCenter, {0, 0, 0}, -1e15, 1e15, "a point on the trunk axis"), -1, 1));
+    k.params.push_back(softRange(floatParam(kRingFrequency, 60.0, -1e12, 1e12, "radians per world unit of radius"), 0, 200));
+    k.params.push_back(softRange(floatParam(kAmplitude, 1.0, -1e12, 1e12, "weight of the fBm distortion (radians)"), 0, 10));
+    k.factory = [groups](const ParamValues& v, const BuildContext& ctx) {
+      return std::make_unique<WoodNode>(readSpec(groups, v, ctx), axisIndex(v.get(kAxis)), v.get(kCenter),
+                                        v.get(kRingFrequency), v.get(kAmplitude));
     };
     kinds.push_back(std::move(k));
   }

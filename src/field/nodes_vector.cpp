@@ -5,22 +5,22 @@
 #include <cmath>
 
 #include "field/fractal.h"
-#include "field/fractal_params.h"
+#include "field/param_groups.h"
+#include "field/octave_schedule.h"
 #include "field/param_builders.h"
 #include "field/registry.h"
 
 namespace vdbake::field {
 namespace {
 
-/// Largest |d fBm / d axis| in world units: sum over octaves of weight x Lipschitz x frequency.
+/// Largest |d fBm / d axis| in world units: sum over the octaves evaluateFbmGradient sums of
+/// weight x Lipschitz x the octave's frequency along the axis.
 double gradientBound(const FractalSpec& s, int axis) {
-  const double lipschitz = usesEvolve(s) ? noise::basisLipschitz(s.basis == noise::Basis::kSimplex ? noise::Basis4::kSimplex
-                                                                                                    : noise::Basis4::kPerlin)
-                                         : noise::basisLipschitz(s.basis);
-  const int count = static_cast<int>(std::ceil(s.octaves));
+  const double lipschitz = usesEvolve(s) ? noise::basisLipschitz(evolvingBasis(s.basis)) : noise::basisLipschitz(s.basis);
+  const OctaveSchedule octaves(s);
   double sum = 0;
-  for (int o = 0; o < count; ++o)
-    sum += std::pow(s.gain, o) * lipschitz * s.frequency[axis] * std::pow(s.lacunarity, o);
+  for (int o = 0; o < octaves.count(); ++o)
+    sum += octaves.fbmWeight(o) * lipschitz * std::fabs(octaves.transform(o, 0).scale[axis]);
   return sum;
 }
 
@@ -81,26 +81,28 @@ class CurlNode final : public FieldNode {
   double mAmplitude;
 };
 
-std::vector<ParamSpec> vectorParams() {
-  std::vector<ParamSpec> p = {
-      choiceParam("basis", "perlin", {"perlin", "simplex", "value_linear", "value_cubic"},
-                  "noise with an analytic gradient"),
-      choiceParam("component", "x", {"x", "y", "z"}, "which component this field is")};
-  std::vector<ParamSpec> sum = sumParams(2.0, 3);
-  p.insert(p.end(), sum.begin() + 1, sum.end());  // the basis is restricted above
-  p.push_back(floatParam("amplitude", 1.0, -1e12, 1e12, "scale of the output"));
-  return p;
+constexpr ParamKey<std::string> kComponent{"component"};
+constexpr ParamKey<double> kAmplitude{"amplitude"};
+
+/// The fBm sum with the bases that have an analytic gradient.
+SpecGroups vectorGroups() {
+  return {basisGroup({"perlin", "simplex", "value_linear", "value_cubic"}, "noise with an analytic gradient"),
+          latticeGroup(2.0), octavesGroup(3, 0), fbmGainGroup()};
 }
 
 template <typename NodeT>
 NodeKind vectorKind(const char* name, const char* doc, const char* range) {
+  const SpecGroups groups = vectorGroups();
   NodeKind k;
   k.name = name;
   k.doc = doc;
   k.range = range;
-  k.params = vectorParams();
-  k.factory = [](const ParamValues& v, const BuildContext& ctx) -> FieldNodePtr {
-    return std::make_unique<NodeT>(readSpec(v, ctx), axisIndex(v.string("component")), v.number("amplitude"));
+  std::vector<ParamSpec> sum = groups.params();
+  k.params = {sum.front(), choiceParam(kComponent, "x", {"x", "y", "z"}, "which component this field is")};
+  k.params.insert(k.params.end(), sum.begin() + 1, sum.end());
+  k.params.push_back(softRange(floatParam(kAmplitude, 1.0, -1e12, 1e12, "scale of the output"), 0, 2));
+  k.factory = [groups](const ParamValues& v, const BuildContext& ctx) -> FieldNodePtr {
+    return std::make_unique<NodeT>(readSpec(groups, v, ctx), axisIndex(v.get(kComponent)), v.get(kAmplitude));
   };
   return k;
 }

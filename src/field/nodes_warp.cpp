@@ -8,6 +8,7 @@
 
 #include "field/fractal.h"
 #include "field/param_builders.h"
+#include "field/param_groups.h"
 #include "field/program.h"
 #include "field/registry.h"
 #include "recipe/suggest.h"
@@ -109,29 +110,15 @@ void registerWarpKinds(std::vector<NodeKind>& kinds) {
           "or the fields vector_x, vector_y, vector_z.";
   k.range = "the range of `source`";
   k.params.push_back(requiredStringParam("source", "the field to distort (may itself be a warp)"));
-  k.params.push_back(floatParam("amplitude", 0.1, -1e7, 1e7, "displacement scale in world units"));
-  for (const char* axis : {"vector_x", "vector_y", "vector_z"}) {
-    ParamSpec c;
-    c.name = axis;
-    c.type = ParamType::kString;
-    c.optional = true;
-    c.doc = "a field giving this displacement component (all three, or none for fBm)";
-    k.params.push_back(c);
-  }
-  k.params.push_back(choiceParam("basis", "perlin", fractalBasisNames(), "basis of the fBm displacement"));
-  k.params.push_back(vec3Param("frequency", {2, 2, 2}, 0.0, 1e12, "fBm displacement frequency"));
-  k.params.push_back(floatParam("octaves", 4, 0, kMaxOctaves, "fBm displacement octaves"));
-  k.params.push_back(floatParam("lacunarity", 2.0, 1.0, 16.0, "fBm displacement lacunarity"));
-  k.params.push_back(floatParam("gain", 0.5, 0.0, 2.0, "fBm displacement gain"));
-  k.params.push_back(intParam("seed", 0, 0, 4294967295, "added to the recipe seed"));
-  k.factory = [](const ParamValues& v, const BuildContext& ctx) -> FieldNodePtr {
-    FractalSpec s;
-    parseFractalBasis(v.string("basis"), &s);
-    s.frequency = v.vec3("frequency");
-    s.octaves = v.number("octaves");
-    s.lacunarity = v.number("lacunarity");
-    s.gain = v.number("gain");
-    s.seed = ctx.recipeSeed + static_cast<uint32_t>(v.integer("seed"));
+  k.params.push_back(softRange(floatParam("amplitude", 0.1, -1e7, 1e7, "displacement scale in world units"), 0, 1));
+  for (const char* axis : {"vector_x", "vector_y", "vector_z"})
+    k.params.push_back(optionalParam(stringParam(axis, "a field giving this displacement component (all three, or none for fBm)")));
+  // The built-in displacement is an fBm sum like any other, declared by the same groups.
+  SpecGroups displacement = {basisGroup(fractalBasisNames(), "basis of the fBm displacement"), latticeGroup(2.0),
+                             octavesGroup(4, 0), fbmGainGroup()};
+  for (const auto& p : displacement.params()) k.params.push_back(p);
+  k.factory = [displacement](const ParamValues& v, const BuildContext& ctx) -> FieldNodePtr {
+    const FractalSpec s = readSpec(displacement, v, ctx);
     std::vector<int> vector;
     const int given = v.has("vector_x") + v.has("vector_y") + v.has("vector_z");
     if (given != 0 && given != 3)

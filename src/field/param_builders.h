@@ -67,6 +67,13 @@ inline ParamSpec requiredStringParam(std::string name, std::string doc) {
   return p;
 }
 
+/// `p` with the range a user interface should offer (within p's min and max).
+inline ParamSpec softRange(ParamSpec p, double softMin, double softMax) {
+  p.softMin = softMin;
+  p.softMax = softMax;
+  return p;
+}
+
 /// A parameter with no default: present only when the recipe sets it.
 inline ParamSpec optionalParam(ParamSpec p) {
   p.optional = true;
