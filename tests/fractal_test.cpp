@@ -8,6 +8,8 @@
 
 #include "field/blackbody.h"
 #include "field/fractal.h"
+#include "field/octave_schedule.h"
+#include "field/registry.h"
 #include "recipe/recipe.h"
 
 namespace vdbake::field {
@@ -70,6 +72,61 @@ TEST(Fractal, FbmIsTheWeightedOctaveSumWithFractionalLastOctave) {
   const auto v = run(FractalKind::kFbm, s, p);
   for (size_t i = 0; i < kBlockSize; ++i)
     ASSERT_NEAR(v[i], n[0][i] + 0.6 * n[1][i] + 0.36 * n[2][i] + 0.25 * 0.216 * n[3][i], 1e-12);
+}
+
+TEST(OctaveSchedule, CountFadeAndWeights) {
+  FractalSpec s;
+  s.octaves = 3.25;
+  s.gain = 0.6;
+  s.lacunarity = 2.5;
+  s.H = 0.5;
+  const OctaveSchedule a(s);
+  EXPECT_EQ(a.count(), 4);
+  EXPECT_EQ(a.whole(), 3);
+  EXPECT_DOUBLE_EQ(a.fraction(), 0.25);
+  EXPECT_EQ(a.fade(2), 1.0);
+  EXPECT_EQ(a.fade(3), 0.25);
+  EXPECT_DOUBLE_EQ(a.fbmWeight(2), 0.36);
+  EXPECT_DOUBLE_EQ(a.fbmWeight(3), 0.25 * 0.216);  // the faded octave's weight carries the fade
+  EXPECT_EQ(a.spectralWeight(0), 1.0);
+  EXPECT_DOUBLE_EQ(a.spectralWeight(3), std::pow(2.5, -1.5));  // unfaded, lacunarity^(-H o)
+  s.useH = true;
+  EXPECT_DOUBLE_EQ(OctaveSchedule(s).fbmWeight(2), std::pow(2.5, -1.0));  // H replaces gain
+  s.octaves = 3;
+  EXPECT_EQ(OctaveSchedule(s).count(), 3);  // whole octaves: no faded one
+  s.octaves = 0;
+  EXPECT_EQ(OctaveSchedule(s).count(), 0);
+  // The transforms scale by lacunarity^o and reseed per octave.
+  const OctaveSchedule b(s);
+  EXPECT_DOUBLE_EQ(b.transform(2, 0).scale[0], s.frequency[0] * 6.25);
+  EXPECT_NE(b.transform(1, 0).seed, b.transform(0, 0).seed);
+}
+
+TEST(OctaveSchedule, GradientBoundHoldsWithFractionalOctavesAndSteepGain) {
+  // The bound sums the same faded weights the gradient does; with gain 1.5 the finest octave
+  // dominates, so a bound that dropped or mis-weighted an octave would fail here.
+  const NodeKind* k = findKind("noise_gradient");
+  ParamValues v;
+  for (const auto& p : k->params)
+    if (!p.optional) v.set(p.name, p.defaultValue);
+  v.set("octaves", 2.5);
+  v.set("gain", 1.5);
+  const FieldNodePtr node = k->factory(v, BuildContext());
+  BoundsContext box{{-1, -1, -1}, {1, 1, 1}};
+  const Interval r = node->bounds(box);
+  std::vector<double> out(kBlockSize);
+  for (uint64_t seed = 0; seed < 8; ++seed) {
+    const BlockPositions p = randomBlock(1, 100 + seed);
+    node->evaluate(BlockContext(p, nullptr), out.data());
+    for (double g : out) {
+      ASSERT_GE(g, r.lo);
+      ASSERT_LE(g, r.hi);
+    }
+  }
+  // 2.5 octaves weigh 1 + 1.5 * 2 + 0.5 * 2.25 * 4 (weight times frequency ratio): tighter
+  // than the ceil(octaves) sum 1 + 3 + 9 the schedule replaced.
+  v.set("octaves", 3.0);
+  EXPECT_LT(r.hi, k->factory(v, BuildContext())->bounds(box).hi);
 }
 
 TEST(Fractal, FbmFromHEqualsGainOfLacunarityToMinusH) {

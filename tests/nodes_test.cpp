@@ -191,5 +191,66 @@ TEST(Nodes, ValueNoiseInterpolations) {
   }
 }
 
+TEST(Nodes, WorleyFractalFadesAFractionalOctaveIn) {
+  const BlockPositions p = randomBlock(0.3, 0.8, 11);
+  const auto whole2 = run(*makeNode("worley_fractal", {{"octaves", 2.0}, {"gain", 1.5}}), p);
+  const auto whole3 = run(*makeNode("worley_fractal", {{"octaves", 3.0}, {"gain", 1.5}}), p);
+  const auto half = run(*makeNode("worley_fractal", {{"octaves", 2.5}, {"gain", 1.5}}), p);
+  const auto justAbove = run(*makeNode("worley_fractal", {{"octaves", 2.0 + 1e-9}, {"gain", 1.5}}), p);
+  for (size_t i = 0; i < kBlockSize; ++i) {
+    // Octave 2 enters with half its weight gain^2: halfway between two and three octaves.
+    ASSERT_NEAR(half[i], 0.5 * (whole2[i] + whole3[i]), 1e-12);
+    ASSERT_NEAR(justAbove[i], whole2[i], 1e-8);  // continuous in the octave count
+  }
+  // normalize divides by the faded weights' sum: f1 stays within one layer's range.
+  const auto normalized = run(*makeNode("worley_fractal", {{"octaves", 2.5}, {"gain", 1.5}, {"normalize", true}}), p);
+  for (double v : normalized) {
+    ASSERT_GE(v, 0.0);
+    ASSERT_LE(v, 1.7321);
+  }
+}
+
+TEST(Registry, GroupParametersHaveSoftRangesInsideTheirRanges) {
+  for (const auto& k : registry())
+    for (const auto& p : k.params) {
+      if (!p.hasSoftRange()) continue;
+      EXPECT_GE(p.softMin, p.min) << k.name << "." << p.name;
+      EXPECT_LE(p.softMax, p.max) << k.name << "." << p.name;
+    }
+  const ParamSpec* frequency = findKind("fbm")->findParam("frequency");
+  EXPECT_EQ(frequency->softMin, 0.1);
+  EXPECT_EQ(frequency->softMax, 32);
+  EXPECT_EQ(findKind("worley_fractal")->findParam("octaves")->softMax, 10);
+}
+
+TEST(Registry, WarpAndWorleyFractalShareTheFractalParameters) {
+  // One declaration: the same range and type wherever the group is used.
+  const ParamSpec* fbmGain = findKind("fbm")->findParam("gain");
+  for (const char* kind : {"warp", "worley_fractal", "marble", "wood"}) {
+    for (const char* name : {"gain", "octaves", "lacunarity", "frequency"}) {
+      const ParamSpec* p = findKind(kind)->findParam(name);
+      ASSERT_NE(p, nullptr) << kind << "." << name;
+      const ParamSpec* ref = findKind("fbm")->findParam(name);
+      EXPECT_EQ(p->type, ref->type) << kind << "." << name;
+      EXPECT_EQ(p->max, ref->max) << kind << "." << name;
+    }
+    EXPECT_EQ(findKind(kind)->findParam("gain")->max, fbmGain->max);
+  }
+}
+
+TEST(Params, AnUndeclaredNameIsAParamErrorNotACrash) {
+  ParamValues v;
+  v.set("octaves", 3.0);
+  EXPECT_EQ(v.number("octaves"), 3.0);
+  try {
+    v.number("octavs");
+    FAIL() << "read an undeclared parameter";
+  } catch (const ParamError& e) {
+    EXPECT_EQ(e.param, "octavs");
+  }
+  EXPECT_THROW(v.string("octaves"), ParamError);  // declared as a number
+  EXPECT_EQ(v.get(ParamKey<double>{"octaves"}), 3.0);
+}
+
 }  // namespace
 }  // namespace vdbake::field

@@ -28,7 +28,12 @@ std::string rangeText(const field::ParamSpec& p) {
   switch (p.type) {
     case field::ParamType::kFloat:
     case field::ParamType::kInt:
-    case field::ParamType::kVec3: return "[" + formatNumber(p.min) + ", " + formatNumber(p.max) + "]";
+    case field::ParamType::kVec3: {
+      std::string s = "[" + formatNumber(p.min) + ", " + formatNumber(p.max) + "]";
+      // The everyday range a slider offers (the Blender add-on's), inside the accepted one.
+      if (p.hasSoftRange()) s += ", soft " + formatNumber(p.softMin) + ".." + formatNumber(p.softMax);
+      return s;
+    }
     case field::ParamType::kChoice: {
       std::string s;
       for (const auto& c : p.choices) s += (s.empty() ? "" : " / ") + c;
