@@ -93,7 +93,7 @@ add_library(vdbake_vdb STATIC
   src/io/png_writer.cpp
   src/io/bake_output.cpp
   src/bake/tradeoff.cpp
-  src/io/plot_png.cpp
+  src/io/plot_svg.cpp
   src/scene/mesh_file.cpp
   src/scene/mesh_obj.cpp
   src/scene/mesh_ply.cpp

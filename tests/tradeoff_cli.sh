@@ -1,6 +1,7 @@
 #!/bin/sh
 # vdbake tradeoff end to end on a small region of marble: the CSV has its header and one row per
-# setting (8 settings, the K-2 reference, the reference; marble has one float grid), and a PNG.
+# setting (8 settings, the K-2 reference, the reference; marble has one float grid), and an SVG plot
+# that --replot redraws from the CSV.
 set -eu
 VDBAKE=$1
 RECIPES=$2
@@ -13,6 +14,15 @@ rows=$(tail -n +2 "$OUT/marble_tradeoff.csv" | wc -l)
 for s in draft preview final preview-double final-double ss2 ss3 bandlimit reference-2 reference-4; do
   grep -q ",$s,density," "$OUT/marble_tradeoff.csv" || { echo "no row $s"; exit 1; }
 done
-[ "$(head -c 4 "$OUT/marble_tradeoff.png" | od -An -tx1 | tr -d ' ')" = "89504e47" ] || { echo "no PNG"; exit 1; }
+grep -q '</svg>' "$OUT/marble_tradeoff.svg" || { echo "no SVG"; exit 1; }
+grep -q '>1  draft<' "$OUT/marble_tradeoff.svg" || { echo "the SVG's legend does not name draft"; exit 1; }
+# --replot redraws the same plot from the CSV, measuring nothing.
+cp "$OUT/marble_tradeoff.svg" "$OUT/first.svg"
+rm "$OUT/marble_tradeoff.svg"
+"$VDBAKE" tradeoff "$RECIPES/marble.toml" --replot -o "$OUT" >/dev/null
+# (The CSV rounds the figures, so positions may move by a rounding; the points and names may not.)
+[ "$(grep -c '<circle' "$OUT/first.svg")" = "$(grep -c '<circle' "$OUT/marble_tradeoff.svg")" ] &&
+  [ "$(grep -o '>[0-9]*  [a-z0-9-]*[^<]*<' "$OUT/first.svg")" = "$(grep -o '>[0-9]*  [a-z0-9-]*[^<]*<' "$OUT/marble_tradeoff.svg")" ] ||
+  { echo "--replot drew another plot"; exit 1; }
 grep -q convergence "$OUT/log"
 echo ok

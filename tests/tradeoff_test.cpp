@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "bake/tradeoff.h"
-#include "io/plot_png.h"
+#include "io/plot_svg.h"
 
 namespace vdbake {
 namespace {
@@ -86,18 +86,68 @@ TEST(Tradeoff, DefaultRegion) {
   EXPECT_EQ(r.hi[2], 39);
 }
 
-TEST(Tradeoff, PlotDrawsEachPointInItsColour) {
-  const std::vector<PlotPoint> pts = {{10, 1e-2}, {100, 1e-3}, {0, 1}};
-  const auto img = renderLogLogPlot(pts, 320, 240);
-  ASSERT_EQ(img.size(), 320u * 240u * 3u);
-  for (size_t i = 0; i < 2; ++i) {
-    const std::string c = plotColor(i);
-    const unsigned r = std::stoul(c.substr(1, 2), nullptr, 16), g = std::stoul(c.substr(3, 2), nullptr, 16),
-                   b = std::stoul(c.substr(5, 2), nullptr, 16);
-    size_t n = 0;
-    for (size_t p = 0; p < img.size(); p += 3) n += img[p] == r && img[p + 1] == g && img[p + 2] == b;
-    EXPECT_GT(n, 20u) << c;
+size_t count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(TradeoffPlot, ParetoFrontKeepsThePointsNothingBeats) {
+  // (time, error): 1 and 3 are beaten by 0 or 2 on both; the zero-error point is not drawable.
+  const std::vector<PlotPoint> pts = {{10, 1e-2, "a"}, {20, 2e-2, "b"}, {100, 1e-3, "c"}, {200, 1e-3, "d"},
+                                      {1000, 1e-4, "e"}, {5000, 0, "reference"}};
+  EXPECT_EQ(paretoFront(pts), (std::vector<size_t>{0, 2, 4}));
+  EXPECT_TRUE(paretoFront({}).empty());
+}
+
+TEST(TradeoffPlot, SvgHasTitlesTicksLegendAndFront) {
+  const std::vector<PlotPoint> pts = {{58, 1.6e-2, "draft"}, {58.1, 5.7e-3, "preview"}, {477, 9.4e-4, "final"},
+                                      {2e4, 1.2e-4, "reference-4"}, {1e5, 0, "reference-6"}};
+  PlotText text;
+  text.title = "marble & co";
+  text.xTitle = "time per voxel (ns)";
+  text.yTitle = "RMSE <density>";
+  const std::string svg = renderLogLogSvg(pts, text);
+  EXPECT_EQ(svg.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  EXPECT_NE(svg.find("marble &amp; co"), std::string::npos);       // escaped
+  EXPECT_NE(svg.find("RMSE &lt;density&gt;"), std::string::npos);
+  EXPECT_NE(svg.find(">time per voxel (ns)<"), std::string::npos);
+  // Decade ticks read as numbers: 10, 100, 1000, 1e4 on x; 1e-4 .. 0.1 on y.
+  for (const char* tick : {">10<", ">100<", ">1000<", ">1e4<", ">1e-4<", ">0.001<", ">0.01<", ">0.1<"})
+    EXPECT_NE(svg.find(tick), std::string::npos) << tick;
+  EXPECT_EQ(svg.find(">e4<"), std::string::npos);
+  // Legend names every setting; the zero-error one is listed as not drawn.
+  for (const char* name : {"1  draft", "2  preview", "3  final", "5  reference-6 (not drawn)", "Pareto front"})
+    EXPECT_NE(svg.find(name), std::string::npos) << name;
+  // Four drawable markers plus five legend circles, each point in its colour.
+  EXPECT_EQ(count(svg, "<circle"), 9u);
+  for (size_t i = 0; i < 4; ++i) EXPECT_GE(count(svg, "fill=\"" + plotColor(i) + "\""), 2u) << i;
+  EXPECT_EQ(count(svg, "<path d=\"M"), 1u);  // the front
+}
+
+TEST(TradeoffPlot, NumbersNeverOverlap) {
+  // Draft and preview sit almost on top of each other (the case the old plot lost a label in).
+  std::vector<PlotPoint> pts;
+  for (int i = 0; i < 9; ++i) pts.push_back({58.0 + 0.1 * i, 1e-2 * (1 + 0.01 * i), "s" + std::to_string(i)});
+  const std::string svg = renderLogLogSvg(pts, PlotText{});
+  // Each placed number is a bold <text> at (x, y); boxes of one glyph-width per digit, 13 px high.
+  struct Box { double x0, y0, x1, y1; };
+  std::vector<Box> boxes;
+  for (size_t at = svg.find("font-weight=\"bold\">"); at != std::string::npos; at = svg.find("font-weight=\"bold\">", at + 1)) {
+    const size_t open = svg.rfind("<text x=\"", at);
+    double x = 0, y = 0;
+    ASSERT_EQ(std::sscanf(svg.c_str() + open, "<text x=\"%lf\" y=\"%lf\"", &x, &y), 2);
+    const size_t close = svg.find('<', at);
+    const double width = 7.2 * static_cast<double>(close - (at + 20));
+    boxes.push_back({x, y + 2.5 - 13, x + width, y + 2.5});
   }
+  ASSERT_GE(boxes.size(), 4u);  // most fit around the cluster
+  for (size_t a = 0; a < boxes.size(); ++a)
+    for (size_t b = a + 1; b < boxes.size(); ++b)
+      EXPECT_FALSE(boxes[a].x0 < boxes[b].x1 && boxes[b].x0 < boxes[a].x1 && boxes[a].y0 < boxes[b].y1 &&
+                   boxes[b].y0 < boxes[a].y1)
+          << a << " " << b;
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 #include "bake/tradeoff.h"
 #include "cli/commands.h"
 #include "io/atomic_file.h"
-#include "io/plot_png.h"
+#include "io/plot_svg.h"
 
 namespace vdbake::cli {
 namespace {
@@ -23,7 +23,47 @@ struct TradeoffArgs {
   std::string region;
   int referenceSamples = 6;
   int threads = 0;
+  bool replot = false;
 };
+
+/// The plot of one grid's rows: error against time, each point named by its setting.
+void writePlot(const std::string& stem, const std::string& recipeName, const std::string& grid,
+               const std::vector<PlotPoint>& points) {
+  PlotText text;
+  text.title = recipeName + ": error against cost of each quality setting (grid " + grid + ")";
+  text.xTitle = "evaluation time per voxel (ns, log scale)";
+  text.yTitle = "RMSE against the reference (" + grid + " units, log scale)";
+  writeLogLogSvg(stem + ".svg", points, text);
+}
+
+/// --replot: the points of an earlier run's CSV (rows with a plot index, in that order).
+int replot(const TradeoffArgs& args) {
+  const Recipe recipe = loadRecipe(args.recipe, args.sets);
+  const std::string stem = args.outDir + "/" + recipe.name + "_tradeoff";
+  std::ifstream csv(stem + ".csv");
+  if (!csv) throw UsageError("--replot: no " + stem + ".csv (run vdbake tradeoff without --replot first)");
+  std::string line, grid;
+  std::getline(csv, line);  // header
+  std::vector<PlotPoint> points;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> cells;
+    size_t start = 0;
+    for (size_t comma; (comma = line.find(',', start)) != std::string::npos; start = comma + 1)
+      cells.push_back(line.substr(start, comma - start));
+    cells.push_back(line.substr(start));
+    if (cells.size() < 8) throw UsageError(stem + ".csv: a row with " + std::to_string(cells.size()) + " columns, expected 12");
+    if (cells[0].empty()) continue;  // not plotted
+    grid = cells[3];
+    try {
+      points.push_back({std::stod(cells[5]), std::stod(cells[7]), cells[2]});
+    } catch (const std::exception&) {
+      throw UsageError(stem + ".csv: ns_per_voxel or rmse is not a number in: " + line);
+    }
+  }
+  writePlot(stem, recipe.name, grid, points);
+  std::printf("wrote %s.svg from %s.csv\n", stem.c_str(), stem.c_str());
+  return kExitOk;
+}
 
 VoxelRange regionOf(const Recipe& recipe, const std::string& arg) {
   if (arg.empty()) {
@@ -82,7 +122,7 @@ int runTradeoff(const TradeoffArgs& args) {
   for (size_t i = 0; i < report.rows.size(); ++i) {
     const TradeoffRow& r = report.rows[i];
     if (r.grid == plotGrid) {
-      points.push_back({r.nsPerVoxel, r.rmse});
+      points.push_back({r.nsPerVoxel, r.rmse, r.setting});
       index[i] = static_cast<int>(points.size());
     }
     const std::string gained = r.thresholded ? std::to_string(r.gained) : "-";
@@ -131,8 +171,8 @@ int runTradeoff(const TradeoffArgs& args) {
     }
     file.commit();
   }
-  writeLogLogPlot(stem + ".png", points);
-  std::printf("wrote %s.csv and %s.png (%s: rmse against ns/voxel, log-log; points numbered as in the # column, "
+  writePlot(stem, recipe.name, plotGrid, points);
+  std::printf("wrote %s.csv and %s.svg (%s: rmse against ns/voxel, log-log; points numbered as in the # column, "
               "the zero-error reference is not drawn)\n",
               stem.c_str(), stem.c_str(), plotGrid.c_str());
   return kExitOk;
@@ -153,7 +193,8 @@ Command addTradeoffCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 8));
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 4096));
-  return {cmd, [args]() { return runTradeoff(*args); }};
+  cmd->add_flag("--replot", args->replot, "Redraw OUTDIR/NAME_tradeoff.svg from the CSV of an earlier run; measures nothing");
+  return {cmd, [args]() { return args->replot ? replot(*args) : runTradeoff(*args); }};
 }
 
 }  // namespace vdbake::cli

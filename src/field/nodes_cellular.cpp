@@ -132,8 +132,8 @@ void registerCellularKinds(std::vector<NodeKind>& kinds) {
     k.name = "worley_fractal";
     k.doc = "fBm of Worley noise: sum of gain^i * worley(p * frequency * lacunarity^i), each octave "
             "shifted and reseeded; a fractional octave count fades the last one in.";
-    k.range = "the worley output range times sum(gain^i) (times 1 with normalize); e.g. euclidean f1, "
-              "jitter 1: [0, 1.7321 * sum(gain^i)]";
+    k.range = "the worley output range times sum(w_i), w_i = gain^i faded like every fractal (times 1 with normalize); e.g. euclidean f1, "
+              "jitter 1: [0, 1.7321 * sum(w_i)]";
     // The octaves are those of every other fractal: fractional, gain in [0, 2].
     const SpecGroups octaves = {placementGroup(4.0), octavesGroup(3, 1), fbmGainGroup()};
     const ParamGroup<WorleyParams> cell = worleyGroup();
