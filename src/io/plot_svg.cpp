@@ -50,6 +50,11 @@ std::string decadeLabel(int e) {
   return "1e" + std::to_string(e);
 }
 
+std::string line(double x1, double y1, double x2, double y2, const char* stroke) {
+  return "<line x1=\"" + num(x1) + "\" y1=\"" + num(y1) + "\" x2=\"" + num(x2) + "\" y2=\"" + num(y2) + "\" stroke=\"" +
+         stroke + "\"/>\n";
+}
+
 struct Rect {
   double x0, y0, x1, y1;
   bool overlaps(const Rect& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
@@ -113,21 +118,15 @@ std::string renderLogLogSvg(const std::vector<PlotPoint>& points, const PlotText
   // Grid: decades solid, 2..9 within them faint; decade labels on both axes.
   svg += "<g stroke-width=\"1\">\n";
   for (int e = static_cast<int>(lx0); e <= static_cast<int>(lx1); ++e) {
-    for (int m = 2; m < 10 && e < static_cast<int>(lx1); ++m) {
-      const double x = px(e + std::log10(m));
-      svg += "<line x1=\"" + num(x) + "\" y1=\"" + num(top) + "\" x2=\"" + num(x) + "\" y2=\"" + num(bottom) + "\" stroke=\"#f0f0f0\"/>\n";
-    }
+    for (int m = 2; m < 10 && e < static_cast<int>(lx1); ++m) svg += line(px(e + std::log10(m)), top, px(e + std::log10(m)), bottom, "#f0f0f0");
     const double x = px(e);
-    svg += "<line x1=\"" + num(x) + "\" y1=\"" + num(top) + "\" x2=\"" + num(x) + "\" y2=\"" + num(bottom) + "\" stroke=\"#d0d0d0\"/>\n";
+    svg += line(x, top, x, bottom, "#d0d0d0");
     svg += "<text x=\"" + num(x) + "\" y=\"" + num(bottom + 18) + "\" text-anchor=\"middle\" stroke=\"none\">" + decadeLabel(e) + "</text>\n";
   }
   for (int e = static_cast<int>(ly0); e <= static_cast<int>(ly1); ++e) {
-    for (int m = 2; m < 10 && e < static_cast<int>(ly1); ++m) {
-      const double y = py(e + std::log10(m));
-      svg += "<line x1=\"" + num(left) + "\" y1=\"" + num(y) + "\" x2=\"" + num(right) + "\" y2=\"" + num(y) + "\" stroke=\"#f0f0f0\"/>\n";
-    }
+    for (int m = 2; m < 10 && e < static_cast<int>(ly1); ++m) svg += line(left, py(e + std::log10(m)), right, py(e + std::log10(m)), "#f0f0f0");
     const double y = py(e);
-    svg += "<line x1=\"" + num(left) + "\" y1=\"" + num(y) + "\" x2=\"" + num(right) + "\" y2=\"" + num(y) + "\" stroke=\"#d0d0d0\"/>\n";
+    svg += line(left, y, right, y, "#d0d0d0");
     svg += "<text x=\"" + num(left - 8) + "\" y=\"" + num(y + 4.5) + "\" text-anchor=\"end\" stroke=\"none\">" + decadeLabel(e) + "</text>\n";
   }
   svg += "</g>\n";
