@@ -312,7 +312,7 @@ if [ "$STATUS" -ne 0 ]; then CASE_ERRORS+=("exit status $STATUS"); fi
 for kind in perlin fbm turbulence marble wood expr constant; do
   printf '%s\n' "$OUT" | grep -qx "$kind" || CASE_ERRORS+=("no line \`$kind\`")
 done
-printf '%s\n' "$OUT" | grep -Eq '^ +octaves +int ' || CASE_ERRORS+=("no octaves parameter listed")
+printf '%s\n' "$OUT" | grep -Eq '^ +octaves +float ' || CASE_ERRORS+=("no octaves parameter listed")
 finish_case list
 
 # A good bake, then failing bakes of the same name into the same directory: the .vdb (and its
