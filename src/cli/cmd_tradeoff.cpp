@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -11,6 +12,8 @@
 #include "bake/tradeoff.h"
 #include "cli/commands.h"
 #include "io/atomic_file.h"
+#include "io/checked_streambuf.h"
+#include "io/output_set.h"
 #include "io/plot_svg.h"
 
 namespace vdbake::cli {
@@ -27,13 +30,13 @@ struct TradeoffArgs {
 };
 
 /// The plot of one grid's rows: error against time, each point named by its setting.
-void writePlot(const std::string& stem, const std::string& recipeName, const std::string& grid,
+void writePlot(AtomicFile& file, const std::string& recipeName, const std::string& grid,
                const std::vector<PlotPoint>& points) {
   PlotText text;
   text.title = recipeName + ": error against cost of each quality setting (grid " + grid + ")";
   text.xTitle = "evaluation time per voxel (ns, log scale)";
   text.yTitle = "RMSE against the reference (" + grid + " units, log scale)";
-  writeLogLogSvg(stem + ".svg", points, text);
+  writeLogLogSvg(file, points, text);
 }
 
 /// --replot: the points of an earlier run's CSV (rows with a plot index, in that order).
@@ -60,7 +63,9 @@ int replot(const TradeoffArgs& args) {
       throw UsageError(stem + ".csv: ns_per_voxel or rmse is not a number in: " + line);
     }
   }
-  writePlot(stem, recipe.name, grid, points);
+  OutputSet set;
+  writePlot(set.add(stem + ".svg"), recipe.name, grid, points);
+  set.commitAll();
   std::printf("wrote %s.svg from %s.csv\n", stem.c_str(), stem.c_str());
   return kExitOk;
 }
@@ -151,27 +156,27 @@ int runTradeoff(const TradeoffArgs& args) {
   makeDirectories(args.outDir);
   const std::string stem = args.outDir + "/" + recipe.name + "_tradeoff";
   {
-    AtomicFile file(stem + ".csv");
-    {
-      std::ofstream csv(file.tempPath());
-      csv << "plot_index,plot_color,setting,grid,seconds,ns_per_voxel,speedup,rmse,max_abs,psnr_db,gained,lost\n";
-      char buf[512];
-      for (size_t i = 0; i < report.rows.size(); ++i) {
-        const TradeoffRow& r = report.rows[i];
-        std::snprintf(buf, sizeof buf, "%s,%s,%s,%s,%.6f,%.3f,%.4f,%.6e,%.6e,%s,%s,%s\n",
-                      index[i] ? std::to_string(index[i]).c_str() : "",
-                      index[i] ? plotColor(static_cast<size_t>(index[i] - 1)).c_str() : "", r.setting.c_str(),
-                      r.grid.c_str(), r.seconds, r.nsPerVoxel, r.speedup, r.rmse, r.maxAbs, fmtPsnr(r.psnr).c_str(),
-                      r.thresholded ? std::to_string(r.gained).c_str() : "",
-                      r.thresholded ? std::to_string(r.lost).c_str() : "");
-        csv << buf;
-      }
-      csv.flush();
-      if (!csv) throw std::runtime_error("cannot write " + stem + ".csv");
+    // The CSV and the plot are replaced together (one checked write layer, one set).
+    OutputSet set;
+    AtomicFile& file = set.add(stem + ".csv");
+    CheckedStreamBuf buf(file.open());
+    std::ostream csv(&buf);
+    csv << "plot_index,plot_color,setting,grid,seconds,ns_per_voxel,speedup,rmse,max_abs,psnr_db,gained,lost\n";
+    char line[512];
+    for (size_t i = 0; i < report.rows.size(); ++i) {
+      const TradeoffRow& r = report.rows[i];
+      std::snprintf(line, sizeof line, "%s,%s,%s,%s,%.6f,%.3f,%.4f,%.6e,%.6e,%s,%s,%s\n",
+                    index[i] ? std::to_string(index[i]).c_str() : "",
+                    index[i] ? plotColor(static_cast<size_t>(index[i] - 1)).c_str() : "", r.setting.c_str(),
+                    r.grid.c_str(), r.seconds, r.nsPerVoxel, r.speedup, r.rmse, r.maxAbs, fmtPsnr(r.psnr).c_str(),
+                    r.thresholded ? std::to_string(r.gained).c_str() : "",
+                    r.thresholded ? std::to_string(r.lost).c_str() : "");
+      csv << line;
     }
-    file.commit();
+    if (!csv) file.fail("write failed");
+    writePlot(set.add(stem + ".svg"), recipe.name, plotGrid, points);
+    set.commitAll();
   }
-  writePlot(stem, recipe.name, plotGrid, points);
   std::printf("wrote %s.csv and %s.svg (%s: rmse against ns/voxel, log-log; points numbered as in the # column, "
               "the zero-error reference is not drawn)\n",
               stem.c_str(), stem.c_str(), plotGrid.c_str());

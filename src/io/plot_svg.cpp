@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <ostream>
 #include <stdexcept>
 
 #include "io/atomic_file.h"
+#include "io/checked_streambuf.h"
 
 namespace vdbake {
 namespace {
@@ -201,15 +202,12 @@ std::string renderLogLogSvg(const std::vector<PlotPoint>& points, const PlotText
   return svg;
 }
 
-void writeLogLogSvg(const std::string& path, const std::vector<PlotPoint>& points, const PlotText& text) {
-  AtomicFile file(path);
-  {
-    std::ofstream out(file.tempPath(), std::ios::binary);
-    out << renderLogLogSvg(points, text);
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + path);
-  }
-  file.commit();
+void writeLogLogSvg(AtomicFile& out, const std::vector<PlotPoint>& points, const PlotText& text) {
+  CheckedStreamBuf buf(out.open());
+  std::ostream svg(&buf);
+  svg << renderLogLogSvg(points, text);
+  svg.flush();
+  if (!svg) out.fail("write failed");
 }
 
 }  // namespace vdbake

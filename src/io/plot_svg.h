@@ -9,6 +9,8 @@
 
 namespace vdbake {
 
+class AtomicFile;
+
 struct PlotPoint {
   double x = 0;       ///< must be > 0 to be drawn (log scale)
   double y = 0;       ///< must be > 0 to be drawn (log scale)
@@ -34,7 +36,8 @@ std::vector<size_t> paretoFront(const std::vector<PlotPoint>& points);
 std::string renderLogLogSvg(const std::vector<PlotPoint>& points, const PlotText& text, int width = 760,
                             int height = 480);
 
-/// renderLogLogSvg written through AtomicFile. Throws std::runtime_error on failure.
-void writeLogLogSvg(const std::string& path, const std::vector<PlotPoint>& points, const PlotText& text);
+/// renderLogLogSvg into a staged file (part of an OutputSet) through its checked writer; the
+/// caller commits. Throws std::runtime_error naming the file on failure.
+void writeLogLogSvg(AtomicFile& out, const std::vector<PlotPoint>& points, const PlotText& text);
 
 }  // namespace vdbake
