@@ -52,7 +52,9 @@ add_library(vdbake_core STATIC
   src/field/expr_bounds.cpp
   src/field/nodes_noise.cpp
   src/field/fractal.cpp
-  src/field/fractal_params.cpp
+  src/field/fractal_bounds.cpp
+  src/field/octave_schedule.cpp
+  src/field/param_groups.cpp
   src/field/nodes_vector.cpp
   src/field/nodes_shape.cpp
   src/field/nodes_warp.cpp
@@ -100,7 +102,7 @@ add_library(vdbake_vdb STATIC
   src/io/png_writer.cpp
   src/io/bake_output.cpp
   src/bake/tradeoff.cpp
-  src/io/plot_png.cpp
+  src/io/plot_svg.cpp
   src/scene/mesh_file.cpp
   src/scene/mesh_obj.cpp
   src/scene/mesh_ply.cpp
