@@ -18,9 +18,14 @@ void writeParamValue(json::Writer& w, const ParamValue& value) {
 }
 
 void sliderRange(const ParamSpec& spec, double* lo, double* hi) {
-  // Declarations have no soft range yet; their limits (often +-1e300, "any finite number") are
-  // what a slider would otherwise get, and a slider over 1e300 cannot be dragged. Clamp to a
-  // span a user drags through; typing a value outside it still works (Blender's soft limits).
+  if (spec.hasSoftRange()) {  // the declaration's own slider range (params.h)
+    *lo = spec.softMin;
+    *hi = spec.softMax;
+    return;
+  }
+  // Without one, the validation limits (often +-1e300, "any finite number") are what a slider
+  // would get, and a slider over 1e300 cannot be dragged. Clamp to a span a user drags through;
+  // typing a value outside it still works (Blender's soft limits).
   constexpr double kSliderSpan = 1e4;
   *lo = std::max(spec.min, -kSliderSpan);
   *hi = std::min(spec.max, kSliderSpan);
