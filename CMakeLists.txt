@@ -64,6 +64,8 @@ add_library(vdbake_core STATIC
   src/field/blackbody.cpp
   src/recipe/toml_util.cpp
   src/bake/culling.cpp
+  src/bake/cost_model.cpp
+  src/bake/probe_boxes.cpp
   src/recipe/overrides.cpp
   src/recipe/recipe.cpp
   src/recipe/suggest.cpp
@@ -91,6 +93,8 @@ add_library(vdbake_vdb STATIC
   src/io/png_writer.cpp
   src/io/bake_output.cpp
   src/bake/tradeoff.cpp
+  src/bake/target_error.cpp
+  src/bake/probe_cache.cpp
   src/io/plot_png.cpp
   src/scene/mesh_file.cpp
   src/scene/mesh_obj.cpp
@@ -111,6 +115,7 @@ add_executable(vdbake
   src/cli/main.cpp
   src/cli/allocator.cpp
   src/cli/cmd_bake.cpp
+  src/cli/bake_accuracy.cpp
   src/cli/cmd_list.cpp
   src/cli/cmd_info.cpp
   src/cli/cmd_slice.cpp

@@ -80,3 +80,14 @@ target_compile_options(scene_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(scene_tests PRIVATE vdbake_vdb GTest::gtest_main)
 target_compile_definitions(scene_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60)
+
+# Accuracy on demand (bake --target-error): whole-domain checks of the chosen settings on the
+# bundled recipes at 64^3. Heavy: outside the sanitizer run.
+add_executable(target_error_tests target_error_test.cpp)
+target_compile_options(target_error_tests PRIVATE ${VDBAKE_WARNINGS})
+target_link_libraries(target_error_tests PRIVATE vdbake_vdb GTest::gtest_main)
+target_compile_definitions(target_error_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(target_error_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS heavy TIMEOUT 900)
+add_test(NAME cli_target_error COMMAND ${CMAKE_SOURCE_DIR}/tests/target_error_cli.sh $<TARGET_FILE:vdbake>
+  ${CMAKE_SOURCE_DIR}/recipes)
+set_tests_properties(cli_target_error PROPERTIES LABELS heavy TIMEOUT 600)

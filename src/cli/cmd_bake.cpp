@@ -10,6 +10,7 @@
 #include "bake/baker.h"
 #include "bake/memory_estimate.h"
 #include "bake/progress.h"
+#include "cli/bake_accuracy.h"
 #include "cli/commands.h"
 #include "io/atomic_file.h"
 #include "io/bake_output.h"
@@ -34,6 +35,7 @@ struct BakeArgs {
   std::string region;
   std::string quality;
   std::string precision;  ///< "float" | "double", overriding the preset's
+  std::string targetError;  ///< --target-error: E or grid=E,... (bake/target_error.h)
 };
 
 /// A baked frame whose files are being written.
@@ -99,7 +101,7 @@ void printDryRun(const Recipe& recipe, const LeafPlan& plan, bool half) {
 }
 
 void printSummary(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
-                  const WriteStats& written, bool stats) {
+                  const WriteStats& written, bool stats, const std::string& expectedError) {
   const BakeStats& s = result.stats;
   std::printf("baked %s: %lld x %lld x %lld voxels (voxel size %g) in %.3f s, %.1f Mvox/s\n",
               recipe.name.c_str(), static_cast<long long>(recipe.domain.dims[0]),
@@ -116,6 +118,7 @@ void printSummary(const Recipe& recipe, const BakeResult& result, const OutputPa
   std::printf("  wrote %s (%s) and %zu previews in %.3f s\n", paths.vdb.c_str(),
               formatBytes(static_cast<double>(written.vdbBytes)).c_str(), paths.previews.size() / 2,
               written.seconds);
+  std::printf("  expected error: %s\n", expectedError.c_str());
   if (s.nonFinite)
     std::fprintf(stderr, "warning: %llu field values were NaN or infinite and were set to 0\n",
                  static_cast<unsigned long long>(s.nonFinite));
@@ -170,6 +173,8 @@ int runBake(const BakeArgs& args) {
     noise::parsePrecision(args.precision, &quality.precision);  // CLI11 checked the name
     quality.preset = "custom";
   }
+  const BakeAccuracy accuracy =
+      resolveBakeAccuracy(recipe, frames, {args.targetError, args.quality, args.precision, args.outDir, args.threads, args.dryRun}, &quality);
   if (args.dryRun) {
     for (int64_t frame : frames) {
       printDryRun(recipe, planLeaves(recipe, bakeTimeOf(recipe, frame, quality), !args.noCull, regionOf(recipe, args)),
@@ -179,7 +184,7 @@ int runBake(const BakeArgs& args) {
   }
   const bool twoFramesFit = refuseIfTooLarge(recipe, args);
   makeDirectories(args.outDir);
-  const std::string key = bakeKey(recipe, half, args.region + " quality " + args.quality + " precision " + args.precision);
+  const std::string key = bakeKey(recipe, half, args.region + " quality " + args.quality + " precision " + args.precision + accuracy.keyPart());
   const uint64_t leaves = static_cast<uint64_t>((recipe.domain.dims[0] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[1] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[2] + 7) / 8);
@@ -191,7 +196,7 @@ int runBake(const BakeArgs& args) {
   const auto finishWrite = [&] {
     if (!writing) return;
     const WriteStats written = writing->done.get();
-    printSummary(recipe, writing->result, writing->paths, written, args.stats);
+    printSummary(recipe, writing->result, writing->paths, written, args.stats, accuracy.expectedError());
     writing.reset();
   };
   for (int64_t frame : frames) {
@@ -227,8 +232,8 @@ int runBake(const BakeArgs& args) {
     finishWrite();
     writing = std::make_unique<FrameWrite>(std::move(result), paths);
     FrameWrite& w = *writing;
-    w.done = std::async(std::launch::async, [&recipe, &w, &key, half, frame, &quality] {
-      return writeBakeOutputs(recipe, w.result, w.paths, key, half, frame, quality);
+    w.done = std::async(std::launch::async, [&recipe, &w, &key, half, frame, &quality, &accuracy] {
+      return writeBakeOutputs(recipe, w.result, w.paths, key, half, frame, quality, accuracy.metadata());
     });
   }
   finishWrite();
@@ -254,6 +259,8 @@ Command addBakeCommand(CLI::App& app) {
   cmd->add_option("--precision", args->precision,
                   "Noise kernels: float (SIMD, default) or double (the reference kernels; the reference preset)")
       ->check(CLI::IsMember({"float", "double"}));
+  cmd->add_option("--target-error", args->targetError,
+                  "Cheapest sampling whose density RMSE is <= E (probed first): E, or grid=E,... for other grids");
   cmd->add_option("--region", args->region, "Bake only the world box x0,y0,z0,x1,y1,z1 (same voxels as the full bake there)");
   cmd->add_option("--frames", args->frames, "Bake these frames of an animated recipe: 12 or 10-20");
   cmd->add_option("--max-memory", args->maxMemory, "Memory the bake may use (default 80% of RAM), e.g. 16G");

@@ -317,6 +317,24 @@ FractalSpec bandLimitedSpec(FractalKind kind, const FractalSpec& spec, double sp
   return limited;
 }
 
+double basisCost(const FractalSpec& s) {
+  // Relative kernel work per sample: lattice points touched and the arithmetic per point.
+  if (s.cellular != CellularBasis::kNone) return 3.0;  // 27 cells searched
+  switch (s.basis) {
+    case noise::Basis::kValueCell: return 0.3;
+    case noise::Basis::kValueLinear: return 0.6;
+    case noise::Basis::kValueCubic: return 2.5;  // 64 lattice values
+    case noise::Basis::kPerlin: return 1.0;
+    case noise::Basis::kSimplex: return 1.2;
+  }
+  return 1.0;
+}
+
+double fractalSampleCost(FractalKind kind, const FractalSpec& spec, double spacing) {
+  const double octaves = std::ceil(bandLimitedSpec(kind, spec, spacing).octaves);
+  return std::max(1.0, octaves) * basisCost(spec) * (spec.evolve != 0 ? 2.0 : 1.0);  // 4D: 16 corners, not 8
+}
+
 void evaluateFractal(FractalKind kind, const FractalSpec& specIn, const BlockPositions& p, double* out) {
   const FractalSpec spec = bandLimitedSpec(kind, specIn, p.bandLimitSpacing);
   const OctavePoints points(spec, p);

@@ -62,6 +62,12 @@ void evaluateFractal(FractalKind kind, const FractalSpec& spec, const BlockPosit
 /// `spec` itself). Bounds use it too, so they describe the octaves that are evaluated.
 FractalSpec bandLimitedSpec(FractalKind kind, const FractalSpec& spec, double spacing);
 
+/// Modelled cost of one basis evaluation, in 3D Perlin units (a fixed table, not a timing).
+double basisCost(const FractalSpec& spec);
+/// Modelled cost of one sample of the fractal: octaves evaluated (band limited at `spacing`,
+/// a faded last octave counted whole) times basisCost. FieldNode::cost of the fractal kinds.
+double fractalSampleCost(FractalKind kind, const FractalSpec& spec, double spacing);
+
 /// Worst-case output interval, by interval arithmetic over the octaves from the basis bound.
 /// Exact for fBm; conservative for the multifractals, whose products of octaves grow
 /// exponentially with the octave count (they are unbounded as octaves grow).

@@ -37,6 +37,12 @@ class FieldNode {
   /// A conservative interval holding every value the node takes inside the box: no sample in
   /// the box may fall outside it (tests check this). The default knows nothing.
   virtual Interval bounds(const BoundsContext&) const { return Interval::everything(); }
+  /// Modelled cost of one sample, in Perlin-octave units (one 3D Perlin evaluation = 1), with
+  /// the band limit at `bandLimitSpacing` (0: none). A fixed model, never a timing: the
+  /// accuracy-on-demand chooser (bake/cost_model.h) ranks settings by it, so it must not depend
+  /// on the machine. The default is a node doing a few arithmetic operations per sample.
+  virtual double cost(double /*bandLimitSpacing*/) const { return kArithmeticCost; }
+  static constexpr double kArithmeticCost = 0.05;
 
  protected:
   std::vector<int> mDependencies;

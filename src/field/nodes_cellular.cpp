@@ -37,8 +37,10 @@ class WorleyNode final : public FieldNode {
     const noise::WorleyRange r = noise::worleyOutputRange(mParams);
     return {r.lo, r.hi};
   }
+  double cost(double) const override { return kWorleyCost; }
 
  private:
+  static constexpr double kWorleyCost = 3.0;  // 27 cells searched (fractal.cpp's basisCost)
   WorleyParams mParams;
   noise::NoiseTransform mTransform;
 };
@@ -76,6 +78,7 @@ class WorleyFractalNode final : public FieldNode {
     for (int o = 0; o < mOctaves; ++o, weight *= mGain) sum = sum + Interval{r.lo, r.hi} * weight;
     return sum;
   }
+  double cost(double) const override { return 3.0 * mOctaves; }  // no band limit: every octave
 
  private:
   FractalSpec mOctaveSpec;  ///< frequency, shift, seed and lacunarity of the octaves

@@ -29,6 +29,7 @@ class FractalNode final : public FieldNode {
     const Interval r = mKind == FractalKind::kFbm ? fbmRangeInBox(spec, box.lo, box.hi, box.time) : fractalRange(mKind, spec);
     return r * mScale + mBias;
   }
+  double cost(double spacing) const override { return fractalSampleCost(mKind, mSpec, spacing); }
 
  private:
   FractalKind mKind;
@@ -52,6 +53,7 @@ class MarbleNode final : public FieldNode {
     const Interval s = sinInterval(arg);
     return {0.5 * (1 + s.lo), 0.5 * (1 + s.hi)};
   }
+  double cost(double spacing) const override { return fractalSampleCost(FractalKind::kFbm, mSpec, spacing); }
 
  private:
   FractalSpec mSpec;
@@ -91,6 +93,7 @@ class WoodNode final : public FieldNode {
     const Interval s = sinInterval(arg);
     return {0.5 * (1 + s.lo), 0.5 * (1 + s.hi)};
   }
+  double cost(double spacing) const override { return fractalSampleCost(FractalKind::kFbm, mSpec, spacing); }
 
  private:
   FractalSpec mSpec;

@@ -114,6 +114,12 @@ std::vector<Interval> boundsInOrder(const std::vector<FieldNodePtr>& nodes, cons
 
 }  // namespace
 
+double Program::sampleCost(double bandLimitSpacing) const {
+  double sum = 0.0;
+  for (int i : mOrder) sum += mNodes[i]->cost(bandLimitSpacing);
+  return sum;
+}
+
 std::vector<Interval> Program::bounds(const BoundsContext& box) const { return boundsInOrder(mNodes, mOrder, box); }
 
 Interval Program::fieldBounds(int root, const BoundsContext& box) const {

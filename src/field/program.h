@@ -44,6 +44,8 @@ class Program {
   std::vector<Interval> bounds(const BoundsContext& box) const;
   /// The interval of field `root` over a box (for nodes that sample another field elsewhere).
   Interval fieldBounds(int root, const BoundsContext& box) const;
+  /// Modelled cost of one sample of every needed field (FieldNode::cost summed).
+  double sampleCost(double bandLimitSpacing) const;
 
  private:
   std::vector<std::string> mNames;

@@ -84,7 +84,8 @@ openvdb::MetaMap fileMetadata(const Recipe& recipe, const std::string& key, bool
 }  // namespace
 
 WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
-                            const std::string& key, bool half, int64_t frame, const Quality& quality) {
+                            const std::string& key, bool half, int64_t frame, const Quality& quality,
+                            const ExtraMetadata& extra) {
   const auto start = std::chrono::steady_clock::now();
   // A directory where a file should go would only fail at the final rename; refuse before
   // anything is written.
@@ -100,7 +101,9 @@ WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, cons
     writeExr(paths.previews[2 * i], img);
     writePng(paths.previews[2 * i + 1], img.width, img.height, tonemap(img));
   }
-  writeVdb(paths.vdb, result.grids, fileMetadata(recipe, key, half, frame, quality));
+  openvdb::MetaMap metadata = fileMetadata(recipe, key, half, frame, quality);
+  for (const auto& [name, value] : extra) metadata.insertMeta(name, openvdb::StringMetadata(value));
+  writeVdb(paths.vdb, result.grids, metadata);
   WriteStats s;
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   s.vdbBytes = std::filesystem::file_size(paths.vdb);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bake/baker.h"
@@ -34,9 +35,13 @@ struct WriteStats {
   uint64_t vdbBytes = 0;
 };
 
+/// String metadata a caller adds to the file (name, value): e.g. the accuracy probe's figures.
+using ExtraMetadata = std::vector<std::pair<std::string, std::string>>;
+
 /// Writes the .vdb (atomically, with the recipe and settings as file metadata) and the previews.
 WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
-                            const std::string& key, bool half, int64_t frame, const Quality& quality);
+                            const std::string& key, bool half, int64_t frame, const Quality& quality,
+                            const ExtraMetadata& extra = {});
 
 /// Index box of a recipe's domain: [0, dims - 1].
 openvdb::CoordBBox domainIndexBox(const Domain& domain);

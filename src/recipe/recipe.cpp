@@ -161,8 +161,18 @@ class RecipeBuilder {
 
   void readQuality(const toml::node& node) {
     const auto& t = mRead.table(node, "quality");
-    mRead.checkKeys(t, {"preset", "supersample", "band_limit", "precision"}, "[quality]");
+    mRead.checkKeys(t, {"preset", "supersample", "band_limit", "precision", "target_error"}, "[quality]");
     Quality& q = mRecipe.quality;
+    for (const char* key : {"preset", "supersample", "band_limit", "precision"})
+      if (const auto* n = t.get(key); n && mRecipe.samplingLocation.empty())
+        mRecipe.samplingLocation = mRead.sources().where(*n) + ": [quality] " + key;
+    if (const auto* e = t.get("target_error")) {
+      mRecipe.targetError = mRead.number(*e, "quality.target_error", 1e-12, 1e6);
+      mRecipe.targetErrorLocation = mRead.sources().where(*e);
+      if (!mRecipe.samplingLocation.empty())
+        mRead.fail(*e, "target_error chooses the sampling itself; remove the sampling keys of [quality] (" +
+                           mRecipe.samplingLocation + ") or target_error");
+    }
     if (const auto* p = t.get("preset")) qualityPreset(mRead.choice(*p, "quality.preset", qualityPresetNames()), &q);
     if (const auto* k = t.get("supersample")) {
       q.supersample = static_cast<int>(mRead.integer(*k, "quality.supersample", 1, 8));

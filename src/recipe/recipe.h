@@ -100,6 +100,13 @@ struct Recipe {
   bool half = false;  ///< [output] half
   Animation animation;
   Quality quality;
+  /// [quality] target_error: RMSE the density grid may have (bake/target_error.h chooses the
+  /// sampling); 0 when not set. targetErrorLocation is its file:line:col.
+  double targetError = 0;
+  std::string targetErrorLocation;
+  /// file:line:col of the first [quality] key that sets sampling by hand (preset, supersample,
+  /// band_limit, precision); empty when the recipe leaves them alone. --target-error refuses both.
+  std::string samplingLocation;
 };
 
 /// Parses and validates a recipe. Throws RecipeError on any problem.

@@ -1,0 +1,127 @@
+// Accuracy on demand: "this bake, no worse than E RMS against the exact cell average, as fast as
+// possible". Each candidate setting's error is estimated on a few small probe boxes
+// (bake/probe_boxes.h) against a finer double-kernel reference, and the cheapest candidate in the
+// fixed cost model (bake/cost_model.h) whose estimate times kSafetyMargin is <= E wins. Resolve
+// once (resolveTargetError), then pass the chosen Quality to every frame and every farm part.
+// No CLI here.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bake/probe_boxes.h"
+#include "recipe/recipe.h"
+
+namespace vdbake {
+
+/// One grid's allowed RMSE over the whole domain against the reference, inactive voxels = 0
+/// (the convention of `vdbake tradeoff`); vector and color grids: their largest component RMSE.
+struct ErrorTarget {
+  std::string grid = "density";
+  double rmse = 0;
+};
+
+/// "E" (the density grid) or "grid=E,grid=E,...". Throws std::invalid_argument with a one-line
+/// message (no flag name: the caller adds its own) on anything else or E <= 0.
+std::vector<ErrorTarget> parseErrorTargets(const std::string& text);
+
+/// The estimate must be this many times smaller than E: covers the probe's sampling error (a
+/// few boxes stand for the whole domain). On RMSE, not MSE.
+constexpr double kSafetyMargin = 1.5;
+/// The probe may cost this share of the cheapest bake it can choose, in the cost model...
+constexpr double kProbeShare = 0.2;
+/// ...or this many seconds of one core at kModelUnitsPerSecond, whichever is more.
+constexpr double kProbeFloorSeconds = 2.0;
+/// The reference: supersample 6^3 with double kernels, no band limit (tradeoff's); its own
+/// convergence is the gap to 4^3, the smallest error it can certify.
+constexpr int kReferenceSamples = 6;
+constexpr int kConvergenceSamples = 4;
+
+struct TargetCandidate {
+  std::string name;  ///< "ss1", "ss1-band", "ss2", ... (k^3 samples, band limit or every octave)
+  Quality quality;   ///< float kernels; preset "custom"
+  double voxelCost = 0;
+};
+
+/// Float kernels x supersample {1, 2, 4} x band limit {on, off}, cheapest first in the cost
+/// model (ties: fewer samples, then band limited first).
+std::vector<TargetCandidate> targetCandidates(const Recipe& recipe);
+
+struct GridFigure {
+  std::string grid;
+  double rmse = 0;   ///< whole-domain estimate, the worst probed frame
+  double flips = 0;  ///< voxels expected to cross the grid's threshold (gained + lost), worst frame; 0 without one
+};
+
+struct CandidateFigures {
+  std::string name;
+  std::vector<GridFigure> grids;  ///< recipe grid order
+};
+
+struct ProbeFigures {
+  ProbePlan plan;
+  std::vector<CandidateFigures> candidates;  ///< targetCandidates order
+  std::vector<GridFigure> referenceGap;      ///< 4^3 against 6^3 double, per grid
+  double modelledCost = 0;                   ///< of the probe, cost-model units
+  double capCost = 0;                        ///< the budget it was planned under
+  double seconds = 0;                        ///< wall time of the probe (0 when read from the sidecar)
+  bool fromCache = false;
+};
+
+/// Plans the probe under the budget (kProbeShare / kProbeFloorSeconds) and bakes the reference,
+/// the convergence reference and every candidate on its boxes. `threads` 0: all cores.
+ProbeFigures measureProbes(const Recipe& recipe, const std::vector<int64_t>& frames, int threads);
+
+struct GridChoice {
+  std::string grid;
+  double target = 0;
+  double estimate = 0;  ///< the candidate's probe estimate
+  double bound = 0;     ///< estimate x kSafetyMargin: the error this bake promises
+  double flips = 0;
+};
+
+struct TargetChoice {
+  std::string candidate;
+  Quality quality;
+  std::vector<GridChoice> grids;  ///< one per target
+};
+
+/// The cheapest candidate meeting every target. Throws RecipeError (bad input: exit 2) naming
+/// the smallest reachable error when a target lies below the reference's convergence gap or no
+/// candidate meets it, or when a target names a grid the recipe does not have.
+TargetChoice chooseCandidate(const Recipe& recipe, const ProbeFigures& figures, const std::vector<ErrorTarget>& targets);
+
+struct TargetResolution {
+  std::vector<ErrorTarget> targets;
+  ProbeFigures figures;
+  TargetChoice choice;
+};
+
+struct ResolveOptions {
+  int threads = 0;
+  /// Where the sidecar of probe results lives (`NAME.probe` inside); empty: none.
+  std::string cacheDir;
+  bool writeCache = true;  ///< false: read the sidecar only (a dry run writes nothing)
+};
+
+/// Resolves `targets` for the frames `frames` of `recipe` to one Quality: reads the sidecar
+/// when it holds this recipe hash (overrides included), these frames and targets, else probes
+/// and writes it. Throws as chooseCandidate.
+TargetResolution resolveTargetError(const Recipe& recipe, const std::vector<int64_t>& frames,
+                                    const std::vector<ErrorTarget>& targets, const ResolveOptions& options);
+
+/// Text of the targets, for bake keys and messages: "density=0.001,temperature=0.01".
+std::string formatTargets(const std::vector<ErrorTarget>& targets);
+
+/// The report: choice, probe figures, expected flips, the probe's cost (lines, no trailing newline).
+std::string describeResolution(const TargetResolution& r);
+
+/// A bake summary's "expected error": the promised bound per target, or "not measured".
+std::string expectedErrorText(const TargetResolution* r);
+
+/// The .vdb metadata of a resolution (vdbake:target_error, vdbake:expected_error, ...).
+std::vector<std::pair<std::string, std::string>> resolutionMetadata(const TargetResolution* r);
+
+}  // namespace vdbake

@@ -1,0 +1,56 @@
+#!/bin/sh
+# bake --target-error end to end on marble at 32^3: the choice is printed and stored in the .vdb,
+# the summary states the expected error (and "not measured" without a target), a re-bake reads
+# the probe sidecar, a dry run reports without baking, and conflicts / unreachable targets exit 2.
+set -eu
+VDBAKE=$1
+RECIPES=$2
+OUT=$(mktemp -d)
+trap 'rm -rf "$OUT"' EXIT
+R="$RECIPES/marble.toml"
+"$VDBAKE" bake "$R" --set domain.resolution=32 -o "$OUT/plain" >"$OUT/plain.log"
+grep -q "expected error: not measured" "$OUT/plain.log" || { echo "plain bake does not say not measured"; exit 1; }
+
+"$VDBAKE" bake "$R" --set domain.resolution=32 --target-error 0.05 -o "$OUT/t" >"$OUT/t.log"
+grep -q "target error density=0.05: chose ss" "$OUT/t.log" || { cat "$OUT/t.log"; echo "no choice printed"; exit 1; }
+grep -q "expected to cross the threshold" "$OUT/t.log"
+grep -q "probe: .* boxes of" "$OUT/t.log"
+grep -q "expected error: density RMSE <= " "$OUT/t.log" || { echo "summary lacks the expected error"; exit 1; }
+[ -f "$OUT/t/marble.probe" ] || { echo "no probe sidecar"; exit 1; }
+"$VDBAKE" info "$OUT/t/marble.vdb" >"$OUT/info.log"
+grep -q "target_choice" "$OUT/info.log" || { echo "choice not in the metadata"; exit 1; }
+# Same recipe and target: up to date, the probe read from the sidecar.
+"$VDBAKE" bake "$R" --set domain.resolution=32 --target-error 0.05 -o "$OUT/t" >"$OUT/t2.log"
+grep -q "read from the sidecar" "$OUT/t2.log" || { cat "$OUT/t2.log"; echo "sidecar not used"; exit 1; }
+grep -q "is up to date" "$OUT/t2.log"
+# Another target is another bake key.
+"$VDBAKE" bake "$R" --set domain.resolution=32 --target-error 0.04 -o "$OUT/t" >"$OUT/t3.log"
+grep -q "baked marble" "$OUT/t3.log" || { echo "a new target did not rebake"; exit 1; }
+
+# Dry run: the choice, no files.
+"$VDBAKE" bake "$R" --set domain.resolution=32 --target-error 0.05 --dry-run -o "$OUT/dry" >"$OUT/dry.log"
+grep -q "chose ss" "$OUT/dry.log" && grep -q "dry run of marble" "$OUT/dry.log"
+[ ! -e "$OUT/dry/marble.vdb" ] || { echo "dry run baked"; exit 1; }
+
+expect2() {  # expect2 NEEDLE ARGS...: exit 2 and NEEDLE on stderr
+  needle=$1
+  shift
+  set +e
+  "$VDBAKE" "$@" >/dev/null 2>"$OUT/err"
+  rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || { echo "exit $rc, not 2: $*"; cat "$OUT/err"; exit 1; }
+  grep -q -- "$needle" "$OUT/err" || { echo "stderr lacks '$needle': $*"; cat "$OUT/err"; exit 1; }
+  [ "$(wc -l <"$OUT/err")" -eq 1 ] || { echo "more than one line: $*"; cat "$OUT/err"; exit 1; }
+}
+expect2 "and --quality final both choose" bake "$R" --set domain.resolution=32 --target-error 0.05 --quality final -o "$OUT/x"
+expect2 "and --precision double both choose" bake "$R" --set domain.resolution=32 --target-error 0.05 --precision double -o "$OUT/x"
+expect2 "\[quality\] supersample" bake "$R" --set domain.resolution=32 --set quality.supersample=2 --target-error 0.05 -o "$OUT/x"
+expect2 "smallest reachable error" bake "$R" --set domain.resolution=32 --target-error 1e-9 -o "$OUT/x"
+expect2 "not a positive number" bake "$R" --set domain.resolution=32 --target-error abc -o "$OUT/x"
+expect2 "has no velocity grid" bake "$R" --set domain.resolution=32 --target-error velocity=0.1 -o "$OUT/x"
+# The recipe's own target_error, and its conflict with sampling keys.
+"$VDBAKE" bake "$R" --set domain.resolution=32 --set quality.target_error=0.05 -o "$OUT/rt" >"$OUT/rt.log"
+grep -q "chose ss" "$OUT/rt.log"
+expect2 "target_error chooses the sampling" bake "$R" --set domain.resolution=32 --set quality.target_error=0.05 --set quality.band_limit=true -o "$OUT/x"
+echo ok

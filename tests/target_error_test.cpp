@@ -1,0 +1,204 @@
+// Accuracy on demand (bake/target_error.h): the chosen setting keeps its promise on the whole
+// domain, the choice is the cheapest that met it on the probe, unreachable targets are refused,
+// probe boxes sit where the recipe has something, and the sidecar spares a second probe.
+// Labelled heavy: each recipe bakes a 6^3 reference of its whole 64^3 domain.
+
+#include <gtest/gtest.h>
+#include <openvdb/openvdb.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "bake/baker.h"
+#include "bake/cost_model.h"
+#include "bake/probe_boxes.h"
+#include "bake/target_error.h"
+
+namespace vdbake {
+namespace {
+
+/// RMSE of `grid` over the whole domain against `ref`, inactive = 0 (vector grids: worst component).
+double wholeDomainRmse(const Recipe& recipe, const BakeResult& ref, const BakeResult& test, size_t grid) {
+  const Domain& d = recipe.domain;
+  double sse[3] = {0, 0, 0};
+  const auto visit = [&](auto refGrid, auto testGrid) {
+    auto ra = refGrid->getConstAccessor();
+    auto ta = testGrid->getConstAccessor();
+    using V = typename std::decay_t<decltype(*refGrid)>::ValueType;
+    for (int z = 0; z < d.dims[2]; ++z)
+      for (int y = 0; y < d.dims[1]; ++y)
+        for (int x = 0; x < d.dims[0]; ++x) {
+          const openvdb::Coord c(x, y, z);
+          V a = openvdb::zeroVal<V>(), b = openvdb::zeroVal<V>();
+          if (!ra.probeValue(c, a)) a = openvdb::zeroVal<V>();
+          if (!ta.probeValue(c, b)) b = openvdb::zeroVal<V>();
+          if constexpr (std::is_same_v<V, float>) {
+            sse[0] += (double(b) - double(a)) * (double(b) - double(a));
+          } else {
+            for (int k = 0; k < 3; ++k) sse[k] += (double(b[k]) - double(a[k])) * (double(b[k]) - double(a[k]));
+          }
+        }
+  };
+  if (auto f = openvdb::gridConstPtrCast<openvdb::FloatGrid>(ref.grids[grid]))
+    visit(f, openvdb::gridConstPtrCast<openvdb::FloatGrid>(test.grids[grid]));
+  else
+    visit(openvdb::gridConstPtrCast<openvdb::Vec3SGrid>(ref.grids[grid]),
+          openvdb::gridConstPtrCast<openvdb::Vec3SGrid>(test.grids[grid]));
+  return std::sqrt(std::max({sse[0], sse[1], sse[2]}) / static_cast<double>(d.voxelCount()));
+}
+
+BakeResult bakeAt(const Recipe& recipe, const Quality& q) {
+  BakeOptions o;
+  o.quality = q;
+  return bake(recipe, o);
+}
+
+class TargetErrorPromise : public ::testing::TestWithParam<const char*> {};
+
+// For targets across two decades: the chosen setting's whole-domain error is within the target,
+// and every cheaper candidate's probe bound was not. The whole-domain reference is 6^3 with float
+// kernels (the probe's is double): the kernels' rounding (~1e-7) is far below every target here,
+// and the double reference of a whole 64^3 domain would take minutes on a shared machine.
+TEST_P(TargetErrorPromise, ChosenSettingMeetsTargetOnWholeDomain) {
+  openvdb::initialize();
+  const Recipe recipe = loadRecipe(std::string(VDBAKE_SOURCE_DIR "/recipes/") + GetParam() + ".toml", {"domain.resolution=64"});
+  const ProbeFigures figures = measureProbes(recipe, {0}, 0);
+  ASSERT_FALSE(figures.plan.boxes.empty());
+  size_t density = 0;
+  while (recipe.grids[density].name != "density") ++density;
+  Quality refQ;
+  refQ.preset = "custom";
+  refQ.supersample = kReferenceSamples;
+  const BakeResult reference = bakeAt(recipe, refQ);
+  const std::vector<TargetCandidate> candidates = targetCandidates(recipe);
+  std::map<std::string, double> measured;  // by candidate
+  int chosen = 0;
+  double lowestMet = HUGE_VAL, highestMet = 0;
+  for (double e = 1e-1; e > 0.9e-4; e /= std::sqrt(10.0)) {
+    TargetChoice choice;
+    try {
+      choice = chooseCandidate(recipe, figures, {ErrorTarget{"density", e}});
+    } catch (const RecipeError& err) {
+      // Refused: then truly no candidate's bound meets it (or it is below the reference's gap).
+      bool anyMeets = false;
+      for (const auto& c : figures.candidates) anyMeets = anyMeets || c.grids[density].rmse * kSafetyMargin <= e;
+      EXPECT_TRUE(!anyMeets || e < figures.referenceGap[density].rmse) << GetParam() << " E=" << e << ": " << err.what();
+      EXPECT_NE(std::string(err.what()).find("smallest reachable error"), std::string::npos);
+      continue;
+    }
+    ++chosen;
+    lowestMet = std::min(lowestMet, e);
+    highestMet = std::max(highestMet, e);
+    if (!measured.count(choice.candidate))
+      measured[choice.candidate] = wholeDomainRmse(recipe, reference, bakeAt(recipe, choice.quality), density);
+    EXPECT_LE(measured[choice.candidate], e) << GetParam() << ": " << choice.candidate << " promised " << choice.grids[0].bound;
+    EXPECT_LE(choice.grids[0].bound, e);
+    // Every cheaper candidate missed the target on the probe.
+    for (size_t c = 0; c < candidates.size() && candidates[c].name != choice.candidate; ++c)
+      EXPECT_GT(figures.candidates[c].grids[density].rmse * kSafetyMargin, e) << GetParam() << ": " << candidates[c].name;
+  }
+  EXPECT_GE(chosen, 3) << GetParam() << ": too few reachable targets to test";
+  EXPECT_GE(highestMet / lowestMet, 9.9) << GetParam() << ": the reachable targets span less than a decade";
+  for (const auto& [name, rmse] : measured) std::printf("%s %s: whole-domain density RMSE %.3g\n", GetParam(), name.c_str(), rmse);
+}
+
+INSTANTIATE_TEST_SUITE_P(Bundled, TargetErrorPromise, ::testing::Values("marble", "clouds", "cells"));
+
+TEST(TargetError, CandidatesAreRankedByTheCostModelAndCheapestFirst) {
+  const Recipe recipe = loadRecipe(VDBAKE_SOURCE_DIR "/recipes/marble.toml", {"domain.resolution=32"});
+  const auto c = targetCandidates(recipe);
+  ASSERT_EQ(c.size(), 6u);
+  for (size_t i = 1; i < c.size(); ++i) EXPECT_LE(c[i - 1].voxelCost, c[i].voxelCost) << c[i].name;
+  EXPECT_EQ(c.front().name, "ss1-band");
+  EXPECT_EQ(c.back().name, "ss4");
+  // Samples x octaves: 4^3 samples of every octave cost 64 times one sample of every octave.
+  EXPECT_DOUBLE_EQ(c.back().voxelCost, 64 * voxelCost(recipe, c[1].quality));
+}
+
+TEST(TargetError, ParsesTargets) {
+  auto t = parseErrorTargets("1e-3");
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].grid, "density");
+  EXPECT_EQ(t[0].rmse, 1e-3);
+  t = parseErrorTargets("density=2e-3,temperature=0.01");
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[1].grid, "temperature");
+  EXPECT_EQ(t[1].rmse, 0.01);
+  for (const char* bad : {"", "0", "-1", "abc", "1e-3,2e-3", "densty=1e-3", "density=1e-3,density=2e-3", "nan", "density="})
+    EXPECT_THROW(parseErrorTargets(bad), std::invalid_argument) << bad;
+}
+
+TEST(TargetError, UnreachableTargetIsRefusedWithTheSmallestReachableError) {
+  openvdb::initialize();
+  const Recipe recipe = loadRecipe(VDBAKE_SOURCE_DIR "/recipes/marble.toml", {"domain.resolution=32"});
+  const ProbeFigures figures = measureProbes(recipe, {0}, 0);
+  ASSERT_GT(figures.referenceGap[0].rmse, 0.0);
+  try {
+    chooseCandidate(recipe, figures, {ErrorTarget{"density", figures.referenceGap[0].rmse * 0.5}});
+    FAIL() << "a target below the reference's convergence was accepted";
+  } catch (const RecipeError& e) {
+    EXPECT_NE(std::string(e.what()).find("smallest reachable error"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(chooseCandidate(recipe, figures, {ErrorTarget{"velocity", 1.0}}), RecipeError);  // no such grid
+  // A generous target takes the cheapest candidate.
+  EXPECT_EQ(chooseCandidate(recipe, figures, {ErrorTarget{"density", 10.0}}).candidate, targetCandidates(recipe).front().name);
+}
+
+// A recipe empty but for a ball in one corner: every probe box meets the ball's bounding box,
+// and the weights stand for exactly the non-empty blocks.
+TEST(TargetError, ProbeBoxesLandWhereTheRecipeIsNonEmpty) {
+  const std::string text = R"(name = "corner"
+[domain]
+min = [-1, -1, -1]
+max = [1, 1, 1]
+resolution = 64
+[fields.ball]
+type = "expr"
+expr = "0.25 - length(vec3(x + 0.75, y + 0.75, z + 0.75))"
+[grids.density]
+field = "ball"
+threshold = 0.0
+)";
+  const Recipe recipe = parseRecipe(text, "corner.toml", {});
+  Quality q;
+  const ProbePlan plan = planProbes(recipe, {0}, {q}, UINT64_MAX);
+  ASSERT_FALSE(plan.boxes.empty());
+  ASSERT_EQ(plan.nonEmptyBlocks.size(), 1u);
+  // The ball spans voxels [0, 16) on each axis (world [-1, -0.5)): blocks of 16^3 near the corner.
+  double weights = 0;
+  for (const ProbeBox& b : plan.boxes) {
+    weights += b.weight;
+    for (int a = 0; a < 3; ++a) EXPECT_LT(b.range.lo[a], 24) << "a box far from the corner";
+  }
+  EXPECT_DOUBLE_EQ(weights, static_cast<double>(plan.nonEmptyBlocks[0]));
+  EXPECT_LT(plan.nonEmptyBlocks[0], 64u / 8);  // far fewer than the domain's 64 blocks
+  // A tight budget shrinks the boxes and says so.
+  const ProbePlan small = planProbes(recipe, {0}, {q}, 4096);
+  EXPECT_TRUE(small.shrunk);
+  EXPECT_EQ(small.edge, 8);
+  EXPECT_LE(small.voxels, 4096u);
+}
+
+TEST(TargetError, SidecarSparesASecondProbe) {
+  openvdb::initialize();
+  const Recipe recipe = loadRecipe(VDBAKE_SOURCE_DIR "/recipes/clouds.toml", {"domain.resolution=32"});
+  const std::string dir = ::testing::TempDir() + "/vdbake_probe_sidecar";
+  std::filesystem::remove_all(dir);
+  ResolveOptions o;
+  o.cacheDir = dir;
+  const std::vector<ErrorTarget> target = {ErrorTarget{"density", 0.05}};
+  const TargetResolution first = resolveTargetError(recipe, {0}, target, o);
+  EXPECT_FALSE(first.figures.fromCache);
+  const TargetResolution second = resolveTargetError(recipe, {0}, target, o);
+  EXPECT_TRUE(second.figures.fromCache);
+  EXPECT_EQ(second.choice.candidate, first.choice.candidate);
+  EXPECT_EQ(second.choice.grids[0].estimate, first.choice.grids[0].estimate);
+  EXPECT_EQ(second.figures.plan.boxes.size(), first.figures.plan.boxes.size());
+  // Another target is another key: probed again.
+  EXPECT_FALSE(resolveTargetError(recipe, {0}, {ErrorTarget{"density", 0.04}}, o).figures.fromCache);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace vdbake
