@@ -45,12 +45,16 @@ expect2() {  # expect2 NEEDLE ARGS...: exit 2 and NEEDLE on stderr
 }
 expect2 "and --quality final both choose" bake "$R" --set domain.resolution=32 --target-error 0.05 --quality final -o "$OUT/x"
 expect2 "and --precision double both choose" bake "$R" --set domain.resolution=32 --target-error 0.05 --precision double -o "$OUT/x"
-expect2 "\[quality\] supersample" bake "$R" --set domain.resolution=32 --set quality.supersample=2 --target-error 0.05 -o "$OUT/x"
+{ cat "$R"; printf '\n[quality]\nsupersample = 2\n'; } >"$OUT/ss2.toml"
+expect2 "ss2.toml:.*\[quality\] supersample" bake "$OUT/ss2.toml" --set domain.resolution=32 --target-error 0.05 -o "$OUT/x"
 expect2 "smallest reachable error" bake "$R" --set domain.resolution=32 --target-error 1e-9 -o "$OUT/x"
 expect2 "not a positive number" bake "$R" --set domain.resolution=32 --target-error abc -o "$OUT/x"
 expect2 "has no velocity grid" bake "$R" --set domain.resolution=32 --target-error velocity=0.1 -o "$OUT/x"
 # The recipe's own target_error, and its conflict with sampling keys.
-"$VDBAKE" bake "$R" --set domain.resolution=32 --set quality.target_error=0.05 -o "$OUT/rt" >"$OUT/rt.log"
+{ cat "$R"; printf '\n[quality]\ntarget_error = 0.05\n'; } >"$OUT/te.toml"
+"$VDBAKE" bake "$OUT/te.toml" --set domain.resolution=32 -o "$OUT/rt" >"$OUT/rt.log"
 grep -q "chose ss" "$OUT/rt.log"
-expect2 "target_error chooses the sampling" bake "$R" --set domain.resolution=32 --set quality.target_error=0.05 --set quality.band_limit=true -o "$OUT/x"
+expect2 "target_error.* and --quality draft both choose" bake "$OUT/te.toml" --set domain.resolution=32 --quality draft -o "$OUT/x"
+{ cat "$OUT/te.toml"; printf 'band_limit = true\n'; } >"$OUT/both.toml"
+expect2 "target_error chooses the sampling" bake "$OUT/both.toml" --set domain.resolution=32 -o "$OUT/x"
 echo ok

@@ -13,6 +13,7 @@
 #include "bake/baker.h"
 #include "bake/cost_model.h"
 #include "bake/probe_boxes.h"
+#include "bake/probe_cache.h"
 #include "bake/target_error.h"
 
 namespace vdbake {
@@ -148,7 +149,7 @@ TEST(TargetError, UnreachableTargetIsRefusedWithTheSmallestReachableError) {
 // A recipe empty but for a ball in one corner: every probe box meets the ball's bounding box,
 // and the weights stand for exactly the non-empty blocks.
 TEST(TargetError, ProbeBoxesLandWhereTheRecipeIsNonEmpty) {
-  const std::string text = R"(name = "corner"
+  const std::string text = R"toml(name = "corner"
 [domain]
 min = [-1, -1, -1]
 max = [1, 1, 1]
@@ -159,7 +160,7 @@ expr = "0.25 - length(vec3(x + 0.75, y + 0.75, z + 0.75))"
 [grids.density]
 field = "ball"
 threshold = 0.0
-)";
+)toml";
   const Recipe recipe = parseRecipe(text, "corner.toml", {});
   Quality q;
   const ProbePlan plan = planProbes(recipe, {0}, {q}, UINT64_MAX);
@@ -195,8 +196,14 @@ TEST(TargetError, SidecarSparesASecondProbe) {
   EXPECT_EQ(second.choice.candidate, first.choice.candidate);
   EXPECT_EQ(second.choice.grids[0].estimate, first.choice.grids[0].estimate);
   EXPECT_EQ(second.figures.plan.boxes.size(), first.figures.plan.boxes.size());
-  // Another target is another key: probed again.
-  EXPECT_FALSE(resolveTargetError(recipe, {0}, {ErrorTarget{"density", 0.04}}, o).figures.fromCache);
+  // The key holds the recipe hash (overrides included), the frames and the targets.
+  const std::string key = probeCacheKey(recipe, {0}, formatTargets(target));
+  EXPECT_NE(key, probeCacheKey(recipe, {0}, "density=0.04"));
+  EXPECT_NE(key, probeCacheKey(recipe, {0, 5}, formatTargets(target)));
+  const Recipe other = loadRecipe(VDBAKE_SOURCE_DIR "/recipes/clouds.toml", {"domain.resolution=32", "seed=12"});
+  EXPECT_NE(key, probeCacheKey(other, {0}, formatTargets(target)));
+  ProbeFigures ignored;
+  EXPECT_FALSE(readProbeCache(probeCachePath(recipe, dir), probeCacheKey(other, {0}, formatTargets(target)), recipe, &ignored));
   std::filesystem::remove_all(dir);
 }
 

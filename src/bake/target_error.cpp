@@ -276,6 +276,11 @@ TargetResolution resolveTargetError(const Recipe& recipe, const std::vector<int6
                                     const std::vector<ErrorTarget>& targets, const ResolveOptions& options) {
   TargetResolution r;
   r.targets = targets;
+  for (const auto& t : targets) {  // before probing: a misspelt grid should not cost a probe
+    bool found = false;
+    for (const auto& g : recipe.grids) found = found || g.name == t.grid;
+    if (!found) throw RecipeError("--target-error " + formatTargets(targets) + ": " + recipe.path + " has no " + t.grid + " grid");
+  }
   const std::string key = probeCacheKey(recipe, probeFrames(frames), formatTargets(targets));
   const std::string sidecar = options.cacheDir.empty() ? std::string() : probeCachePath(recipe, options.cacheDir);
   if (!sidecar.empty() && readProbeCache(sidecar, key, recipe, &r.figures)) {
