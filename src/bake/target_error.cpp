@@ -234,13 +234,24 @@ TargetChoice chooseCandidate(const Recipe& recipe, const ProbeFigures& figures, 
   std::vector<size_t> grids;
   for (const auto& t : targets) grids.push_back(gridIndex(t.grid));
   const std::vector<TargetCandidate> candidates = targetCandidates(recipe);
-  // The reference cannot certify errors below its own convergence.
+  // The smallest error each target can be promised: the best candidate's bound, and never below
+  // the reference's own convergence (it cannot certify less).
+  std::vector<double> smallest(targets.size(), HUGE_VAL);
+  std::vector<std::string> smallestBy(targets.size());
+  for (size_t i = 0; i < targets.size(); ++i) {
+    for (const auto& c : figures.candidates)
+      if (c.grids[grids[i]].rmse * kSafetyMargin < smallest[i]) {
+        smallest[i] = c.grids[grids[i]].rmse * kSafetyMargin;
+        smallestBy[i] = c.name;
+      }
+    smallest[i] = std::max(smallest[i], figures.referenceGap[grids[i]].rmse);
+  }
   for (size_t i = 0; i < targets.size(); ++i) {
     const double gap = figures.referenceGap[grids[i]].rmse;
     if (targets[i].rmse < gap)
       throw RecipeError("--target-error " + formatTargets(targets) + ": " + targets[i].grid + " " + fmt(targets[i].rmse) +
                         " is below what the probe can certify (its 4^3 and 6^3 double references differ by " + fmt(gap) +
-                        " RMS); the smallest reachable error is " + fmt(gap));
+                        " RMS); the smallest reachable error is " + fmt(smallest[i]) + " (" + smallestBy[i] + ")");
   }
   for (size_t c = 0; c < figures.candidates.size(); ++c) {
     bool meets = true;
@@ -258,16 +269,8 @@ TargetChoice chooseCandidate(const Recipe& recipe, const ProbeFigures& figures, 
     return choice;
   }
   std::string reachable;
-  for (size_t i = 0; i < targets.size(); ++i) {
-    double smallest = HUGE_VAL;
-    std::string by;
-    for (const auto& c : figures.candidates)
-      if (c.grids[grids[i]].rmse * kSafetyMargin < smallest) {
-        smallest = c.grids[grids[i]].rmse * kSafetyMargin;
-        by = c.name;
-      }
-    reachable += (i ? ", " : "") + targets[i].grid + " " + fmt(std::max(smallest, figures.referenceGap[grids[i]].rmse)) + " (" + by + ")";
-  }
+  for (size_t i = 0; i < targets.size(); ++i)
+    reachable += (i ? ", " : "") + targets[i].grid + " " + fmt(smallest[i]) + " (" + smallestBy[i] + ")";
   throw RecipeError("--target-error " + formatTargets(targets) + ": no candidate setting reaches it; the smallest reachable error is " +
                     reachable + ", probe estimate x safety margin " + fmt(kSafetyMargin));
 }

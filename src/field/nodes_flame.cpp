@@ -36,6 +36,10 @@ class FlameNode final : public FieldNode {
     mDistortY.seed = distort.seed + kDistortSeedY;
   }
 
+  double cost(double spacing) const override {  // three fBm: two distortions and the noise
+    return 2 * fractalSampleCost(FractalKind::kFbm, mDistortX, spacing) + fractalSampleCost(FractalKind::kFbm, mNoise, spacing);
+  }
+
   void evaluate(const BlockContext& ctx, double* out) const override {
     const BlockPositions& p = ctx.positions();
     alignas(64) double dx[kBlockSize], dy[kBlockSize];

@@ -27,6 +27,9 @@ double gradientBound(const FractalSpec& s, int axis) {
 /// Seed step between the three potentials of curl noise, so they are independent.
 constexpr uint32_t kPotentialSeedStep = 0x3c6ef372u;
 
+/// An fBm with its analytic gradient against the value alone, in the cost model.
+constexpr double kGradientCost = 1.5;
+
 /// d fBm / d axis in world units, from the kernels' analytic gradients.
 class GradientNode final : public FieldNode {
  public:
@@ -37,6 +40,7 @@ class GradientNode final : public FieldNode {
     evaluateFbmGradient(mSpec, ctx.positions(), value, grads);
     for (size_t i = 0; i < kBlockSize; ++i) out[i] = mAmplitude * d[mAxis][i];
   }
+  double cost(double spacing) const override { return kGradientCost * fractalSampleCost(FractalKind::kFbm, mSpec, spacing); }
   Interval bounds(const BoundsContext&) const override {
     const double b = std::fabs(mAmplitude) * gradientBound(mSpec, mAxis);
     return {-b, b};
@@ -69,6 +73,9 @@ class CurlNode final : public FieldNode {
     evaluateFbmGradient(mPlus, ctx.positions(), value, gp);
     evaluateFbmGradient(mMinus, ctx.positions(), value, gm);
     for (size_t i = 0; i < kBlockSize; ++i) out[i] = mAmplitude * (dp[mAxisA][i] - dm[mAxisB][i]);
+  }
+  double cost(double spacing) const override {  // two fBm gradients
+    return kGradientCost * (fractalSampleCost(FractalKind::kFbm, mPlus, spacing) + fractalSampleCost(FractalKind::kFbm, mMinus, spacing));
   }
   Interval bounds(const BoundsContext&) const override {
     const double b = std::fabs(mAmplitude) * (gradientBound(mPlus, mAxisA) + gradientBound(mMinus, mAxisB));

@@ -54,6 +54,14 @@ class WarpNode final : public FieldNode {
     mDependencies = mVector;
   }
   void link(const Program& program) override { mProgram = &program; }
+  /// The source evaluated at the displaced points, plus three fBm displacements (or the
+  /// vector fields', which the program counts as dependencies).
+  double cost(double spacing) const override {
+    double c = mProgram ? mProgram->fieldCost(mSource, spacing) : kArithmeticCost;
+    if (mVector.empty())
+      for (const FractalSpec& d : mDisplacement) c += fractalSampleCost(FractalKind::kFbm, d, spacing);
+    return c;
+  }
 
   void evaluate(const BlockContext& ctx, double* out) const override {
     const BlockPositions& p = ctx.positions();

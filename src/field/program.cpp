@@ -120,6 +120,12 @@ double Program::sampleCost(double bandLimitSpacing) const {
   return sum;
 }
 
+double Program::fieldCost(int root, double bandLimitSpacing) const {
+  double sum = 0.0;
+  for (int i : mRootOrder[root]) sum += mNodes[i]->cost(bandLimitSpacing);
+  return sum;
+}
+
 std::vector<Interval> Program::bounds(const BoundsContext& box) const { return boundsInOrder(mNodes, mOrder, box); }
 
 Interval Program::fieldBounds(int root, const BoundsContext& box) const {

@@ -46,6 +46,9 @@ class Program {
   Interval fieldBounds(int root, const BoundsContext& box) const;
   /// Modelled cost of one sample of every needed field (FieldNode::cost summed).
   double sampleCost(double bandLimitSpacing) const;
+  /// Modelled cost of one sample of field `root` and what it reads (for nodes that sample
+  /// another field elsewhere).
+  double fieldCost(int root, double bandLimitSpacing) const;
 
  private:
   std::vector<std::string> mNames;
