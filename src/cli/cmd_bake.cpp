@@ -12,6 +12,7 @@
 #include "bake/memory_estimate.h"
 #include "bake/progress.h"
 #include "cli/bake_events.h"
+#include "cli/bake_accuracy.h"
 #include "cli/commands.h"
 #include "cli/recipe_input.h"
 #include "io/atomic_file.h"
@@ -41,6 +42,7 @@ struct BakeArgs {
   std::string region;
   std::string quality;
   std::string precision;  ///< "float" | "double", overriding the preset's
+  std::string targetError;  ///< --target-error: E or grid=E,... (bake/target_error.h)
 };
 
 /// A baked frame whose files are being written.
@@ -107,7 +109,7 @@ void printDryRun(std::FILE* out, const Recipe& recipe, const LeafPlan& plan, boo
 }
 
 void printSummary(std::FILE* out, const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
-                  const WriteStats& written, bool stats) {
+                  const WriteStats& written, bool stats, const std::string& expectedError) {
   const BakeStats& s = result.stats;
   std::fprintf(out, "baked %s: %lld x %lld x %lld voxels (voxel size %g) in %.3f s, %.1f Mvox/s\n",
               recipe.name.c_str(), static_cast<long long>(recipe.domain.dims[0]),
@@ -124,6 +126,7 @@ void printSummary(std::FILE* out, const Recipe& recipe, const BakeResult& result
   std::fprintf(out, "  wrote %s (%s) and %zu previews in %.3f s\n", paths.vdb.c_str(),
               formatBytes(static_cast<double>(written.vdbBytes)).c_str(), paths.previews.size() / 2,
               written.seconds);
+  std::fprintf(out, "  expected error: %s\n", expectedError.c_str());
   if (s.nonFinite)
     std::fprintf(stderr, "warning: %llu field values were NaN or infinite and were set to 0\n",
                  static_cast<unsigned long long>(s.nonFinite));
@@ -182,6 +185,8 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
     noise::parsePrecision(args.precision, &quality.precision);  // CLI11 checked the name
     quality.preset = "custom";
   }
+  const BakeAccuracy accuracy =
+      resolveBakeAccuracy(recipe, frames, {args.targetError, args.quality, args.precision, args.outDir, args.threads, args.dryRun, out}, &quality);
   if (args.dryRun) {
     for (int64_t frame : frames) {
       printDryRun(out, recipe, planLeaves(recipe, bakeTimeOf(recipe, frame, quality), !args.noCull, regionOf(recipe, args)),
@@ -195,7 +200,7 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
   if (const int swept = sweepStaleTemporaries(args.outDir))
     std::fprintf(stderr, "note: removed %d stale temporary file%s from %s (left by a killed bake)\n", swept,
                  swept == 1 ? "" : "s", args.outDir.c_str());
-  const std::string key = bakeKey(recipe, half, args.region + " quality " + args.quality + " precision " + args.precision);
+  const std::string key = bakeKey(recipe, half, args.region + " quality " + args.quality + " precision " + args.precision + accuracy.keyPart());
   const uint64_t leaves = static_cast<uint64_t>((recipe.domain.dims[0] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[1] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[2] + 7) / 8);
@@ -211,7 +216,7 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
   const auto finishWrite = [&] {
     if (!writing) return;
     const WriteStats written = writing->done.get();
-    printSummary(out, recipe, writing->result, writing->paths, written, args.stats);
+    printSummary(out, recipe, writing->result, writing->paths, written, args.stats, accuracy.expectedError());
     if (events) events->frame(writing->frame, writing->paths, writing->result, written);
     ++baked;
     writing.reset();
@@ -252,8 +257,8 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
     finishWrite();
     writing = std::make_unique<FrameWrite>(std::move(result), paths, frame);
     FrameWrite& w = *writing;
-    w.done = std::async(std::launch::async, [&recipe, &w, &key, half, frame, &quality] {
-      return writeBakeOutputs(recipe, w.result, w.paths, key, half, frame, quality);
+    w.done = std::async(std::launch::async, [&recipe, &w, &key, half, frame, &quality, &accuracy] {
+      return writeBakeOutputs(recipe, w.result, w.paths, key, half, frame, quality, accuracy.metadata());
     });
   }
   finishWrite();
@@ -296,6 +301,8 @@ Command addBakeCommand(CLI::App& app) {
   cmd->add_option("--precision", args->precision,
                   "Noise kernels: float (SIMD, default) or double (the reference kernels; the reference preset)")
       ->check(CLI::IsMember({"float", "double"}));
+  cmd->add_option("--target-error", args->targetError,
+                  "Cheapest sampling whose density RMSE is <= E (probed first): E, or grid=E,... for other grids");
   cmd->add_option("--region", args->region, "Bake only the world box x0,y0,z0,x1,y1,z1 (same voxels as the full bake there)");
   cmd->add_option("--frames", args->frames, "Bake these frames of an animated recipe: 12 or 10-20");
   cmd->add_option("--max-memory", args->maxMemory, "Memory the bake may use (default 80% of RAM), e.g. 16G");

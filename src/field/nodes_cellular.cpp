@@ -34,8 +34,10 @@ class WorleyNode final : public FieldNode {
     const noise::WorleyRange r = noise::worleyOutputRange(mParams);
     return {r.lo, r.hi};
   }
+  double cost(double) const override { return kWorleyCost; }
 
  private:
+  static constexpr double kWorleyCost = 3.0;  // 27 cells searched (fractal.cpp's basisCost)
   WorleyParams mParams;
   noise::NoiseTransform mTransform;
 };
@@ -71,6 +73,7 @@ class WorleyFractalNode final : public FieldNode {
     for (int o = 0; o < schedule.count(); ++o) sum = sum + Interval{r.lo, r.hi} * (mScale * schedule.fbmWeight(o));
     return sum;
   }
+  double cost(double) const override { return 3.0 * OctaveSchedule(mOctaveSpec).count(); }  // no band limit: every octave
 
  private:
   FractalSpec mOctaveSpec;  ///< frequency, shift, seed, octaves, lacunarity and gain of the octaves

@@ -32,6 +32,7 @@ class FractalNode final : public FieldNode {
     const Interval r = mKind == FractalKind::kFbm ? fbmRangeInBox(spec, box.lo, box.hi, box.time) : fractalRange(mKind, spec);
     return r * mScale + mBias;
   }
+  double cost(double spacing) const override { return fractalSampleCost(mKind, mSpec, spacing); }
 
  private:
   FractalKind mKind;
@@ -55,6 +56,7 @@ class MarbleNode final : public FieldNode {
     const Interval s = sinInterval(arg);
     return {0.5 * (1 + s.lo), 0.5 * (1 + s.hi)};
   }
+  double cost(double spacing) const override { return fractalSampleCost(FractalKind::kFbm, mSpec, spacing); }
 
  private:
   FractalSpec mSpec;
@@ -94,6 +96,7 @@ class WoodNode final : public FieldNode {
     const Interval s = sinInterval(arg);
     return {0.5 * (1 + s.lo), 0.5 * (1 + s.hi)};
   }
+  double cost(double spacing) const override { return fractalSampleCost(FractalKind::kFbm, mSpec, spacing); }
 
  private:
   FractalSpec mSpec;

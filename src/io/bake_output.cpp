@@ -85,7 +85,8 @@ openvdb::MetaMap fileMetadata(const Recipe& recipe, const std::string& key, bool
 }  // namespace
 
 WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
-                            const std::string& key, bool half, int64_t frame, const Quality& quality) {
+                            const std::string& key, bool half, int64_t frame, const Quality& quality,
+                            const ExtraMetadata& extra) {
   const auto start = std::chrono::steady_clock::now();
   // A directory where a file should go would only fail at the final rename; refuse before
   // anything is written.
@@ -104,8 +105,10 @@ WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, cons
     writeExr(set.add(paths.previews[2 * i]), img);
     writePng(set.add(paths.previews[2 * i + 1]), img.width, img.height, tonemap(img));
   }
+  openvdb::MetaMap metadata = fileMetadata(recipe, key, half, frame, quality);
+  for (const auto& [name, value] : extra) metadata.insertMeta(name, openvdb::StringMetadata(value));
   AtomicFile& vdb = set.add(paths.vdb);
-  writeVdb(vdb, result.grids, fileMetadata(recipe, key, half, frame, quality));
+  writeVdb(vdb, result.grids, metadata);
   const uint64_t vdbBytes = vdb.writer()->size();
   set.commitAll();
   WriteStats s;
