@@ -26,6 +26,7 @@ set(VDBAKE_WARNINGS -Wall -Wextra -Werror)
 # Bit-exact results across machines: no FMA contraction behind our back.
 set(VDBAKE_FP -ffp-contract=off)
 if(VDBAKE_SANITIZE)
+  # scripts/test --sanitize; the run-time options (halt on the first report) are set there.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -75,9 +76,12 @@ target_include_directories(vdbake_core PUBLIC src)
 target_compile_options(vdbake_core PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
 target_link_libraries(vdbake_core PUBLIC hwy::hwy tomlplusplus::tomlplusplus TBB::tbb)
 
-# The executable's allocator (see src/cli/allocator.cpp).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(jemalloc REQUIRED IMPORTED_TARGET jemalloc)
+# The executable's allocator (see src/cli/allocator.cpp). Not under the sanitizers: ASan brings
+# its own malloc, and two allocators in one process is the bug it would then report.
+if(NOT VDBAKE_SANITIZE)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(jemalloc REQUIRED IMPORTED_TARGET jemalloc)
+endif()
 
 # Everything that touches OpenVDB / OpenEXR.
 add_library(vdbake_vdb STATIC
@@ -109,7 +113,6 @@ target_link_libraries(vdbake_vdb PUBLIC vdbake_core OpenVDB::openvdb TBB::tbb Im
 
 add_executable(vdbake
   src/cli/main.cpp
-  src/cli/allocator.cpp
   src/cli/cmd_bake.cpp
   src/cli/cmd_list.cpp
   src/cli/cmd_info.cpp
@@ -120,7 +123,11 @@ add_executable(vdbake
 )
 target_compile_options(vdbake PRIVATE ${VDBAKE_WARNINGS})
 target_compile_definitions(vdbake PRIVATE VDBAKE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vdbake PRIVATE vdbake_vdb CLI11::CLI11 PkgConfig::jemalloc)
+target_link_libraries(vdbake PRIVATE vdbake_vdb CLI11::CLI11)
+if(NOT VDBAKE_SANITIZE)
+  target_sources(vdbake PRIVATE src/cli/allocator.cpp)
+  target_link_libraries(vdbake PRIVATE PkgConfig::jemalloc)
+endif()
 set_target_properties(vdbake PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_definitions(vdbake_vdb PUBLIC VDBAKE_VERSION_STRING="${PROJECT_VERSION}")
 

@@ -1,6 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Labels choose suites (ctest -L / -LE): `unit` the gtest binaries, `cli` the binary end to end,
+# `blender` renders through Blender, `slurm` needs a Slurm cluster (the farm tests), `heavy` is
+# slow (minutes under the sanitizers). The sanitizer run in .ci/run leaves out blender, slurm
+# and heavy: see README's "Tests and CI" for its budget.
+
 # Unit tests of the kernels, recipe and expr layers (no OpenVDB: fast to compile).
 add_executable(core_tests
   noise_test.cpp
@@ -17,34 +22,36 @@ add_executable(core_tests
 )
 target_compile_options(core_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(core_tests PRIVATE vdbake_core GTest::gtest_main)
-gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The expr language; its own binary because it counts allocations by replacing operator new.
 add_executable(expr_tests expr_test.cpp)
 target_compile_options(expr_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(expr_tests PRIVATE vdbake_core GTest::gtest_main)
-gtest_discover_tests(expr_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(expr_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The bake, files and slices.
 add_executable(bake_tests bake_test.cpp extremes_test.cpp determinism_test.cpp)
 target_compile_options(bake_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(bake_tests PRIVATE vdbake_vdb GTest::gtest_main)
 target_compile_definitions(bake_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(bake_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(bake_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # vdbake tradeoff: the measurement and plot, and the command end to end.
 add_executable(tradeoff_tests tradeoff_test.cpp)
 target_compile_options(tradeoff_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(tradeoff_tests PRIVATE vdbake_vdb GTest::gtest_main)
 target_compile_definitions(tradeoff_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(tradeoff_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(tradeoff_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 add_test(NAME cli_tradeoff COMMAND ${CMAKE_SOURCE_DIR}/tests/tradeoff_cli.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR}/recipes)
+set_tests_properties(cli_tradeoff PROPERTIES LABELS cli)
 
 # The command line end to end: exit codes, messages, files left behind.
 add_test(NAME cli_bad_input COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_bad_input.sh $<TARGET_FILE:vdbake>)
 add_test(NAME cli_bundled_recipes COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_recipes.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR}/recipes)
+set_tests_properties(cli_bad_input cli_bundled_recipes PROPERTIES LABELS cli)
 add_test(NAME blender_render_marble COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_marble.sh
   $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
 set_tests_properties(blender_render_marble PROPERTIES TIMEOUT 900 LABELS blender)
@@ -52,6 +59,7 @@ set_tests_properties(blender_render_marble PROPERTIES TIMEOUT 900 LABELS blender
 # docs/nodes.md is generated from the registry; it must not go stale.
 add_test(NAME docs_nodes_current COMMAND sh -c
   "$<TARGET_FILE:vdbake> list --markdown | diff -u ${CMAKE_SOURCE_DIR}/docs/nodes.md -")
+set_tests_properties(docs_nodes_current PROPERTIES LABELS cli)
 
 # Benchmarks (Google Benchmark): every node kind per SIMD target, and the bake pipeline. Not a
 # ctest test; scripts/bench and docs/bench.md use it.
@@ -72,11 +80,11 @@ set_tests_properties(blender_render_flame PROPERTIES TIMEOUT 900 LABELS blender)
 # (tests/golden_slices.sh ... --update rewrites the references after a deliberate change).
 add_test(NAME golden_slices COMMAND ${CMAKE_SOURCE_DIR}/tests/golden_slices.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR})
-set_tests_properties(golden_slices PROPERTIES TIMEOUT 120)
+set_tests_properties(golden_slices PROPERTIES TIMEOUT 120 LABELS cli)
 
 # The scene masks (level_set, mesh): readers, distance fields, bounds, errors, culled = dense.
 add_executable(scene_tests scene_test.cpp mesh_file_test.cpp)
 target_compile_options(scene_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(scene_tests PRIVATE vdbake_vdb GTest::gtest_main)
 target_compile_definitions(scene_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
