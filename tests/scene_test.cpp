@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 
 #include "bake/baker.h"
@@ -387,6 +388,33 @@ TEST(GridRange, EqualsBruteForceOverRandomBoxes) {
   const ValueRange all = range.over(openvdb::CoordBBox(openvdb::Coord(-(1 << 30)), openvdb::Coord(1 << 30)));
   EXPECT_EQ(all.lo, -9.0f);
   EXPECT_EQ(all.hi, 7.0f);
+}
+
+// Boxes wider than 2^31 voxels (the SDF masks query up to +-2^30, and any int32 box is allowed):
+// the count of voxels the grid covers must not wrap, or the background drops out of the range.
+// Under UBSan the old int count (CoordBBox::dim) and loop counters stepping past INT32_MAX trip.
+TEST(GridRange, HugeBoxesKeepTheBackground) {
+  constexpr int kMax = std::numeric_limits<int>::max(), kMin = std::numeric_limits<int>::min();
+  auto g = openvdb::FloatGrid::create(100.0f);  // a background no voxel holds
+  auto acc = g->getAccessor();
+  acc.setValue(openvdb::Coord(0, 0, 0), -1.0f);
+  acc.setValue(openvdb::Coord(kMax - 1), 1.0f);              // in the very last 4096^3 node
+  g->tree().addTile(3, openvdb::Coord(-8192, 0, 0), -2.0f, false);  // a root tile
+  const GridRange range(*g);
+  auto expectRange = [&](const openvdb::CoordBBox& box, float lo, float hi) {
+    const ValueRange r = range.over(box);
+    EXPECT_EQ(r.lo, lo) << box;
+    EXPECT_EQ(r.hi, hi) << box;
+  };
+  const openvdb::Coord far(1 << 30);
+  expectRange(openvdb::CoordBBox(-far, far), -2.0f, 100.0f);                       // 2^31 + 1 wide
+  expectRange(openvdb::CoordBBox(-far, far.offsetBy(1)), -2.0f, 100.0f);           // SdfMaskNode's widest
+  expectRange(openvdb::CoordBBox(openvdb::Coord(kMin), openvdb::Coord(kMax)), -2.0f, 100.0f);  // 2^32 wide
+  // Ends at INT32_MAX and cuts the last node: its entries and voxels are walked up to the edge.
+  expectRange(openvdb::CoordBBox(openvdb::Coord(kMax - 300), openvdb::Coord(kMax)), 1.0f, 100.0f);
+  expectRange(openvdb::CoordBBox(openvdb::Coord(kMax - 1), openvdb::Coord(kMax - 1)), 1.0f, 1.0f);
+  // Only the grid's own values where entries cover the box: the root tile, exactly.
+  expectRange(openvdb::CoordBBox(openvdb::Coord(-8192, 0, 0), openvdb::Coord(-4097, 4095, 4095)), -2.0f, -2.0f);
 }
 
 /// The error a recipe gives, or "".
