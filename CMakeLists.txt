@@ -71,6 +71,9 @@ add_library(vdbake_core STATIC
   src/recipe/string_location.cpp
   src/recipe/hash.cpp
   src/util/json.cpp
+  src/field/param_json.cpp
+  src/recipe/recipe_json.cpp
+  src/recipe/recipe_edit.cpp
 )
 target_include_directories(vdbake_core PUBLIC src)
 target_compile_options(vdbake_core PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
@@ -89,6 +92,12 @@ add_library(vdbake_vdb STATIC
   src/bake/memory_estimate.cpp
   src/bake/progress.cpp
   src/io/atomic_file.cpp
+  src/io/checked_writer.cpp
+  src/io/checked_streambuf.cpp
+  src/io/fault_injection.cpp
+  src/io/output_set.cpp
+  src/io/temp_name.cpp
+  src/io/temp_registry.cpp
   src/io/vdb_file.cpp
   src/io/slice.cpp
   src/io/exr_writer.cpp
@@ -109,7 +118,7 @@ add_library(vdbake_vdb STATIC
 target_include_directories(vdbake_vdb PUBLIC src)
 target_compile_options(vdbake_vdb PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
 target_link_libraries(vdbake_vdb PUBLIC vdbake_core OpenVDB::openvdb TBB::tbb Imath::Imath
-  OpenEXR::OpenEXR PNG::PNG)
+  OpenEXR::OpenEXR OpenEXR::Iex PNG::PNG)
 
 add_executable(vdbake
   src/cli/main.cpp
@@ -120,6 +129,10 @@ add_executable(vdbake
   src/cli/cmd_tradeoff.cpp
   src/cli/vdb_input.cpp
   src/cli/cmd_levelset.cpp
+  src/cli/cmd_recipe.cpp
+  src/cli/cmd_set.cpp
+  src/cli/recipe_input.cpp
+  src/cli/bake_events.cpp
 )
 target_compile_options(vdbake PRIVATE ${VDBAKE_WARNINGS})
 target_compile_definitions(vdbake PRIVATE VDBAKE_VERSION="${PROJECT_VERSION}")
