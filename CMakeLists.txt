@@ -64,6 +64,7 @@ add_library(vdbake_core STATIC
   src/field/blackbody.cpp
   src/recipe/toml_util.cpp
   src/bake/culling.cpp
+  src/bake/region.cpp
   src/recipe/overrides.cpp
   src/recipe/recipe.cpp
   src/recipe/suggest.cpp

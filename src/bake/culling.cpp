@@ -38,14 +38,8 @@ class Planner {
 
   LeafPlan run() {
     // The leaves meeting the range; the walk starts at top-level nodes aligned to the domain.
-    const int64_t leaf = kCullNodeVoxels[kCullLevels - 1];
-    for (int a = 0; a < 3; ++a) {
-      mFirstLeaf[a] = mRange.lo[a] / leaf;
-      mEndLeaf[a] = mRange.hi[a] < mRange.lo[a] ? mFirstLeaf[a] : mRange.hi[a] / leaf + 1;
-    }
-    mPlan.stats.leavesTotal = static_cast<uint64_t>((mEndLeaf[0] - mFirstLeaf[0]) * (mEndLeaf[1] - mFirstLeaf[1]) *
-                                                    (mEndLeaf[2] - mFirstLeaf[2]));
-    const int64_t top = kCullNodeVoxels[0] / leaf;
+    mPlan.stats.leavesTotal = static_cast<uint64_t>(leavesInRange());
+    const int64_t top = spanOf(0);
     for (int64_t z = mFirstLeaf[2] / top * top; z < mEndLeaf[2]; z += top)
       for (int64_t y = mFirstLeaf[1] / top * top; y < mEndLeaf[1]; y += top)
         for (int64_t x = mFirstLeaf[0] / top * top; x < mEndLeaf[0]; x += top) visit(top, {x, y, z}, mPlan);
@@ -70,7 +64,95 @@ class Planner {
     return std::move(mPlan);
   }
 
+  /// Breadth-first over an octree of boxes aligned to the domain's origin, so every box of 512,
+  /// 16 or 1 leaves is a VDB node as in run(), and a verdict on a larger box holds for each node
+  /// inside it (inclusion-monotone bounds): the leaves kept are run()'s whenever the budget
+  /// suffices. Without leaf bounds (mBoundLeaves false) the walk stops at 16 leaves, as run()'s.
+  LeafCount count() {
+    LeafCount c;
+    c.leavesTotal = leavesInRange();
+    if (c.leavesTotal == 0) return c;
+    if (!mCull) {
+      c.leavesKept = c.leavesTotal;
+      return c;
+    }
+    int64_t span = spanOf(0);  // at least a top-level node, so the walk meets every node size
+    for (int a = 0; a < 3; ++a)
+      while (span < mEndLeaf[a]) span *= 2;
+    const int64_t minSpan = mBoundLeaves ? 1 : spanOf(kCullLevels - 2);
+    std::vector<std::array<int64_t, 3>> boxes = {{0, 0, 0}};
+    uint64_t budget = kCountBudget;
+    while (!boxes.empty()) {
+      if (boxes.size() > budget) {  // undecided: every leaf may be kept
+        c.exact = false;
+        for (const auto& b : boxes) c.leavesKept += clippedLeaves(span, b);
+        break;
+      }
+      budget -= boxes.size();
+      c.boxesBounded += boxes.size();
+      std::vector<Verdict> verdicts(boxes.size());
+      tbb::parallel_for(size_t(0), boxes.size(), [&](size_t i) {
+        std::array<int64_t, 3> first, end;
+        clip(span, boxes[i], first, end);
+        PlannedTile tile;
+        verdicts[i] = classify(span, boxes[i], first, end, tile);
+      });
+      std::vector<std::array<int64_t, 3>> undecided;
+      for (size_t i = 0; i < boxes.size(); ++i) {
+        if (verdicts[i] == Verdict::kTile) c.tileVoxels += clippedLeaves(span, boxes[i]) * 512.0;
+        else if (verdicts[i] == Verdict::kEvaluate) undecided.push_back(boxes[i]);
+      }
+      if (span == minSpan) {  // no smaller box is bounded: the undecided leaves are kept
+        for (const auto& b : undecided) c.leavesKept += clippedLeaves(span, b);
+        break;
+      }
+      if (undecided.size() * 8 > budget) {  // the children would not fit the budget
+        c.exact = false;
+        for (const auto& b : undecided) c.leavesKept += clippedLeaves(span, b);
+        break;
+      }
+      boxes.clear();
+      const int64_t half = span / 2;
+      for (const auto& b : undecided)
+        for (int64_t z = 0; z < 2; ++z)
+          for (int64_t y = 0; y < 2; ++y)
+            for (int64_t x = 0; x < 2; ++x) {
+              const std::array<int64_t, 3> child = {b[0] + x * half, b[1] + y * half, b[2] + z * half};
+              if (clippedLeaves(half, child) > 0) boxes.push_back(child);
+            }
+      span = half;
+    }
+    return c;
+  }
+
  private:
+  /// Sets the leaves meeting the range, [mFirstLeaf, mEndLeaf), and returns their number.
+  double leavesInRange() {
+    const int64_t leaf = kCullNodeVoxels[kCullLevels - 1];
+    double n = 1;
+    for (int a = 0; a < 3; ++a) {
+      mFirstLeaf[a] = mRange.lo[a] / leaf;
+      mEndLeaf[a] = mRange.hi[a] < mRange.lo[a] ? mFirstLeaf[a] : mRange.hi[a] / leaf + 1;
+      n *= static_cast<double>(mEndLeaf[a] - mFirstLeaf[a]);
+    }
+    return n;
+  }
+
+  /// The leaves [first, end) of the box of span^3 leaves at `leaf` that meet the range.
+  void clip(int64_t span, const std::array<int64_t, 3>& leaf, std::array<int64_t, 3>& first,
+            std::array<int64_t, 3>& end) const {
+    for (int a = 0; a < 3; ++a) {
+      first[a] = std::max(leaf[a], mFirstLeaf[a]);
+      end[a] = std::max(first[a], std::min(leaf[a] + span, mEndLeaf[a]));
+    }
+  }
+  double clippedLeaves(int64_t span, const std::array<int64_t, 3>& leaf) const {
+    std::array<int64_t, 3> first, end;
+    clip(span, leaf, first, end);
+    return static_cast<double>(end[0] - first[0]) * static_cast<double>(end[1] - first[1]) *
+           static_cast<double>(end[2] - first[2]);
+  }
+
   /// Leaves per axis of the VDB node at each level (512, 16, 1).
   static int64_t spanOf(int level) { return kCullNodeVoxels[level] / kCullNodeVoxels[kCullLevels - 1]; }
 
@@ -250,12 +332,17 @@ LeafPlan planLeaves(const Recipe& recipe, const BakeTime& when, bool cull, const
   return Planner(recipe, when, cull, range).run();
 }
 
+LeafCount countLeaves(const Recipe& recipe, const BakeTime& when, bool cull, const VoxelRange& range) {
+  return Planner(recipe, when, cull, range).count();
+}
+
 VoxelRange voxelsInBox(const Domain& d, const double lo[3], const double hi[3]) {
   VoxelRange r;
   for (int a = 0; a < 3; ++a) {
     // Voxel i's centre is min + (i + 0.5) voxelSize.
     const double first = std::ceil((lo[a] - d.min[a]) / d.voxelSize - 0.5);
     const double last = std::floor((hi[a] - d.min[a]) / d.voxelSize - 0.5);
+    if (std::isnan(first) || std::isnan(last)) return VoxelRange();  // NaN would pass std::clamp
     r.lo[a] = static_cast<int64_t>(std::clamp(first, 0.0, static_cast<double>(d.dims[a])));
     r.hi[a] = static_cast<int64_t>(std::clamp(last, -1.0, static_cast<double>(d.dims[a] - 1)));
   }

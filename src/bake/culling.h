@@ -74,12 +74,33 @@ struct VoxelRange {
 };
 
 /// The voxels whose centres lie in the world box [lo, hi], clamped to the domain; empty
-/// (hi < lo on some axis) when they do not meet.
+/// (hi < lo on some axis) when they do not meet or a bound is NaN.
 VoxelRange voxelsInBox(const Domain& domain, const double lo[3], const double hi[3]);
 
 /// Leaves meeting `range` to evaluate, and constant tiles. With `cull` false, all leaves and no
 /// tiles (the dense bake).
 LeafPlan planLeaves(const Recipe& recipe, const BakeTime& when, bool cull, const VoxelRange& range);
+
+/// What the bounds say of a range without listing its leaves (--dry-run, farm planning): it
+/// refines boxes breadth-first from one box covering the range, stores no leaf list, and stops
+/// refining when the next level would bound more than kCountBudget boxes in all; the boxes still
+/// undecided then count whole, so the result is an upper bound (exact = false). Counts are
+/// doubles: a domain may hold up to 2^81 leaves (integers are exact below 2^53).
+struct LeafCount {
+  double leavesTotal = 0;  ///< leaves meeting the range
+  double leavesKept = 0;   ///< leaves the bounds leave to evaluate (at most this many when !exact)
+  double tileVoxels = 0;   ///< voxels of the range in constant boxes (tiles, never evaluated)
+  uint64_t boxesBounded = 0;
+  bool exact = true;       ///< true: equals planLeaves' count (the bounds are inclusion-monotone)
+};
+
+/// Bound evaluations one count may spend (each costs microseconds: about a second in all on
+/// the bundled recipes, on two cores).
+constexpr uint64_t kCountBudget = uint64_t{1} << 18;
+
+/// Counts what planLeaves(recipe, when, cull, range) would keep, in time and memory bounded by
+/// kCountBudget whatever the range's size.
+LeafCount countLeaves(const Recipe& recipe, const BakeTime& when, bool cull, const VoxelRange& range);
 
 /// Leaves per axis covering the domain.
 void leafDims(const Domain& domain, int64_t out[3]);

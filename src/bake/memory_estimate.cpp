@@ -8,10 +8,12 @@
 
 namespace vdbake {
 
-uint64_t estimateBakeBytes(const Recipe& recipe) {
-  const Domain& d = recipe.domain;
-  double leaves = 1;
-  for (int a = 0; a < 3; ++a) leaves *= std::ceil(static_cast<double>(d.dims[a]) / 8.0);
+uint64_t estimateBakeBytes(const Recipe& recipe) { return estimateBakeBytes(recipe, VoxelRange::whole(recipe.domain)); }
+
+uint64_t estimateBakeBytes(const Recipe& recipe, const VoxelRange& range) {
+  double leaves = 1;  // leaves meeting the range (leaves are aligned to the domain's origin)
+  for (int a = 0; a < 3; ++a)
+    leaves *= range.hi[a] < range.lo[a] ? 0.0 : static_cast<double>(range.hi[a] / 8 - range.lo[a] / 8 + 1);
   double perLeaf = 0;
   for (const auto& g : recipe.grids) {
     const double valueBytes = g.kind == GridKind::kScalar ? 4.0 : 12.0;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "bake/culling.h"
 #include "recipe/recipe.h"
 
 namespace vdbake {
@@ -11,6 +12,8 @@ namespace vdbake {
 /// Bytes the bake needs if every voxel of the domain ends up active (the worst case): leaf
 /// buffers and masks of every grid plus the per-leaf slots of the assembly.
 uint64_t estimateBakeBytes(const Recipe& recipe);
+/// The same for the voxels of `range` only (a --region bake, a farm part).
+uint64_t estimateBakeBytes(const Recipe& recipe, const VoxelRange& range);
 
 /// Default limit: 80% of physical memory.
 uint64_t defaultMemoryLimit();

@@ -10,6 +10,7 @@
 #include "bake/baker.h"
 #include "bake/memory_estimate.h"
 #include "bake/progress.h"
+#include "bake/region.h"
 #include "cli/commands.h"
 #include "io/atomic_file.h"
 #include "io/bake_output.h"
@@ -46,19 +47,19 @@ struct FrameWrite {
 
 /// Refuses a bake whose one-frame estimate exceeds the memory limit; returns true when two
 /// frames fit too (then a frame's write may overlap the next frame's bake).
-bool refuseIfTooLarge(const Recipe& recipe, const BakeArgs& args) {
+bool refuseIfTooLarge(const Recipe& recipe, const VoxelRange& range, const BakeArgs& args) {
   uint64_t limit = defaultMemoryLimit();
   if (!args.maxMemory.empty() && !parseByteSize(args.maxMemory, &limit))
     throw UsageError("--max-memory " + args.maxMemory + ": expected a size like 512M, 20G or 2T");
-  const uint64_t need = estimateBakeBytes(recipe);
+  const uint64_t need = estimateBakeBytes(recipe, range);
   if (need <= limit) return need <= limit / 2;
-  const Domain& d = recipe.domain;
+  std::string dims;
+  for (int a = 0; a < 3; ++a) dims += (a ? " x " : "") + std::to_string(range.hi[a] - range.lo[a] + 1);
   throw RecipeError(recipe.domainLocation + ": this bake may need up to " + formatBytes(static_cast<double>(need)) +
-                    " (" + std::to_string(d.dims[0]) + " x " + std::to_string(d.dims[1]) + " x " +
-                    std::to_string(d.dims[2]) + " voxels, " + std::to_string(recipe.grids.size()) +
+                    " (" + dims + " voxels, " + std::to_string(recipe.grids.size()) +
                     " grids) but the memory limit is " + formatBytes(static_cast<double>(limit)) +
-                    "; use a larger voxel_size, or pass --max-memory SIZE (e.g. --max-memory " +
-                    std::to_string(need / (uint64_t{1} << 30) + 1) + "G) to try anyway");
+                    "; use a larger voxel_size, --region, or --max-memory SIZE (e.g. --max-memory " +
+                    std::to_string(need / (uint64_t{1} << 30) + 1) + "G) to try anyway; --dry-run counts without baking");
 }
 
 void printCullStats(const CullStats& c) {
@@ -77,25 +78,26 @@ void printCullStats(const CullStats& c) {
   }
 }
 
-/// --dry-run: what the bounds pass alone says, before any voxel is evaluated.
-void printDryRun(const Recipe& recipe, const LeafPlan& plan, bool half) {
+/// --dry-run: what the bounds alone say, counted without listing leaves (any domain size).
+void printDryRun(const Recipe& recipe, const VoxelRange& range, const LeafCount& count, bool half) {
   const double leafVoxels = 512.0;
-  const double activeBound = std::min(static_cast<double>(plan.stats.leavesKept) * leafVoxels +
-                                          static_cast<double>(plan.tileVoxels()),
-                                      static_cast<double>(recipe.domain.voxelCount()));
+  double rangeVoxels = 1;
+  for (int a = 0; a < 3; ++a) rangeVoxels *= static_cast<double>(range.hi[a] - range.lo[a] + 1);
+  const double activeBound = std::min(count.leavesKept * leafVoxels + count.tileVoxels, rangeVoxels);
   double memory = 0, file = 0;
   for (const auto& g : recipe.grids) {
     const double bytes = g.kind == GridKind::kScalar ? 4.0 : 12.0;
-    memory += static_cast<double>(plan.stats.leavesKept) * (leafVoxels * bytes + 112.0);
+    memory += count.leavesKept * (leafVoxels * bytes + 112.0);
     file += activeBound * bytes * (half ? 0.5 : 1.0);
   }
-  std::printf("dry run of %s: %lld x %lld x %lld voxels; the bounds leave %llu of %llu leaves\n", recipe.name.c_str(),
-              static_cast<long long>(recipe.domain.dims[0]), static_cast<long long>(recipe.domain.dims[1]),
-              static_cast<long long>(recipe.domain.dims[2]), static_cast<unsigned long long>(plan.stats.leavesKept),
-              static_cast<unsigned long long>(plan.stats.leavesTotal));
-  std::printf("  active voxels <= %.0f per grid, memory <= %s, file <= %s before compression\n", activeBound,
+  std::printf("dry run of %s: %lld x %lld x %lld voxels (%.4g); the bounds leave %s %.17g of %.17g leaves\n",
+              recipe.name.c_str(), static_cast<long long>(range.hi[0] - range.lo[0] + 1),
+              static_cast<long long>(range.hi[1] - range.lo[1] + 1), static_cast<long long>(range.hi[2] - range.lo[2] + 1),
+              rangeVoxels, count.exact ? "exactly" : "at most", count.leavesKept, count.leavesTotal);
+  std::printf("  active voxels <= %.17g per grid, memory <= %s, file <= %s before compression\n", activeBound,
               formatBytes(memory).c_str(), formatBytes(file).c_str());
-  printCullStats(plan.stats);
+  std::printf("  %llu boxes bounded%s\n", static_cast<unsigned long long>(count.boxesBounded),
+              count.exact ? "" : " (the budget ran out: undecided boxes count whole, an upper bound)");
 }
 
 void printSummary(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
@@ -124,13 +126,9 @@ void printSummary(const Recipe& recipe, const BakeResult& result, const OutputPa
 /// --region x0,y0,z0,x1,y1,z1 as the voxels whose centres it holds; the whole domain without it.
 VoxelRange regionOf(const Recipe& recipe, const BakeArgs& args) {
   if (args.region.empty()) return VoxelRange::whole(recipe.domain);
-  double v[6];
-  char tail = 0;
-  if (std::sscanf(args.region.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &tail) != 6)
-    throw UsageError("--region " + args.region + ": expected six numbers x0,y0,z0,x1,y1,z1 (world units)");
-  const VoxelRange r = voxelsInBox(recipe.domain, v, v + 3);
-  for (int a = 0; a < 3; ++a)
-    if (r.hi[a] < r.lo[a]) throw UsageError("--region " + args.region + " holds no voxel centre of the domain");
+  VoxelRange r;
+  std::string why;
+  if (!parseRegion(recipe.domain, args.region, &r, &why)) throw UsageError("--region " + args.region + ": " + why);
   return r;
 }
 
@@ -170,19 +168,22 @@ int runBake(const BakeArgs& args) {
     noise::parsePrecision(args.precision, &quality.precision);  // CLI11 checked the name
     quality.preset = "custom";
   }
+  const VoxelRange range = regionOf(recipe, args);
   if (args.dryRun) {
-    for (int64_t frame : frames) {
-      printDryRun(recipe, planLeaves(recipe, bakeTimeOf(recipe, frame, quality), !args.noCull, regionOf(recipe, args)),
-                  half);
-    }
+    for (int64_t frame : frames)
+      printDryRun(recipe, range, countLeaves(recipe, bakeTimeOf(recipe, frame, quality), !args.noCull, range), half);
     return kExitOk;
   }
-  const bool twoFramesFit = refuseIfTooLarge(recipe, args);
+  const bool twoFramesFit = refuseIfTooLarge(recipe, range, args);
   makeDirectories(args.outDir);
-  const std::string key = bakeKey(recipe, half, args.region + " quality " + args.quality + " precision " + args.precision);
-  const uint64_t leaves = static_cast<uint64_t>((recipe.domain.dims[0] + 7) / 8) *
-                          static_cast<uint64_t>((recipe.domain.dims[1] + 7) / 8) *
-                          static_cast<uint64_t>((recipe.domain.dims[2] + 7) / 8);
+  // A region bake is a piece of the domain: its own files (NAME.region.vdb), never the full
+  // bake's, and its key names the voxels it covers.
+  const std::string stemSuffix = args.region.empty() ? "" : ".region";
+  const std::string key = bakeKey(recipe, half,
+                                  (args.region.empty() ? std::string("all") : describeRange(range)) + " quality " +
+                                      args.quality + " precision " + args.precision);
+  uint64_t leaves = 1;
+  for (int a = 0; a < 3; ++a) leaves *= static_cast<uint64_t>(range.hi[a] / 8 - range.lo[a] / 8 + 1);
   // OpenVDB writes a grid serially (~0.4 GB/s of float input), so a sequence writes each frame
   // on its own thread while the next frame bakes: at most one write in flight, so at most two
   // frames' grids in memory (when the estimate says two fit; otherwise frame by frame). Summaries
@@ -195,7 +196,7 @@ int runBake(const BakeArgs& args) {
     writing.reset();
   };
   for (int64_t frame : frames) {
-    const OutputPaths paths = outputPaths(recipe, args.outDir, frame);
+    const OutputPaths paths = outputPaths(recipe, args.outDir, frame, stemSuffix);
     if (!args.force && outputsUpToDate(paths, key)) {
       std::printf("%s is up to date (same recipe, settings and version); --force bakes it again\n", paths.vdb.c_str());
       continue;
@@ -206,7 +207,7 @@ int runBake(const BakeArgs& args) {
     options.half = half;
     options.frame = frame;
     options.cull = !args.noCull;
-    options.region = regionOf(recipe, args);
+    if (!args.region.empty()) options.region = range;
     options.quality = quality;
     Progress progress("baking " + recipe.name, leaves);
     options.progress = &progress;
@@ -247,14 +248,14 @@ Command addBakeCommand(CLI::App& app) {
   cmd->add_flag("--half", args->half, "Store float grids as half floats (half the file; Cycles renders half anyway)");
   cmd->add_flag("--force", args->force, "Bake even when the outputs are up to date");
   cmd->add_flag("--stats", args->stats, "Report how much the bounds pass culled at each level");
-  cmd->add_flag("--dry-run", args->dryRun, "Estimate active voxels, memory and file size from the bounds alone; bake nothing");
+  cmd->add_flag("--dry-run", args->dryRun, "Count active voxels, memory and file size from the bounds alone (any domain size, no per-leaf memory); bake nothing");
   cmd->add_flag("--no-cull", args->noCull, "Evaluate every leaf of the domain (the dense bake; same voxels, slower)");
   cmd->add_option("--quality", args->quality, "Preset: draft, preview (default), final, reference")
       ->check(CLI::IsMember({"draft", "preview", "final", "reference"}));
   cmd->add_option("--precision", args->precision,
                   "Noise kernels: float (SIMD, default) or double (the reference kernels; the reference preset)")
       ->check(CLI::IsMember({"float", "double"}));
-  cmd->add_option("--region", args->region, "Bake only the world box x0,y0,z0,x1,y1,z1 (same voxels as the full bake there)");
+  cmd->add_option("--region", args->region, "Bake only the world box x0,y0,z0,x1,y1,z1 (same voxels as the full bake there) into NAME.region.vdb");
   cmd->add_option("--frames", args->frames, "Bake these frames of an animated recipe: 12 or 10-20");
   cmd->add_option("--max-memory", args->maxMemory, "Memory the bake may use (default 80% of RAM), e.g. 16G");
   return {cmd, [args]() { return runBake(*args); }};

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bake/region.h"
 #include "bake/tradeoff.h"
 #include "cli/commands.h"
 #include "io/atomic_file.h"
@@ -39,13 +40,9 @@ VoxelRange regionOf(const Recipe& recipe, const std::string& arg) {
                   static_cast<long long>(r.lo[2]), static_cast<long long>(r.hi[2]));
     return r;
   }
-  double v[6];
-  char tail = 0;
-  if (std::sscanf(arg.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &tail) != 6)
-    throw UsageError("--region " + arg + ": expected six numbers x0,y0,z0,x1,y1,z1 (world units)");
-  const VoxelRange r = voxelsInBox(recipe.domain, v, v + 3);
-  for (int a = 0; a < 3; ++a)
-    if (r.hi[a] < r.lo[a]) throw UsageError("--region " + arg + " holds no voxel centre of the domain");
+  VoxelRange r;
+  std::string why;
+  if (!parseRegion(recipe.domain, arg, &r, &why)) throw UsageError("--region " + arg + ": " + why);
   return r;
 }
 
