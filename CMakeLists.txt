@@ -87,6 +87,7 @@ add_library(vdbake_vdb STATIC
   src/bake/progress.cpp
   src/io/atomic_file.cpp
   src/io/vdb_file.cpp
+  src/io/vdb_check.cpp
   src/io/slice.cpp
   src/io/exr_writer.cpp
   src/io/png_writer.cpp

@@ -7,13 +7,11 @@
 namespace vdbake::cli {
 
 VdbContents openVdbArgument(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw UsageError(path + ": no such file");
-  try {
-    return readVdb(path);
-  } catch (const std::runtime_error& e) {
-    // The file the user named is not a readable VDB: bad input, not a failure of ours.
-    throw UsageError(e.what());
-  }
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw UsageError(path + ": no such file");
+  if (!std::filesystem::is_regular_file(path, ec)) throw UsageError(path + ": not a regular file");
+  // A damaged or unreadable file propagates as VdbFileError: a broken file, exit 1.
+  return readVdb(path);
 }
 
 }  // namespace vdbake::cli

@@ -7,7 +7,8 @@
 
 namespace vdbake::cli {
 
-/// Reads `path`; a missing or unreadable file is bad input (UsageError).
+/// Reads `path`; a missing path or one that is not a regular file is bad input (UsageError), a
+/// damaged or unreadable file a broken one (VdbFileError, exit 1).
 VdbContents openVdbArgument(const std::string& path);
 
 }  // namespace vdbake::cli

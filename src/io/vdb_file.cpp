@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "io/atomic_file.h"
+#include "io/vdb_check.h"
 
 namespace vdbake {
 
@@ -20,6 +21,7 @@ void writeVdb(const std::string& path, const openvdb::GridPtrVec& grids, const o
 }
 
 VdbContents readVdb(const std::string& path) {
+  checkVdbFile(path);
   try {
     openvdb::io::File file(path);
     file.open(/*delayLoad=*/false);  // info reports real memory, slices touch every leaf anyway
@@ -29,18 +31,24 @@ VdbContents readVdb(const std::string& path) {
     file.close();
     return c;
   } catch (const openvdb::Exception& e) {
-    throw std::runtime_error("cannot read " + path + ": " + e.what());
+    throw VdbFileError("cannot read " + path + ": " + e.what());
+  } catch (const std::bad_alloc&) {
+    // The framing was sound, so a count inside the voxel data is damaged.
+    throw VdbFileError(path + ": damaged .vdb file: its voxel data asks for more memory than there is");
+  } catch (const std::exception& e) {
+    throw VdbFileError(path + ": damaged .vdb file: " + e.what());
   }
 }
 
 openvdb::MetaMap::Ptr readVdbMetadata(const std::string& path) {
   try {
+    checkVdbFile(path);
     openvdb::io::File file(path);
     file.open(false);
     auto m = file.getMetadata();
     file.close();
     return m;
-  } catch (const openvdb::Exception&) {
+  } catch (const std::exception&) {  // damaged, or not there: not up to date
     return nullptr;
   }
 }

@@ -36,7 +36,8 @@ struct VdbContents {
   openvdb::MetaMap::Ptr meta;
 };
 
-/// Reads all grids and the file metadata. Throws std::runtime_error on failure.
+/// Reads all grids and the file metadata, after checkVdbFile. Throws VdbFileError (a
+/// std::runtime_error) on a damaged or unreadable file.
 VdbContents readVdb(const std::string& path);
 
 /// Reads only the file metadata (fast: no grid data). Returns null when unreadable.

@@ -5,6 +5,7 @@
 
 #include <openvdb/openvdb.h>
 
+#include "io/vdb_check.h"
 #include "recipe/suggest.h"
 #include "scene/scene_kinds.h"
 #include "scene/sdf_mask.h"
@@ -22,6 +23,11 @@ std::string describe(const openvdb::GridBase& g) {
 openvdb::FloatGrid::Ptr readLevelSet(const std::string& path, const std::string* name) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw ParamError("file", path + ": no such file");
+  try {
+    checkVdbFile(path);
+  } catch (const VdbFileError& e) {
+    throw ParamError("file", e.what());
+  }
   openvdb::io::File file(path);
   openvdb::GridPtrVecPtr metas;
   try {
@@ -51,6 +57,9 @@ openvdb::FloatGrid::Ptr readLevelSet(const std::string& path, const std::string*
     base = file.readGrid(chosen->getName());
   } catch (const openvdb::Exception& e) {
     throw ParamError("file", path + ": cannot read grid `" + chosen->getName() + "` (" + e.what() + ")");
+  } catch (const std::bad_alloc&) {
+    throw ParamError("file", path + ": damaged .vdb file: grid `" + chosen->getName() +
+                                 "`'s voxel data asks for more memory than there is");
   }
   openvdb::FloatGrid::Ptr grid = openvdb::gridPtrCast<openvdb::FloatGrid>(base);
   if (!grid) {  // double: distances to float, as everything the mask computes from is float
