@@ -43,6 +43,10 @@ add_test(NAME cli_tradeoff COMMAND ${CMAKE_SOURCE_DIR}/tests/tradeoff_cli.sh $<T
 
 # The command line end to end: exit codes, messages, files left behind.
 add_test(NAME cli_bad_input COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_bad_input.sh $<TARGET_FILE:vdbake>)
+# Hostile sizes and files: dry runs of 1e15-1e21 voxels, NaN regions, degenerate meshes,
+# damaged .vdb files.
+add_test(NAME cli_limits COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_limits.sh $<TARGET_FILE:vdbake>)
+set_tests_properties(cli_limits PROPERTIES TIMEOUT 600)
 add_test(NAME cli_bundled_recipes COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_recipes.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR}/recipes)
 add_test(NAME blender_render_marble COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_marble.sh
