@@ -14,6 +14,7 @@
 #include "cli/commands.h"
 #include "io/atomic_file.h"
 #include "io/bake_output.h"
+#include "io/temp_name.h"
 #include "noise/noise.h"
 #include "noise/precision.h"
 
@@ -32,6 +33,7 @@ struct BakeArgs {
   bool stats = false;
   bool dryRun = false;
   bool noCull = false;
+  bool noFsync = false;
   std::string region;
   std::string quality;
   std::string precision;  ///< "float" | "double", overriding the preset's
@@ -176,6 +178,10 @@ int runBake(const BakeArgs& args) {
   }
   const bool twoFramesFit = refuseIfTooLarge(recipe, range, args);
   makeDirectories(args.outDir);
+  setDurableWrites(!args.noFsync);
+  if (const int swept = sweepStaleTemporaries(args.outDir))
+    std::fprintf(stderr, "note: removed %d stale temporary file%s from %s (left by a killed bake)\n", swept,
+                 swept == 1 ? "" : "s", args.outDir.c_str());
   // A region bake is a piece of the domain: its own files (NAME.region.vdb), never the full
   // bake's, and its key names the voxels it covers.
   const std::string stemSuffix = args.region.empty() ? "" : ".region";
@@ -249,6 +255,9 @@ Command addBakeCommand(CLI::App& app) {
   cmd->add_flag("--force", args->force, "Bake even when the outputs are up to date");
   cmd->add_flag("--stats", args->stats, "Report how much the bounds pass culled at each level");
   cmd->add_flag("--dry-run", args->dryRun, "Count active voxels, memory and file size from the bounds alone (any domain size, no per-leaf memory); bake nothing");
+  cmd->add_flag("--no-fsync", args->noFsync,
+                "Skip fsync before each rename, for preview bakes (a crash may lose the newest files); the "
+                "write checks are never skipped, so a full disk still fails the bake");
   cmd->add_flag("--no-cull", args->noCull, "Evaluate every leaf of the domain (the dense bake; same voxels, slower)");
   cmd->add_option("--quality", args->quality, "Preset: draft, preview (default), final, reference")
       ->check(CLI::IsMember({"draft", "preview", "final", "reference"}));
