@@ -427,9 +427,9 @@ TEST_F(Scene, BadInputsAreLocatedRecipeErrors) {
       {"type = \"mesh\"\nfile = \"missing.obj\"\n", ":8:8: fields.m.file: " + (mDir / "missing.obj").string() + ": cannot read the mesh (No such file"},
       {"type = \"mesh\"\nfile = \"broken.obj\"\n", ":8:8: fields.m.file: " + (mDir / "broken.obj").string() + ":4: face vertex 7 does not exist"},
       {"type = \"mesh\"\nfile = \"cube.obj\"\nvoxel_size = 0\n", ":9:14: fields.m.voxel_size = 0 is out of range"},
-      {"type = \"mesh\"\nfile = \"cube.obj\"\nscale = 1000\n", ":8:8: fields.m.file: at voxel size 0.050000 the mesh's narrow band would hold about"},
+      {"type = \"mesh\"\nfile = \"cube.obj\"\nscale = 1000\n", ":8:8: fields.m.file: at voxel size 0.05 the mesh's narrow band may hold up to"},
       {"type = \"level_set\"\nfile = \"nothing.vdb\"\n", ":8:8: fields.m.file: " + (mDir / "nothing.vdb").string() + ": no such file"},
-      {"type = \"level_set\"\nfile = \"text.vdb\"\n", ":8:8: fields.m.file: " + (mDir / "text.vdb").string() + ": not a readable .vdb file"},
+      {"type = \"level_set\"\nfile = \"text.vdb\"\n", ":8:8: fields.m.file: " + (mDir / "text.vdb").string() + ": damaged .vdb file: not a VDB file"},
       {"type = \"level_set\"\nfile = \"fog.vdb\"\n", ":8:8: fields.m.file: " + (mDir / "fog.vdb").string() +
                                                        " holds no float level set (it holds `density` (float, fog volume), `velocity` (vec3s, unknown)"},
       {"type = \"level_set\"\nfile = \"fog.vdb\"\ngrid = \"densty\"\n", ":9:8: fields.m.grid: " + (mDir / "fog.vdb").string() +
