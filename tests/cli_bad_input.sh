@@ -241,7 +241,7 @@ bad_case mesh_broken_obj 2 "mesh_broken\.toml:8:8: fields\.m\.file: .*inputs/bro
   -- bake "$INPUTS/mesh_broken.toml" -o out
 bad_case mesh_big_endian_ply 2 "mesh_big_endian\.toml:8:8: fields\.m\.file: .*big\.ply:2: binary big-endian PLY is not supported" \
   -- bake "$INPUTS/mesh_big_endian.toml" -o out
-bad_case level_set_not_a_vdb 2 "level_set_not_vdb\.toml:8:8: fields\.m\.file: .*broken\.obj: not a readable \.vdb file" \
+bad_case level_set_not_a_vdb 2 "level_set_not_vdb\.toml:8:8: fields\.m\.file: .*broken\.obj: damaged \.vdb file: not a VDB file" \
   -- bake "$INPUTS/level_set_not_vdb.toml" -o out
 bad_case level_set_without_level_set 2 "level_set_fog\.toml:8:8: fields\.m\.file: .*cube\.vdb holds no float level set \(it holds \`density\` \(float, fog volume\)\)" \
   -- bake "$INPUTS/level_set_fog.toml" -o out
