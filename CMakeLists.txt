@@ -69,6 +69,7 @@ add_library(vdbake_core STATIC
   src/bake/culling.cpp
   src/bake/cost_model.cpp
   src/bake/probe_boxes.cpp
+  src/bake/region.cpp
   src/recipe/overrides.cpp
   src/recipe/recipe.cpp
   src/recipe/suggest.cpp
@@ -103,6 +104,7 @@ add_library(vdbake_vdb STATIC
   src/io/temp_name.cpp
   src/io/temp_registry.cpp
   src/io/vdb_file.cpp
+  src/io/vdb_check.cpp
   src/io/slice.cpp
   src/io/exr_writer.cpp
   src/io/png_writer.cpp

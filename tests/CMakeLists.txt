@@ -31,7 +31,7 @@ target_link_libraries(expr_tests PRIVATE vdbake_core GTest::gtest_main)
 gtest_discover_tests(expr_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The bake, files and slices.
-add_executable(bake_tests bake_test.cpp extremes_test.cpp determinism_test.cpp write_layer_test.cpp)
+add_executable(bake_tests bake_test.cpp extremes_test.cpp determinism_test.cpp write_layer_test.cpp limits_test.cpp)
 target_compile_options(bake_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(bake_tests PRIVATE vdbake_vdb GTest::gtest_main)
 target_compile_definitions(bake_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -49,6 +49,10 @@ set_tests_properties(cli_tradeoff PROPERTIES LABELS cli)
 
 # The command line end to end: exit codes, messages, files left behind.
 add_test(NAME cli_bad_input COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_bad_input.sh $<TARGET_FILE:vdbake>)
+# Hostile sizes and files: dry runs of 1e15-1e21 voxels, NaN regions, degenerate meshes,
+# damaged .vdb files.
+add_test(NAME cli_limits COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_limits.sh $<TARGET_FILE:vdbake>)
+set_tests_properties(cli_limits PROPERTIES TIMEOUT 600)
 # The write layer end to end: injected faults (VDBAKE_FAULT) at every step of bake, slice and
 # levelset, special output files; signals during the write and the stale-temporary sweep; a
 # bake into a full file system (root only: a 2 MiB tmpfs; skipped, not passed, elsewhere).
