@@ -10,14 +10,11 @@ endif()
 
 option(VDBAKE_SANITIZE "Build with ASan/UBSan" OFF)
 option(VDBAKE_BENCH "Build the Google Benchmark binaries" ON)
+# Only the core library and the libFuzzer target of the recipe front end, with clang (its own
+# build directory: scripts/fuzz uses build-fuzz).
+option(VDBAKE_FUZZ "Build the recipe front-end fuzzer (clang, libFuzzer) instead of vdbake" OFF)
 
-list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
-find_package(OpenVDB REQUIRED)
 find_package(TBB REQUIRED)
-find_package(Imath REQUIRED)
-find_package(OpenEXR REQUIRED)
-find_package(PNG REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(hwy REQUIRED)
 
@@ -27,6 +24,11 @@ set(VDBAKE_WARNINGS -Wall -Wextra -Werror)
 set(VDBAKE_FP -ffp-contract=off)
 if(VDBAKE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(VDBAKE_FUZZ)
+  # Coverage for libFuzzer in everything it calls; any UBSan finding stops the run.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -70,10 +72,24 @@ add_library(vdbake_core STATIC
   src/recipe/string_location.cpp
   src/recipe/hash.cpp
   src/util/json.cpp
+  src/util/input_file.cpp
+  src/recipe/toml_depth.cpp
 )
 target_include_directories(vdbake_core PUBLIC src)
 target_compile_options(vdbake_core PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
 target_link_libraries(vdbake_core PUBLIC hwy::hwy tomlplusplus::tomlplusplus TBB::tbb)
+
+if(VDBAKE_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+find_package(Imath REQUIRED)
+find_package(OpenEXR REQUIRED)
+find_package(PNG REQUIRED)
+find_package(CLI11 REQUIRED)
 
 # The executable's allocator (see src/cli/allocator.cpp).
 find_package(PkgConfig REQUIRED)

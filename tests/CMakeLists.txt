@@ -14,6 +14,7 @@ add_executable(core_tests
   expr_bounds_test.cpp
   precision_test.cpp
   json_test.cpp
+  hostile_input_test.cpp
 )
 target_compile_options(core_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(core_tests PRIVATE vdbake_core GTest::gtest_main)
@@ -43,6 +44,8 @@ add_test(NAME cli_tradeoff COMMAND ${CMAKE_SOURCE_DIR}/tests/tradeoff_cli.sh $<T
 
 # The command line end to end: exit codes, messages, files left behind.
 add_test(NAME cli_bad_input COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_bad_input.sh $<TARGET_FILE:vdbake>)
+add_test(NAME cli_hostile_input COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_hostile_input.sh $<TARGET_FILE:vdbake>)
+set_tests_properties(cli_hostile_input PROPERTIES TIMEOUT 300)
 add_test(NAME cli_bundled_recipes COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_recipes.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR}/recipes)
 add_test(NAME blender_render_marble COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_marble.sh

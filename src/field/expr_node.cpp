@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 #include <map>
 #include <tuple>
+#include <utility>
 
 #include "field/expr_bounds.h"
 #include "field/expr_parser.h"
@@ -180,9 +182,8 @@ int sumOfProducts(ValueGraph& g, const Lanes& a, const Lanes& b) {
   return g.apply(ExprOp::kAdd, g.apply(ExprOp::kAdd, xx, yy), zz);
 }
 
-Lanes lower(const Ast& ast, ValueGraph& g) {
-  std::vector<Lanes> args;
-  for (const AstPtr& arg : ast.args) args.push_back(lower(*arg, g));
+/// One node, its arguments already lowered.
+Lanes lowerNode(const Ast& ast, const std::vector<Lanes>& args, ValueGraph& g) {
   switch (ast.kind) {
     case Ast::Kind::kConstant: return {g.constant(ast.value)};
     case Ast::Kind::kPosition: return {g.leaf(Value::Kind::kPosition, ast.index)};
@@ -202,6 +203,27 @@ Lanes lower(const Ast& ast, ValueGraph& g) {
     result[k] = g.apply(ast.op, in[0], in[1], in[2]);
   }
   return result;
+}
+
+/// The tree in post-order with an explicit stack: a flat sum `a+a+...` parses shallow but is a
+/// tree as deep as it has terms, too deep for recursion.
+Lanes lower(const Ast& root, ValueGraph& g) {
+  std::vector<std::pair<const Ast*, bool>> pending = {{&root, false}};  // node, arguments done
+  std::vector<Lanes> results;  // lowered values, each node's arguments on top in order
+  while (!pending.empty()) {
+    const auto [node, argumentsDone] = pending.back();
+    pending.pop_back();
+    if (!argumentsDone) {
+      pending.emplace_back(node, true);
+      for (auto arg = node->args.rbegin(); arg != node->args.rend(); ++arg) pending.emplace_back(arg->get(), false);
+      continue;
+    }
+    const auto first = results.end() - static_cast<std::ptrdiff_t>(node->args.size());
+    std::vector<Lanes> args(std::make_move_iterator(first), std::make_move_iterator(results.end()));
+    results.erase(first, results.end());
+    results.push_back(lowerNode(*node, args, g));
+  }
+  return std::move(results.back());
 }
 
 // ---- Program: ops in dependency order over 512-lane buffers.

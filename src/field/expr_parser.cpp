@@ -3,9 +3,20 @@
 #include <string>
 
 #include "field/expr_lexer.h"
+#include "recipe/limits.h"
 #include "recipe/suggest.h"
 
 namespace vdbake::field {
+
+Ast::~Ast() {
+  std::vector<AstPtr> pending = std::move(args);
+  while (!pending.empty()) {
+    AstPtr node = std::move(pending.back());
+    pending.pop_back();
+    for (AstPtr& arg : node->args) pending.push_back(std::move(arg));
+    node->args.clear();  // `node` now dies with no children to recurse into
+  }
+}
 
 int exprOpArity(ExprOp op) {
   if (op < ExprOp::kAdd) return 1;
@@ -190,7 +201,26 @@ class Parser {
   /// Consumes the current token; never moves past kEnd (the parser stops there).
   const Token& advance() { return mTokens[mPos++]; }
 
+  /// One level of the parser's recursion (a parenthesis, call argument, `?:` branch or unary
+  /// operator): the nesting limit keeps the stack it takes bounded.
+  class Nesting {
+   public:
+    Nesting(Parser& parser, size_t offset) : mParser(parser) {
+      if (++mParser.mDepth > limits::kMaxExprNesting) {
+        throw ExprError(offset, "expression nests deeper than " + std::to_string(limits::kMaxExprNesting) +
+                                    " levels");
+      }
+    }
+    ~Nesting() { --mParser.mDepth; }
+    Nesting(const Nesting&) = delete;
+    Nesting& operator=(const Nesting&) = delete;
+
+   private:
+    Parser& mParser;
+  };
+
   AstPtr expression() {
+    const Nesting nesting(*this, peek().offset);
     AstPtr condition = binary(1);
     if (peek().kind != TokenKind::kQuestion) return condition;
     const Token& question = advance();
@@ -229,7 +259,10 @@ class Parser {
   }
 
   AstPtr unary() {
-    switch (peek().kind) {
+    const TokenKind kind = peek().kind;
+    if (kind != TokenKind::kPlus && kind != TokenKind::kMinus && kind != TokenKind::kBang) return postfix();
+    const Nesting nesting(*this, peek().offset);
+    switch (kind) {
       case TokenKind::kPlus:
         advance();
         return unary();
@@ -373,11 +406,16 @@ class Parser {
   std::vector<Token> mTokens;
   const FieldLookup& mLookup;
   size_t mPos = 0;
+  size_t mDepth = 0;  ///< current Nesting levels
 };
 
 }  // namespace
 
 AstPtr parseExpr(std::string_view source, const FieldLookup& lookup) {
+  if (source.size() > limits::kMaxExprBytes) {
+    throw ExprError(0, "the expression is " + std::to_string(source.size()) + " bytes long; at most " +
+                           std::to_string(limits::kMaxExprBytes) + " are allowed");
+  }
   return Parser(source, lookup).run();
 }
 

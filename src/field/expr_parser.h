@@ -45,10 +45,17 @@ struct Ast {
   int index = 0;
   ExprOp op = ExprOp::kNeg;
   std::vector<std::unique_ptr<Ast>> args;
+
+  Ast() = default;
+  /// Frees the subtree without recursion: a flat sum of 100k terms is a tree 100k deep.
+  ~Ast();
+  Ast(const Ast&) = delete;
+  Ast& operator=(const Ast&) = delete;
 };
 using AstPtr = std::unique_ptr<Ast>;
 
-/// Parses and type-checks `source`; the result is a number. Throws ExprError.
+/// Parses and type-checks `source`; the result is a number. Throws ExprError, also for a source
+/// longer than limits::kMaxExprBytes or nesting deeper than limits::kMaxExprNesting.
 AstPtr parseExpr(std::string_view source, const FieldLookup& lookup);
 
 }  // namespace vdbake::field

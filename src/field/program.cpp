@@ -8,14 +8,19 @@ namespace vdbake::field {
 
 namespace {
 
-/// Dependency-ordered evaluation lists, with cycle detection over direct and remote edges.
+/// Dependency-ordered evaluation lists, with cycle detection over direct and remote edges. The
+/// depth-first search keeps its own stack: a chain of 10,000 fields, each reading the last, is
+/// a path 10,000 deep.
 class Orderer {
  public:
   explicit Orderer(const std::vector<FieldNodePtr>& nodes) : mNodes(nodes), mMark(nodes.size(), Mark::kWhite) {}
 
-  /// Throws CycleError if any cycle exists (through direct or remote dependencies).
-  void checkCycles() {
-    for (int i = 0; i < static_cast<int>(mNodes.size()); ++i) visit(i, true, nullptr);
+  /// Throws CycleError if any cycle exists (through direct or remote dependencies). Returns
+  /// every field, each after everything it reads directly or remotely.
+  std::vector<int> checkCycles() {
+    std::vector<int> out;
+    for (int i = 0; i < static_cast<int>(mNodes.size()); ++i) visit(i, true, &out);
+    return out;
   }
   /// The roots and their direct dependencies, each after what it reads.
   std::vector<int> order(const std::vector<int>& roots) {
@@ -27,27 +32,45 @@ class Orderer {
 
  private:
   enum class Mark { kWhite, kGrey, kBlack };
-  // Grey marks the current path, so meeting a grey node again closes a cycle.
-  void visit(int i, bool remote, std::vector<int>* out) {
-    if (mMark[i] == Mark::kBlack) return;
-    if (mMark[i] == Mark::kGrey) {
-      std::vector<int> cycle(std::find(mPath.begin(), mPath.end(), i), mPath.end());
-      cycle.push_back(i);
-      throw CycleError(std::move(cycle));
+  struct Frame {
+    int node;
+    size_t next;  ///< index of the next dependency to visit (direct ones, then remote ones)
+  };
+
+  // Grey marks the current path (the stack), so meeting a grey node again closes a cycle.
+  void visit(int start, bool remote, std::vector<int>* out) {
+    if (mMark[start] != Mark::kWhite) return;
+    mMark[start] = Mark::kGrey;
+    mStack.push_back({start, 0});
+    while (!mStack.empty()) {
+      Frame& top = mStack.back();
+      const std::vector<int>& direct = mNodes[top.node]->dependencies();
+      const std::vector<int>& far = mNodes[top.node]->remoteDependencies();
+      if (top.next == direct.size() + (remote ? far.size() : 0)) {
+        mMark[top.node] = Mark::kBlack;
+        out->push_back(top.node);
+        mStack.pop_back();
+        continue;
+      }
+      const int d = top.next < direct.size() ? direct[top.next] : far[top.next - direct.size()];
+      ++top.next;
+      if (mMark[d] == Mark::kBlack) continue;
+      if (mMark[d] == Mark::kGrey) {
+        const auto from = std::find_if(mStack.begin(), mStack.end(), [d](const Frame& f) { return f.node == d; });
+        std::vector<int> cycle;
+        for (auto f = from; f != mStack.end(); ++f) cycle.push_back(f->node);
+        cycle.push_back(d);
+        mStack.clear();
+        throw CycleError(std::move(cycle));
+      }
+      mMark[d] = Mark::kGrey;
+      mStack.push_back({d, 0});  // `top` is not used past this point
     }
-    mMark[i] = Mark::kGrey;
-    mPath.push_back(i);
-    for (int d : mNodes[i]->dependencies()) visit(d, remote, out);
-    if (remote)
-      for (int d : mNodes[i]->remoteDependencies()) visit(d, remote, out);
-    mPath.pop_back();
-    mMark[i] = Mark::kBlack;
-    if (out) out->push_back(i);
   }
 
   const std::vector<FieldNodePtr>& mNodes;
   std::vector<Mark> mMark;
-  std::vector<int> mPath;
+  std::vector<Frame> mStack;
 };
 
 /// NaN/Inf -> 0, counted.
@@ -73,9 +96,24 @@ Program::Program(std::vector<std::string> names, std::vector<FieldNodePtr> nodes
   // Every field is checked for cycles (a cycle is a recipe error even where no grid reads it),
   // but only those the outputs reach are evaluated.
   Orderer orderer(mNodes);
-  orderer.checkCycles();
+  const std::vector<int> all = orderer.checkCycles();
   mOrder = orderer.order(outputs);
-  for (int i = 0; i < static_cast<int>(mNodes.size()); ++i) mRootOrder.push_back(orderer.order({i}));
+  // Only the fields some node samples elsewhere are evaluated on their own; an order for each
+  // of them (not for every field) keeps long chains linear.
+  mRootOrder.resize(mNodes.size());
+  for (const auto& n : mNodes)
+    for (int r : n->remoteDependencies())
+      if (mRootOrder[r].empty()) mRootOrder[r] = orderer.order({r});
+  // Remote nesting: dependencies come first in `all`, so one pass finds each field's depth.
+  std::vector<size_t> nesting(mNodes.size(), 0);
+  for (int i : all) {
+    for (int d : mNodes[i]->dependencies()) nesting[i] = std::max(nesting[i], nesting[d]);
+    for (int d : mNodes[i]->remoteDependencies()) nesting[i] = std::max(nesting[i], nesting[d] + 1);
+    if (nesting[i] > mRemoteNesting) {
+      mRemoteNesting = nesting[i];
+      mDeepestRemoteField = i;
+    }
+  }
   for (auto& n : mNodes) n->link(*this);
 }
 

@@ -36,20 +36,31 @@ class Program {
   const double* const* evaluate(const BlockPositions& positions, ProgramScratch& scratch) const;
 
   /// Evaluates field `root` and what it reads at `positions` into out[kBlockSize], using
-  /// `scratch` for the intermediate fields. For nodes that sample another field elsewhere.
+  /// `scratch` for the intermediate fields. For nodes that sample another field elsewhere:
+  /// `root` must be one of some node's remoteDependencies().
   void evaluateField(int root, const BlockPositions& positions, ProgramScratch& scratch, double* out) const;
 
   /// Conservative intervals of every needed field over a world box at `time`, by field index
   /// (fields not needed stay everything()).
   std::vector<Interval> bounds(const BoundsContext& box) const;
-  /// The interval of field `root` over a box (for nodes that sample another field elsewhere).
+  /// The interval of field `root` over a box (for nodes that sample another field elsewhere;
+  /// `root` as for evaluateField).
   Interval fieldBounds(int root, const BoundsContext& box) const;
+
+  /// The most remote dependencies along one chain of fields (a warp of a warp of a field is 2):
+  /// how deeply evaluate() and bounds() recurse through evaluateField(). 0 without remote ones.
+  size_t remoteNesting() const { return mRemoteNesting; }
+  /// A field where remoteNesting() is reached (-1 when it is 0), for the error that refuses it.
+  int deepestRemoteField() const { return mDeepestRemoteField; }
 
  private:
   std::vector<std::string> mNames;
   std::vector<FieldNodePtr> mNodes;
   std::vector<int> mOrder;                  ///< needed fields, each after its dependencies
-  std::vector<std::vector<int>> mRootOrder;  ///< per field: it and its dependencies, in order
+  /// Per field sampled remotely: it and its direct dependencies, in order (else empty).
+  std::vector<std::vector<int>> mRootOrder;
+  size_t mRemoteNesting = 0;
+  int mDeepestRemoteField = -1;
 };
 
 /// A dependency cycle; `cycle` lists field indices along it, first repeated at the end.

@@ -1,8 +1,11 @@
 #include "recipe/hash.h"
 
+#include <cerrno>
 #include <cstdio>
 #include <fstream>
 #include <vector>
+
+#include "util/input_file.h"
 
 namespace vdbake {
 
@@ -21,6 +24,11 @@ std::string toHex(uint64_t v) {
 }
 
 bool fnv1a64File(const std::string& path, uint64_t* h) {
+  // The fields that read the file refused anything else already; never block on a FIFO here.
+  if (!nonRegularFileKind(path).empty()) {
+    errno = EINVAL;
+    return false;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
   std::vector<char> buf(1 << 16);

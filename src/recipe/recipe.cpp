@@ -7,18 +7,20 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fstream>
+#include <iterator>
 #include <optional>
-#include <sstream>
 
 #include "field/blackbody.h"
 #include "field/param_builders.h"
 #include "field/registry.h"
 #include "recipe/hash.h"
+#include "recipe/limits.h"
 #include "recipe/overrides.h"
 #include "recipe/string_location.h"
 #include "recipe/suggest.h"
+#include "recipe/toml_depth.h"
 #include "recipe/toml_util.h"
+#include "util/input_file.h"
 
 namespace vdbake {
 namespace {
@@ -77,6 +79,13 @@ class RecipeBuilder {
       mRecipe.name = mRead.string(*n, "name");
       if (!isFileStem(mRecipe.name))
         mRead.fail(*n, "name must be usable as a file name (letters, digits, _ - .)");
+      if (mRecipe.name.size() > limits::kMaxNameLength)
+        mRead.fail(*n, "name is " + std::to_string(mRecipe.name.size()) + " characters long; at most " +
+                           std::to_string(limits::kMaxNameLength) + " leave room for the output files' suffixes");
+    } else if (mRecipe.name.size() > limits::kMaxNameLength) {
+      throw RecipeError(mRead.sources().path() + ":1:1: the recipe's file name gives the outputs a stem of " +
+                        std::to_string(mRecipe.name.size()) + " characters; at most " +
+                        std::to_string(limits::kMaxNameLength) + " fit: set a shorter name = \"...\"");
     }
     if (const auto* s = root.get("seed"))
       mRecipe.seed = static_cast<uint32_t>(mRead.integer(*s, "seed", 0, 4294967295));
@@ -90,6 +99,12 @@ class RecipeBuilder {
     if (const auto* q = root.get("quality")) readQuality(*q);
     const toml::table* fields = requireTable(root, "fields");
     const toml::table* grids = requireTable(root, "grids");
+    if (fields->size() > limits::kMaxFields) {
+      auto extra = fields->begin();
+      std::advance(extra, static_cast<std::ptrdiff_t>(limits::kMaxFields));
+      mRead.fail(extra->first, "the recipe has " + std::to_string(fields->size()) + " fields; at most " +
+                                   std::to_string(limits::kMaxFields) + " are allowed");
+    }
     std::vector<std::string> names;
     for (const auto& [k, v] : *fields) names.emplace_back(k.str());
     for (const auto& [k, v] : *fields) checkFieldName(k);
@@ -208,7 +223,7 @@ class RecipeBuilder {
   int resolveField(const toml::node& node, const std::vector<std::string>& names, const std::string& what) {
     const std::string f = mRead.string(node, what);
     const auto it = std::find(names.begin(), names.end(), f);
-    if (it == names.end()) mRead.fail(node, what + " refers to no field `" + f + "`" + didYouMean(f, names));
+    if (it == names.end()) mRead.fail(node, what + " refers to no field `" + abbreviate(f) + "`" + didYouMean(f, names));
     return static_cast<int>(it - names.begin());
   }
 
@@ -366,6 +381,13 @@ class RecipeBuilder {
       for (int i : e.cycle) path += (path.empty() ? "" : " -> ") + names[i];
       mRead.fail(*fieldNodes[e.cycle.front()], "fields depend on each other in a cycle: " + path);
     }
+    const field::Program& program = *mRecipe.program;
+    if (program.remoteNesting() > limits::kMaxWarpNesting) {
+      const int deepest = program.deepestRemoteField();
+      mRead.fail(*fieldNodes[deepest], "fields." + names[deepest] + " samples fields elsewhere (warps of warps) " +
+                                           std::to_string(program.remoteNesting()) + " levels deep; at most " +
+                                           std::to_string(limits::kMaxWarpNesting) + " are allowed");
+    }
   }
 
   field::FieldNodePtr buildNode(const std::string& name, const toml::table& t, const toml::node& node,
@@ -375,7 +397,8 @@ class RecipeBuilder {
     if (!typeNode) mRead.fail(node, ctxName + " needs type = \"<kind>\"; `vdbake list` shows the kinds");
     const std::string type = mRead.string(*typeNode, "type");
     const field::NodeKind* kind = field::findKind(type);
-    if (!kind) mRead.fail(*typeNode, "unknown field type `" + type + "`" + didYouMean(type, field::kindNames()));
+    if (!kind)
+      mRead.fail(*typeNode, "unknown field type `" + abbreviate(type) + "`" + didYouMean(type, field::kindNames()));
     std::vector<std::string> allowed = {"type"};
     for (const auto& p : kind->params) allowed.push_back(p.name);
     mRead.checkKeys(t, allowed, ctxName + " (type " + type + ")");
@@ -463,6 +486,14 @@ Recipe parseRecipe(const std::string& text, const std::string& path,
   for (const auto& o : overrides) h = fnv1a64(o, fnv1a64(std::string_view("\0", 1), h));
   recipe.hash = toHex(h);
 
+  if (text.size() > limits::kMaxRecipeBytes)
+    throw RecipeError(path + ": the recipe is " + std::to_string(text.size()) + " bytes; at most " +
+                      std::to_string(limits::kMaxRecipeBytes) + " are read");
+  // Before toml++: it recurses once per segment of a dotted key or table header.
+  const TextPosition deep = findTomlNestingBeyond(text, limits::kMaxTomlDepth);
+  if (deep.line != 0)
+    throw RecipeError(path + ":" + std::to_string(deep.line) + ":" + std::to_string(deep.column) +
+                      ": tables and keys nest deeper than " + std::to_string(limits::kMaxTomlDepth) + " levels");
   toml::table root;
   try {
     root = toml::parse(text, path);
@@ -487,11 +518,15 @@ Recipe parseRecipe(const std::string& text, const std::string& path,
 }
 
 Recipe loadRecipe(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RecipeError(path + ": cannot read the recipe file (" + std::strerror(errno) + ")");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseRecipe(ss.str(), path, overrides);
+  const std::string kind = nonRegularFileKind(path);
+  if (!kind.empty()) throw RecipeError(path + ": the recipe is " + kind + ", not a file");
+  std::string text;
+  try {
+    text = readRegularFile(path, limits::kMaxRecipeBytes);
+  } catch (const InputFileError& e) {
+    throw RecipeError(path + ": cannot read the recipe file (" + e.what() + ")");
+  }
+  return parseRecipe(text, path, overrides);
 }
 
 }  // namespace vdbake

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "recipe/limits.h"
 #include "recipe/recipe.h"
 #include "recipe/suggest.h"
 
@@ -61,7 +62,7 @@ void TomlReader::checkKeys(const toml::table& table, const std::vector<std::stri
     bool known = false;
     for (const auto& a : allowed) known = known || a == name;
     if (!known) {
-      const std::string msg = "unknown key `" + name + "` in " + context + didYouMean(name, allowed);
+      const std::string msg = "unknown key `" + abbreviate(name) + "` in " + context + didYouMean(name, allowed);
       // A key that came with --set has no position in the recipe; its value knows its origin.
       if (key.source().begin.line == 0 || mSources.isOverride(value)) fail(value, msg);
       fail(key, msg);
@@ -115,6 +116,9 @@ bool TomlReader::boolean(const toml::node& node, const std::string& what) const 
 std::string TomlReader::string(const toml::node& node, const std::string& what) const {
   const auto* s = node.as_string();
   if (!s) fail(node, what + " must be a string, not " + describeType(node));
+  if (s->get().size() > limits::kMaxStringBytes)
+    fail(node, what + " is a string of " + std::to_string(s->get().size()) + " bytes; at most " +
+                   std::to_string(limits::kMaxStringBytes) + " are allowed");
   return s->get();
 }
 
@@ -125,7 +129,7 @@ std::string TomlReader::choice(const toml::node& node, const std::string& what,
     if (c == s) return s;
   std::string list;
   for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-  fail(node, what + " = \"" + s + "\" is not one of: " + list + didYouMean(s, choices));
+  fail(node, what + " = \"" + abbreviate(s) + "\" is not one of: " + list + didYouMean(s, choices));
 }
 
 std::array<double, 3> TomlReader::vec3(const toml::node& node, const std::string& what, double min,

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 
+#include "util/input_file.h"
+
 namespace vdbake::scene {
 
 void addPolygon(Mesh& mesh, const std::vector<int64_t>& corners, size_t vertexCount, const std::string& where) {
@@ -27,6 +29,9 @@ Mesh readMesh(const std::string& path) {
   const size_t dot = path.find_last_of('.');
   std::string ext = dot == std::string::npos ? std::string() : path.substr(dot + 1);
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  // Before the readers open it: a FIFO would block them, a device feed them forever.
+  const std::string kind = nonRegularFileKind(path);
+  if (!kind.empty()) throw MeshError(path + ": the mesh is " + kind + ", not a file");
   if (ext == "obj") return readObj(path);
   if (ext == "ply") return readPly(path);
   throw MeshError(path + ": not a mesh file vdbake reads (.obj or .ply)");

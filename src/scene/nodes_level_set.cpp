@@ -8,6 +8,7 @@
 #include "recipe/suggest.h"
 #include "scene/scene_kinds.h"
 #include "scene/sdf_mask.h"
+#include "util/input_file.h"
 
 namespace vdbake::scene {
 namespace {
@@ -21,6 +22,8 @@ std::string describe(const openvdb::GridBase& g) {
 /// The grid to use: the named one, else the file's first float level set.
 openvdb::FloatGrid::Ptr readLevelSet(const std::string& path, const std::string* name) {
   std::error_code ec;
+  const std::string kind = nonRegularFileKind(path);
+  if (!kind.empty()) throw ParamError("file", path + ": the level set is " + kind + ", not a file");
   if (!std::filesystem::is_regular_file(path, ec)) throw ParamError("file", path + ": no such file");
   openvdb::io::File file(path);
   openvdb::GridPtrVecPtr metas;
