@@ -117,6 +117,8 @@ Program::Program(std::vector<std::string> names, std::vector<FieldNodePtr> nodes
   for (auto& n : mNodes) n->link(*this);
 }
 
+std::vector<int> Program::rootOrder(int root) const { return Orderer(mNodes).order({root}); }
+
 const double* const* Program::evaluate(const BlockPositions& positions, ProgramScratch& scratch) const {
   prepare(scratch, mNodes.size());
   const BlockContext ctx(positions, scratch.pointers.data());
@@ -132,7 +134,8 @@ void Program::evaluateField(int root, const BlockPositions& positions, ProgramSc
                             double* out) const {
   prepare(scratch, mNodes.size());
   const BlockContext ctx(positions, scratch.pointers.data());
-  for (int i : mRootOrder[root]) {
+  const std::vector<int> computed = mRootOrder[root].empty() ? rootOrder(root) : std::vector<int>();
+  for (int i : mRootOrder[root].empty() ? computed : mRootOrder[root]) {
     double* buffer = i == root ? out : &scratch.buffers[i * kBlockSize];
     mNodes[i]->evaluate(ctx, buffer);
     sanitize(buffer, scratch.nonFinite);
@@ -155,7 +158,7 @@ std::vector<Interval> boundsInOrder(const std::vector<FieldNodePtr>& nodes, cons
 std::vector<Interval> Program::bounds(const BoundsContext& box) const { return boundsInOrder(mNodes, mOrder, box); }
 
 Interval Program::fieldBounds(int root, const BoundsContext& box) const {
-  return boundsInOrder(mNodes, mRootOrder[root], box)[root];
+  return boundsInOrder(mNodes, mRootOrder[root].empty() ? rootOrder(root) : mRootOrder[root], box)[root];
 }
 
 }  // namespace vdbake::field

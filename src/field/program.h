@@ -36,15 +36,15 @@ class Program {
   const double* const* evaluate(const BlockPositions& positions, ProgramScratch& scratch) const;
 
   /// Evaluates field `root` and what it reads at `positions` into out[kBlockSize], using
-  /// `scratch` for the intermediate fields. For nodes that sample another field elsewhere:
-  /// `root` must be one of some node's remoteDependencies().
+  /// `scratch` for the intermediate fields. For nodes that sample another field elsewhere (their
+  /// remoteDependencies() have their order ready; for other roots it is found on each call).
   void evaluateField(int root, const BlockPositions& positions, ProgramScratch& scratch, double* out) const;
 
   /// Conservative intervals of every needed field over a world box at `time`, by field index
   /// (fields not needed stay everything()).
   std::vector<Interval> bounds(const BoundsContext& box) const;
   /// The interval of field `root` over a box (for nodes that sample another field elsewhere;
-  /// `root` as for evaluateField).
+  /// other roots as for evaluateField).
   Interval fieldBounds(int root, const BoundsContext& box) const;
 
   /// The most remote dependencies along one chain of fields (a warp of a warp of a field is 2):
@@ -54,10 +54,13 @@ class Program {
   int deepestRemoteField() const { return mDeepestRemoteField; }
 
  private:
+  std::vector<int> rootOrder(int root) const;  ///< `root` after what it reads directly
+
   std::vector<std::string> mNames;
   std::vector<FieldNodePtr> mNodes;
   std::vector<int> mOrder;                  ///< needed fields, each after its dependencies
-  /// Per field sampled remotely: it and its direct dependencies, in order (else empty).
+  /// Per field sampled remotely: it and its direct dependencies, in order (else empty: an order
+  /// for every field would be quadratic in a long chain).
   std::vector<std::vector<int>> mRootOrder;
   size_t mRemoteNesting = 0;
   int mDeepestRemoteField = -1;
