@@ -52,7 +52,7 @@ class GradientNode final : public FieldNode {
 /// partial derivatives commute, so the divergence of the three components is exactly zero.
 class CurlNode final : public FieldNode {
  public:
-  CurlNode(FractalSpec spec, int axis, double amplitude) : mAxis(axis), mAmplitude(amplitude) {
+  CurlNode(FractalSpec spec, int axis, double amplitude) : mAmplitude(amplitude) {
     // The component needs the potentials of the other two axes.
     const int a = (axis + 1) % 3, b = (axis + 2) % 3;
     mPlus = spec;  // d psi_b / d axis_a
@@ -77,7 +77,7 @@ class CurlNode final : public FieldNode {
 
  private:
   FractalSpec mPlus, mMinus;
-  int mAxis, mAxisA = 0, mAxisB = 0;
+  int mAxisA = 0, mAxisB = 0;  // the derivative axes of the two potentials
   double mAmplitude;
 };
 
