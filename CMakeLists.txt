@@ -54,7 +54,9 @@ add_library(vdbake_core STATIC
   src/field/expr_bounds.cpp
   src/field/nodes_noise.cpp
   src/field/fractal.cpp
-  src/field/fractal_params.cpp
+  src/field/fractal_bounds.cpp
+  src/field/octave_schedule.cpp
+  src/field/param_groups.cpp
   src/field/nodes_vector.cpp
   src/field/nodes_shape.cpp
   src/field/nodes_warp.cpp
@@ -74,6 +76,9 @@ add_library(vdbake_core STATIC
   src/util/json.cpp
   src/util/input_file.cpp
   src/recipe/toml_depth.cpp
+  src/field/param_json.cpp
+  src/recipe/recipe_json.cpp
+  src/recipe/recipe_edit.cpp
 )
 target_include_directories(vdbake_core PUBLIC src)
 target_compile_options(vdbake_core PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
@@ -113,7 +118,7 @@ add_library(vdbake_vdb STATIC
   src/io/png_writer.cpp
   src/io/bake_output.cpp
   src/bake/tradeoff.cpp
-  src/io/plot_png.cpp
+  src/io/plot_svg.cpp
   src/scene/mesh_file.cpp
   src/scene/mesh_obj.cpp
   src/scene/mesh_ply.cpp
@@ -139,6 +144,10 @@ add_executable(vdbake
   src/cli/cmd_tradeoff.cpp
   src/cli/vdb_input.cpp
   src/cli/cmd_levelset.cpp
+  src/cli/cmd_recipe.cpp
+  src/cli/cmd_set.cpp
+  src/cli/recipe_input.cpp
+  src/cli/bake_events.cpp
 )
 target_compile_options(vdbake PRIVATE ${VDBAKE_WARNINGS})
 target_compile_definitions(vdbake PRIVATE VDBAKE_VERSION="${PROJECT_VERSION}")

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <iostream>
 #include <iterator>
 #include <optional>
 
@@ -69,7 +70,8 @@ std::string locateInString(const std::string& text, const SourceMap& sources, co
 
 class RecipeBuilder {
  public:
-  RecipeBuilder(Recipe& recipe, const TomlReader& reader) : mRecipe(recipe), mRead(reader) {}
+  RecipeBuilder(Recipe& recipe, const TomlReader& reader, std::string baseDir)
+      : mRecipe(recipe), mRead(reader), mBaseDir(std::move(baseDir)) {}
 
   void build(const toml::table& root) {
     mRead.checkKeys(root, {"name", "seed", "domain", "fields", "grids", "preview", "output", "animation", "quality"},
@@ -351,7 +353,7 @@ class RecipeBuilder {
   void buildProgram(const toml::table& fields, const std::vector<std::string>& names) {
     field::BuildContext ctx;
     ctx.recipeSeed = mRecipe.seed;
-    ctx.baseDir = directoryOf(mRecipe.path);
+    ctx.baseDir = mBaseDir;
     ctx.voxelSize = mRecipe.domain.voxelSize;
     for (int a = 0; a < 3; ++a) ctx.domainMin[a] = mRecipe.domain.min[a];
     ctx.readsFile = [this](const std::string& file) { mInputFiles.push_back(file); };
@@ -437,6 +439,7 @@ class RecipeBuilder {
 
   Recipe& mRecipe;
   const TomlReader& mRead;
+  std::string mBaseDir;
   std::vector<const toml::node*> mMaskNodes;
   std::vector<std::string> mInputFiles;  ///< files the fields read (meshes, level sets), in order
 
@@ -478,6 +481,11 @@ const std::vector<std::string>& gridNames() {
 
 Recipe parseRecipe(const std::string& text, const std::string& path,
                    const std::vector<std::string>& overrides) {
+  return parseRecipe(text, path, overrides, directoryOf(path));
+}
+
+Recipe parseRecipe(const std::string& text, const std::string& path, const std::vector<std::string>& overrides,
+                   const std::string& baseDir) {
   Recipe recipe;
   recipe.path = path;
   recipe.text = text;
@@ -504,7 +512,7 @@ Recipe parseRecipe(const std::string& text, const std::string& path,
   SourceMap sources(path);
   applyOverrides(root, overrides, sources);
   const TomlReader reader(sources);
-  RecipeBuilder builder(recipe, reader);
+  RecipeBuilder builder(recipe, reader, baseDir);
   builder.build(root);
   // A bake depends on the files its fields read as much as on its text: their contents join
   // the hash (so `scripts/run` rebakes when a mesh changes, and not when only its mtime does).
@@ -517,16 +525,43 @@ Recipe parseRecipe(const std::string& text, const std::string& path,
   return recipe;
 }
 
-Recipe loadRecipe(const std::string& path, const std::vector<std::string>& overrides) {
+namespace {
+
+/// The recipe file's text: special files refused before they are opened, the size bounded.
+std::string readRecipeFile(const std::string& path) {
   const std::string kind = nonRegularFileKind(path);
   if (!kind.empty()) throw RecipeError(path + ": the recipe is " + kind + ", not a file");
-  std::string text;
   try {
-    text = readRegularFile(path, limits::kMaxRecipeBytes);
+    return readRegularFile(path, limits::kMaxRecipeBytes);
   } catch (const InputFileError& e) {
     throw RecipeError(path + ": cannot read the recipe file (" + e.what() + ")");
   }
-  return parseRecipe(text, path, overrides);
+}
+
+}  // namespace
+
+Recipe loadRecipe(const std::string& path, const std::vector<std::string>& overrides) {
+  return parseRecipe(readRecipeFile(path), path, overrides);
+}
+
+std::string readRecipeText(const RecipeInput& input) {
+  if (!input.isStdin()) return readRecipeFile(input.path);
+  // Stdin may be endless (`bake - < /dev/zero`): read one byte past the limit at most.
+  std::string text;
+  char buffer[1 << 16];
+  while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
+    text.append(buffer, static_cast<size_t>(std::cin.gcount()));
+    if (text.size() > limits::kMaxRecipeBytes)
+      throw RecipeError(input.stdinName + ": the recipe on stdin is larger than " +
+                        std::to_string(limits::kMaxRecipeBytes) + " bytes, the most that is read");
+  }
+  if (std::cin.bad()) throw RecipeError(input.stdinName + ": cannot read the recipe from stdin");
+  return text;
+}
+
+Recipe loadRecipe(const RecipeInput& input, const std::vector<std::string>& overrides) {
+  if (!input.isStdin()) return loadRecipe(input.path, overrides);
+  return parseRecipe(readRecipeText(input), input.stdinName, overrides, input.stdinBaseDir);
 }
 
 }  // namespace vdbake
