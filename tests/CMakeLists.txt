@@ -19,6 +19,7 @@ add_executable(core_tests
   expr_bounds_test.cpp
   precision_test.cpp
   json_test.cpp
+  hostile_input_test.cpp
 )
 target_compile_options(core_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(core_tests PRIVATE vdbake_core GTest::gtest_main)
@@ -53,6 +54,9 @@ add_test(NAME cli_bad_input COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_bad_input.sh $
 # damaged .vdb files.
 add_test(NAME cli_limits COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_limits.sh $<TARGET_FILE:vdbake>)
 set_tests_properties(cli_limits PROPERTIES TIMEOUT 600)
+
+add_test(NAME cli_hostile_input COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_hostile_input.sh $<TARGET_FILE:vdbake>)
+set_tests_properties(cli_hostile_input PROPERTIES TIMEOUT 300)
 # The write layer end to end: injected faults (VDBAKE_FAULT) at every step of bake, slice and
 # levelset, special output files; signals during the write and the stale-temporary sweep; a
 # bake into a full file system (root only: a 2 MiB tmpfs; skipped, not passed, elsewhere).
