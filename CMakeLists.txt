@@ -64,6 +64,7 @@ add_library(vdbake_core STATIC
   src/field/blackbody.cpp
   src/recipe/toml_util.cpp
   src/bake/culling.cpp
+  src/bake/partition.cpp
   src/recipe/overrides.cpp
   src/recipe/recipe.cpp
   src/recipe/suggest.cpp
@@ -83,6 +84,7 @@ pkg_check_modules(jemalloc REQUIRED IMPORTED_TARGET jemalloc)
 add_library(vdbake_vdb STATIC
   src/bake/baker.cpp
   src/bake/memory_estimate.cpp
+  src/bake/box_memory.cpp
   src/bake/progress.cpp
   src/io/atomic_file.cpp
   src/io/vdb_file.cpp
@@ -90,6 +92,8 @@ add_library(vdbake_vdb STATIC
   src/io/exr_writer.cpp
   src/io/png_writer.cpp
   src/io/bake_output.cpp
+  src/io/grid_compare.cpp
+  src/io/merge_parts.cpp
   src/bake/tradeoff.cpp
   src/io/plot_png.cpp
   src/scene/mesh_file.cpp
@@ -117,6 +121,9 @@ add_executable(vdbake
   src/cli/cmd_tradeoff.cpp
   src/cli/vdb_input.cpp
   src/cli/cmd_levelset.cpp
+  src/cli/bake_parts.cpp
+  src/cli/cmd_merge.cpp
+  src/cli/cmd_compare.cpp
 )
 target_compile_options(vdbake PRIVATE ${VDBAKE_WARNINGS})
 target_compile_definitions(vdbake PRIVATE VDBAKE_VERSION="${PROJECT_VERSION}")

@@ -26,7 +26,7 @@ target_link_libraries(expr_tests PRIVATE vdbake_core GTest::gtest_main)
 gtest_discover_tests(expr_tests DISCOVERY_TIMEOUT 60)
 
 # The bake, files and slices.
-add_executable(bake_tests bake_test.cpp extremes_test.cpp determinism_test.cpp)
+add_executable(bake_tests bake_test.cpp extremes_test.cpp determinism_test.cpp partition_test.cpp)
 target_compile_options(bake_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(bake_tests PRIVATE vdbake_vdb GTest::gtest_main)
 target_compile_definitions(bake_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -80,3 +80,9 @@ target_compile_options(scene_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(scene_tests PRIVATE vdbake_vdb GTest::gtest_main)
 target_compile_definitions(scene_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60)
+
+# Farm parts and merge through the command line: merged == single bake under every lever, and
+# every bad set of parts refused.
+add_test(NAME cli_parts_merge COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_parts_merge.sh $<TARGET_FILE:vdbake>
+  ${CMAKE_SOURCE_DIR}/recipes)
+set_tests_properties(cli_parts_merge PROPERTIES TIMEOUT 300)

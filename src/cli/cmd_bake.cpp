@@ -8,8 +8,10 @@
 #include <vector>
 
 #include "bake/baker.h"
+#include "bake/box_memory.h"
 #include "bake/memory_estimate.h"
 #include "bake/progress.h"
+#include "cli/bake_parts.h"
 #include "cli/commands.h"
 #include "io/atomic_file.h"
 #include "io/bake_output.h"
@@ -34,6 +36,8 @@ struct BakeArgs {
   std::string region;
   std::string quality;
   std::string precision;  ///< "float" | "double", overriding the preset's
+  int parts = 0;          ///< farm: the domain split into this many parts (0: whole)
+  int part = 0;           ///< farm: the part to bake, 1-based
 };
 
 /// A baked frame whose files are being written.
@@ -46,11 +50,10 @@ struct FrameWrite {
 
 /// Refuses a bake whose one-frame estimate exceeds the memory limit; returns true when two
 /// frames fit too (then a frame's write may overlap the next frame's bake).
-bool refuseIfTooLarge(const Recipe& recipe, const BakeArgs& args) {
+bool refuseIfTooLarge(const Recipe& recipe, const BakeArgs& args, uint64_t need) {
   uint64_t limit = defaultMemoryLimit();
   if (!args.maxMemory.empty() && !parseByteSize(args.maxMemory, &limit))
     throw UsageError("--max-memory " + args.maxMemory + ": expected a size like 512M, 20G or 2T");
-  const uint64_t need = estimateBakeBytes(recipe);
   if (need <= limit) return need <= limit / 2;
   const Domain& d = recipe.domain;
   throw RecipeError(recipe.domainLocation + ": this bake may need up to " + formatBytes(static_cast<double>(need)) +
@@ -170,16 +173,32 @@ int runBake(const BakeArgs& args) {
     noise::parsePrecision(args.precision, &quality.precision);  // CLI11 checked the name
     quality.preset = "custom";
   }
+  // Farm parts: a box of the domain, its own file and memory estimate, no previews (the merge
+  // makes them), metadata naming the single bake it belongs to.
+  const std::optional<Partition> partition = partitionFor(recipe, args.parts, !args.region.empty());
+  if (args.part && !partition) throw UsageError("--part needs --parts N");
+  if (partition && !args.part && !args.dryRun) throw UsageError("--parts needs --part I (1 to N), or --dry-run");
+  const std::optional<PartChoice> part =
+      args.part ? std::optional<PartChoice>(choosePart(*partition, args.part)) : std::nullopt;
+  const VoxelRange range = part ? part->range : regionOf(recipe, args);
   if (args.dryRun) {
     for (int64_t frame : frames) {
-      printDryRun(recipe, planLeaves(recipe, bakeTimeOf(recipe, frame, quality), !args.noCull, regionOf(recipe, args)),
+      if (partition && !part) {
+        printPartsDryRun(recipe, *partition, bakeTimeOf(recipe, frame, quality), !args.noCull);
+        continue;
+      }
+      printDryRun(recipe, planLeaves(recipe, bakeTimeOf(recipe, frame, quality), !args.noCull, range),
                   half);
     }
     return kExitOk;
   }
-  const bool twoFramesFit = refuseIfTooLarge(recipe, args);
+  const bool twoFramesFit =
+      refuseIfTooLarge(recipe, args, part ? estimateBoxBytes(recipe, part->range) : estimateBakeBytes(recipe));
   makeDirectories(args.outDir);
-  const std::string key = bakeKey(recipe, half, args.region + " quality " + args.quality + " precision " + args.precision);
+  const std::string settings = " quality " + args.quality + " precision " + args.precision;
+  const std::string wholeKey = bakeKey(recipe, half, args.region + settings);
+  const std::string key = part ? bakeKey(recipe, half, "part" + part->suffix + settings) : wholeKey;
+  const openvdb::MetaMap partMeta = part ? partMetadata(*part, wholeKey) : openvdb::MetaMap();
   const uint64_t leaves = static_cast<uint64_t>((recipe.domain.dims[0] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[1] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[2] + 7) / 8);
@@ -195,7 +214,8 @@ int runBake(const BakeArgs& args) {
     writing.reset();
   };
   for (int64_t frame : frames) {
-    const OutputPaths paths = outputPaths(recipe, args.outDir, frame);
+    OutputPaths paths = outputPaths(recipe, args.outDir, frame, part ? part->suffix : "");
+    if (part) paths.previews.clear();
     if (!args.force && outputsUpToDate(paths, key)) {
       std::printf("%s is up to date (same recipe, settings and version); --force bakes it again\n", paths.vdb.c_str());
       continue;
@@ -206,7 +226,7 @@ int runBake(const BakeArgs& args) {
     options.half = half;
     options.frame = frame;
     options.cull = !args.noCull;
-    options.region = regionOf(recipe, args);
+    options.region = range;
     options.quality = quality;
     Progress progress("baking " + recipe.name, leaves);
     options.progress = &progress;
@@ -227,8 +247,8 @@ int runBake(const BakeArgs& args) {
     finishWrite();
     writing = std::make_unique<FrameWrite>(std::move(result), paths);
     FrameWrite& w = *writing;
-    w.done = std::async(std::launch::async, [&recipe, &w, &key, half, frame, &quality] {
-      return writeBakeOutputs(recipe, w.result, w.paths, key, half, frame, quality);
+    w.done = std::async(std::launch::async, [&recipe, &w, &key, half, frame, &quality, &partMeta] {
+      return writeBakeOutputs(recipe, w.result, w.paths, key, half, frame, quality, partMeta);
     });
   }
   finishWrite();
@@ -255,6 +275,9 @@ Command addBakeCommand(CLI::App& app) {
                   "Noise kernels: float (SIMD, default) or double (the reference kernels; the reference preset)")
       ->check(CLI::IsMember({"float", "double"}));
   cmd->add_option("--region", args->region, "Bake only the world box x0,y0,z0,x1,y1,z1 (same voxels as the full bake there)");
+  cmd->add_option("--parts", args->parts, "Farm: split the domain into N leaf-aligned parts (with --part, or --dry-run)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--part", args->part, "Farm: bake part I (1 to N) of --parts N, as NAME.partIIofNN[_FFFF].vdb");
   cmd->add_option("--frames", args->frames, "Bake these frames of an animated recipe: 12 or 10-20");
   cmd->add_option("--max-memory", args->maxMemory, "Memory the bake may use (default 80% of RAM), e.g. 16G");
   return {cmd, [args]() { return runBake(*args); }};

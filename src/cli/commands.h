@@ -27,6 +27,8 @@ Command addInfoCommand(CLI::App& app);
 Command addSliceCommand(CLI::App& app);
 Command addTradeoffCommand(CLI::App& app);
 Command addLevelSetCommand(CLI::App& app);
+Command addMergeCommand(CLI::App& app);
+Command addCompareCommand(CLI::App& app);
 
 constexpr int kExitOk = 0;
 constexpr int kExitRuntime = 1;

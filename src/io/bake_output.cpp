@@ -49,9 +49,7 @@ openvdb::CoordBBox domainIndexBox(const Domain& d) {
                                            static_cast<int>(d.dims[2] - 1)));
 }
 
-namespace {
-
-openvdb::MetaMap fileMetadata(const Recipe& recipe, const std::string& key, bool half, int64_t frame,
+openvdb::MetaMap bakeFileMetadata(const Recipe& recipe, const std::string& key, bool half, int64_t frame,
                               const Quality& q) {
   openvdb::MetaMap m;
   std::string overrides;
@@ -81,10 +79,9 @@ openvdb::MetaMap fileMetadata(const Recipe& recipe, const std::string& key, bool
   return m;
 }
 
-}  // namespace
-
 WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
-                            const std::string& key, bool half, int64_t frame, const Quality& quality) {
+                            const std::string& key, bool half, int64_t frame, const Quality& quality,
+                            const openvdb::MetaMap& extraMeta) {
   const auto start = std::chrono::steady_clock::now();
   // A directory where a file should go would only fail at the final rename; refuse before
   // anything is written.
@@ -95,12 +92,15 @@ WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, cons
   // Previews first, the .vdb last: the .vdb's bake key is what marks the outputs as current, so
   // a failure part-way leaves the old key and the next run bakes again.
   const openvdb::CoordBBox box = domainIndexBox(recipe.domain);
-  for (size_t i = 0; i < recipe.previews.size(); ++i) {
+  // Paths without previews (a farm part: the merge makes them) write none.
+  for (size_t i = 0; i < recipe.previews.size() && 2 * i + 1 < paths.previews.size(); ++i) {
     const SliceImage img = sliceGrids(result.grids, box, recipe.previews[i].axis, recipe.previews[i].at);
     writeExr(paths.previews[2 * i], img);
     writePng(paths.previews[2 * i + 1], img.width, img.height, tonemap(img));
   }
-  writeVdb(paths.vdb, result.grids, fileMetadata(recipe, key, half, frame, quality));
+  openvdb::MetaMap meta = bakeFileMetadata(recipe, key, half, frame, quality);
+  for (auto it = extraMeta.beginMeta(); it != extraMeta.endMeta(); ++it) meta.insertMeta(it->first, *it->second);
+  writeVdb(paths.vdb, result.grids, meta);
   WriteStats s;
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   s.vdbBytes = std::filesystem::file_size(paths.vdb);

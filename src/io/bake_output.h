@@ -34,9 +34,15 @@ struct WriteStats {
   uint64_t vdbBytes = 0;
 };
 
-/// Writes the .vdb (atomically, with the recipe and settings as file metadata) and the previews.
+/// Writes the .vdb (atomically, with the recipe and settings as file metadata, plus `extraMeta`:
+/// a farm part's partition) and the previews.
 WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
-                            const std::string& key, bool half, int64_t frame, const Quality& quality);
+                            const std::string& key, bool half, int64_t frame, const Quality& quality,
+                            const openvdb::MetaMap& extraMeta = openvdb::MetaMap());
+
+/// The file metadata of a bake (recipe text and hash, overrides, seed, key, domain, quality, ...).
+openvdb::MetaMap bakeFileMetadata(const Recipe& recipe, const std::string& key, bool half, int64_t frame,
+                                  const Quality& quality);
 
 /// Index box of a recipe's domain: [0, dims - 1].
 openvdb::CoordBBox domainIndexBox(const Domain& domain);
