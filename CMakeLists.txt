@@ -122,6 +122,9 @@ add_executable(vdbake
   src/cli/vdb_input.cpp
   src/cli/cmd_levelset.cpp
   src/cli/bake_parts.cpp
+  src/cli/frames.cpp
+  src/cli/farm_plan.cpp
+  src/cli/cmd_farm.cpp
   src/cli/cmd_merge.cpp
   src/cli/cmd_compare.cpp
 )

@@ -86,3 +86,7 @@ gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli_parts_merge COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_parts_merge.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR}/recipes)
 set_tests_properties(cli_parts_merge PROPERTIES TIMEOUT 300)
+
+# vdbake farm on a real single-node Slurm started by the test (root; skips where Slurm is missing).
+add_test(NAME slurm_farm COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm_farm.sh $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR}/recipes)
+set_tests_properties(slurm_farm PROPERTIES TIMEOUT 600 LABELS slurm SKIP_RETURN_CODE 77)

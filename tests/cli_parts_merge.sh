@@ -39,7 +39,9 @@ case_ flame_loop "$recipes/flame.toml" 4 --frames 1-2
 case_ flame_final "$recipes/flame.toml" 4 --frames 3 --quality final
 case_ clouds_tiles "$recipes/clouds.toml" 8 "${small[@]}"
 case_ clouds_dense "$recipes/clouds.toml" 3 "${small[@]}" --no-cull
-case_ clouds_ss3 "$recipes/clouds.toml" 4 "${small[@]}" --set quality.supersample=3
+# 3^3 supersampling (no tiles: its averages need not reproduce a constant) from a [quality] table.
+mkdir -p "$t/recipes" && { cat "$recipes/clouds.toml"; printf '\n[quality]\nsupersample = 3\n'; } >"$t/recipes/clouds3.toml"
+case_ clouds_ss3 "$t/recipes/clouds3.toml" 4 "${small[@]}"
 case_ marble_half "$recipes/marble.toml" 6 "${small[@]}" --half --quality draft
 case_ cells "$recipes/cells.toml" 5 "${small[@]}"
 case_ curl "$recipes/curl.toml" 4 "${small[@]}"
@@ -74,7 +76,7 @@ refuse "another partition" "differs" "$vdbake" merge "${parts[0]}" "$p/two/flame
 refuse "another frame" "frame" "$vdbake" merge "${parts[0]}" "$p/f2/flame.part02of04_0002.vdb" "${parts[2]}" "${parts[3]}" -o "$p/m.vdb"
 "$vdbake" bake "$f" -o "$p/whole" --frames 1 >/dev/null
 refuse "a foreign file" "not a vdbake farm part" "$vdbake" merge "${parts[0]}" "$p/whole/flame_0001.vdb" "${parts[2]}" "${parts[3]}" -o "$p/m.vdb"
-python3 - "${parts[1]}" "$p/version.vdb" <<'PY'
+/usr/bin/python3 - "${parts[1]}" "$p/version.vdb" <<'PY'
 import sys, pyopenvdb as vdb
 grids, meta = vdb.readAll(sys.argv[1])
 meta["vdbake:version"] = "0.0.9"

@@ -136,6 +136,7 @@ struct Lever {
   int64_t frame;
   bool cull;
   const char* preset;  ///< quality preset, or null for the recipe's
+  int supersample = 0;  ///< > 0: this many samples per axis instead
 };
 
 class PartBake : public ::testing::TestWithParam<Lever> {
@@ -153,6 +154,11 @@ TEST_P(PartBake, EachPartIsTheSingleBakeInItsBoxAndTheyMergeToIt) {
   if (lever.preset) {
     Quality q;
     ASSERT_TRUE(qualityPreset(lever.preset, &q));
+    options.quality = q;
+  }
+  if (lever.supersample) {
+    Quality q = options.quality ? *options.quality : r.quality;
+    q.supersample = lever.supersample;
     options.quality = q;
   }
   const BakeResult whole = bake(r, options);
@@ -190,7 +196,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Lever{"flame.toml", {}, 7, 1, true, "final"},                      // 2^3, band limit
                       Lever{"clouds.toml", {"domain.voxel_size=0.03"}, 8, 0, true, nullptr},  // tiles
                       Lever{"clouds.toml", {"domain.voxel_size=0.03"}, 3, 0, false, nullptr},  // dense
-                      Lever{"clouds.toml", {"domain.voxel_size=0.04", "quality.supersample=3"}, 4, 0, true, nullptr},
+                      Lever{"clouds.toml", {"domain.voxel_size=0.04"}, 4, 0, true, nullptr, 3},  // no tiles
                       Lever{"curl.toml", {"domain.voxel_size=0.04"}, 5, 0, true, "draft"},
                       Lever{"marble_bust.toml", {}, 4, 0, true, nullptr},
                       Lever{"bench/sparse.toml", {}, 8, 0, true, nullptr}));

@@ -5,6 +5,7 @@
 #include "bake/box_memory.h"
 #include "bake/memory_estimate.h"
 #include "cli/commands.h"
+#include "io/bake_output.h"
 #include "io/part_meta.h"
 
 namespace vdbake::cli {
@@ -41,6 +42,15 @@ openvdb::MetaMap partMetadata(const PartChoice& part, const std::string& wholeKe
   m.insertMeta(meta::kWholeBakeKey, openvdb::StringMetadata(wholeKey));
   m.insertMeta(meta::kPartition, openvdb::StringMetadata(describePartition(part.partition)));
   return m;
+}
+
+std::string keySettings(const std::string& quality, const std::string& precision) {
+  return " quality " + quality + " precision " + precision;
+}
+
+std::string partBakeKey(const Recipe& recipe, bool half, const PartChoice& part, const std::string& quality,
+                        const std::string& precision) {
+  return bakeKey(recipe, half, "part" + part.suffix + keySettings(quality, precision));
 }
 
 std::string describePartition(const Partition& p) {

@@ -13,6 +13,7 @@
 #include "bake/progress.h"
 #include "cli/bake_parts.h"
 #include "cli/commands.h"
+#include "cli/frames.h"
 #include "io/atomic_file.h"
 #include "io/bake_output.h"
 #include "noise/noise.h"
@@ -137,31 +138,6 @@ VoxelRange regionOf(const Recipe& recipe, const BakeArgs& args) {
   return r;
 }
 
-/// The frames to bake: the recipe's, or the --frames subset of them ("12" or "10-20").
-std::vector<int64_t> framesToBake(const Recipe& recipe, const std::string& arg) {
-  const Animation& a = recipe.animation;
-  if (!a.enabled) {
-    if (!arg.empty()) throw UsageError("--frames " + arg + ": " + recipe.path + " has no [animation]");
-    return {0};
-  }
-  int64_t first = a.first, last = a.last;
-  if (!arg.empty()) {
-    long long lo = 0, hi = 0;
-    char tail = 0;
-    const int n = std::sscanf(arg.c_str(), "%lld-%lld%c", &lo, &hi, &tail);
-    if (n == 1 && arg.find('-') == std::string::npos) hi = lo;
-    else if (n != 2) throw UsageError("--frames " + arg + ": expected a frame (12) or a range (10-20)");
-    if (lo > hi || lo < a.first || hi > a.last)
-      throw UsageError("--frames " + arg + ": the recipe's frames are " + std::to_string(a.first) + "-" +
-                       std::to_string(a.last));
-    first = lo;
-    last = hi;
-  }
-  std::vector<int64_t> frames;
-  for (int64_t f = first; f <= last; ++f) frames.push_back(f);
-  return frames;
-}
-
 int runBake(const BakeArgs& args) {
   const Recipe recipe = loadRecipe(args.recipe, args.sets);
   const std::vector<int64_t> frames = framesToBake(recipe, args.frames);
@@ -195,9 +171,8 @@ int runBake(const BakeArgs& args) {
   const bool twoFramesFit =
       refuseIfTooLarge(recipe, args, part ? estimateBoxBytes(recipe, part->range) : estimateBakeBytes(recipe));
   makeDirectories(args.outDir);
-  const std::string settings = " quality " + args.quality + " precision " + args.precision;
-  const std::string wholeKey = bakeKey(recipe, half, args.region + settings);
-  const std::string key = part ? bakeKey(recipe, half, "part" + part->suffix + settings) : wholeKey;
+  const std::string wholeKey = bakeKey(recipe, half, args.region + keySettings(args.quality, args.precision));
+  const std::string key = part ? partBakeKey(recipe, half, *part, args.quality, args.precision) : wholeKey;
   const openvdb::MetaMap partMeta = part ? partMetadata(*part, wholeKey) : openvdb::MetaMap();
   const uint64_t leaves = static_cast<uint64_t>((recipe.domain.dims[0] + 7) / 8) *
                           static_cast<uint64_t>((recipe.domain.dims[1] + 7) / 8) *

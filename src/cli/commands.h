@@ -29,6 +29,7 @@ Command addTradeoffCommand(CLI::App& app);
 Command addLevelSetCommand(CLI::App& app);
 Command addMergeCommand(CLI::App& app);
 Command addCompareCommand(CLI::App& app);
+Command addFarmCommand(CLI::App& app);
 
 constexpr int kExitOk = 0;
 constexpr int kExitRuntime = 1;

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<Command> commands;
   for (auto add : {addBakeCommand, addListCommand, addInfoCommand, addSliceCommand, addTradeoffCommand,
-                    addLevelSetCommand, addMergeCommand, addCompareCommand}) commands.push_back(add(app));
+                    addLevelSetCommand, addMergeCommand, addCompareCommand, addFarmCommand}) commands.push_back(add(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -36,8 +36,9 @@ std::string text(const openvdb::MetaMap& m, const char* key) {
 /// What every part of one bake must agree on, as (metadata key, what it means).
 const std::vector<std::pair<const char*, const char*>>& agreedKeys() {
   static const std::vector<std::pair<const char*, const char*>> keys = {
-      {meta::kVersion, "program version"},     {meta::kRecipeHash, "recipe hash"},
-      {meta::kOverrides, "overrides (--set)"}, {meta::kQuality, "quality"},
+      // Overrides before the hash they change, so the message names the cause.
+      {meta::kVersion, "program version"},     {meta::kOverrides, "overrides (--set)"},
+      {meta::kRecipeHash, "recipe hash"},      {meta::kQuality, "quality"},
       {meta::kHalf, "half flag"},              {meta::kSeed, "seed"},
       {meta::kWholeBakeKey, "bake settings"},  {meta::kPartCount, "part count"},
       {meta::kFrame, "frame"},                 {meta::kDomainMin, "domain"},

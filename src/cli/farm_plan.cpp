@@ -1,0 +1,189 @@
+#include "cli/farm_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "bake/box_memory.h"
+#include "bake/memory_estimate.h"
+#include "cli/bake_parts.h"
+#include "cli/commands.h"
+#include "cli/frames.h"
+#include "io/bake_output.h"
+#include "util/json.h"
+
+namespace vdbake::cli {
+namespace {
+
+/// A task's memory: the worst-case estimate plus what the process needs besides its grids
+/// (the measured rule, README: 1.25 x grids + 64 MiB).
+uint64_t withOverhead(uint64_t grids) { return static_cast<uint64_t>(1.25 * static_cast<double>(grids)) + (uint64_t{64} << 20); }
+
+/// Threads for a part from its size: one per 16 M voxels, 1 to 8.
+int cpusFor(uint64_t voxels) { return static_cast<int>(std::clamp<uint64_t>((voxels + (16u << 20) - 1) / (16u << 20), 1, 8)); }
+
+std::vector<std::string> frameArgs(const FarmPlan& plan, int64_t frame) {
+  if (!plan.animated) return {};
+  return {"--frames", std::to_string(frame)};
+}
+
+}  // namespace
+
+std::vector<std::string> FarmSpec::bakeOptions() const {
+  std::vector<std::string> a;
+  for (const auto& s : sets) {
+    a.push_back("--set");
+    a.push_back(s);
+  }
+  if (half) a.push_back("--half");
+  if (!quality.empty()) a.insert(a.end(), {"--quality", quality});
+  if (!precision.empty()) a.insert(a.end(), {"--precision", precision});
+  if (noCull) a.push_back("--no-cull");
+  return a;
+}
+
+std::string FarmSpec::serialise() const {
+  std::ostringstream o;
+  o << "vdbake=" << vdbake << "\nrecipe=" << recipe << "\nout=" << outDir << "\nparts=" << parts << "\nframes=" << frames
+    << "\npartition=" << partition << "\nmax_parallel=" << maxParallel << "\ncpus_per_task=" << cpusPerTask
+    << "\nhalf=" << half << "\nquality=" << quality << "\nprecision=" << precision << "\nno_cull=" << noCull << "\n";
+  for (const auto& s : sets) o << "set=" << s << "\n";
+  return o.str();
+}
+
+FarmSpec FarmSpec::parse(const std::string& text) {
+  FarmSpec s;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const size_t eq = line.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string k = line.substr(0, eq), v = line.substr(eq + 1);
+    if (k == "vdbake") s.vdbake = v;
+    else if (k == "recipe") s.recipe = v;
+    else if (k == "out") s.outDir = v;
+    else if (k == "parts") s.parts = std::stoi(v);
+    else if (k == "frames") s.frames = v;
+    else if (k == "partition") s.partition = v;
+    else if (k == "max_parallel") s.maxParallel = std::stoi(v);
+    else if (k == "cpus_per_task") s.cpusPerTask = std::stoi(v);
+    else if (k == "half") s.half = v == "1";
+    else if (k == "quality") s.quality = v;
+    else if (k == "precision") s.precision = v;
+    else if (k == "no_cull") s.noCull = v == "1";
+    else if (k == "set") s.sets.push_back(v);
+  }
+  s.jobDir = (std::filesystem::path(s.outDir) / "farm").string();
+  return s;
+}
+
+FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
+  FarmPlan plan;
+  plan.partition = *partitionFor(recipe, spec.parts, false);
+  plan.frames = framesToBake(recipe, spec.frames);
+  plan.animated = recipe.animation.enabled;
+  const bool half = spec.half || recipe.half;
+  const std::string wholeKey = bakeKey(recipe, half, keySettings(spec.quality, spec.precision));
+  const std::vector<std::string> options = spec.bakeOptions();
+  // Merge: the output's grids plus one part; the output bounded by the bounds pass would need a
+  // pass per frame, so the worst case of the largest part twice plus the domain's leaves is not
+  // used: the merged frame can never exceed the single bake's worst case.
+  uint64_t largestPart = 0;
+  for (const VoxelRange& r : plan.partition.parts) largestPart = std::max(largestPart, estimateBoxBytes(recipe, r));
+  for (int64_t frame : plan.frames) {
+    FarmTask merge;
+    merge.kind = "merge";
+    merge.frame = frame;
+    merge.id = "merge_" + std::to_string(frame);
+    merge.key = wholeKey;
+    for (int i = 1; i <= plan.partition.count; ++i) {
+      const PartChoice part = choosePart(plan.partition, i);
+      FarmTask t;
+      t.kind = "part";
+      t.frame = frame;
+      t.part = i;
+      t.id = "part_" + std::to_string(frame) + "_" + std::to_string(i);
+      t.command = {spec.vdbake, "bake", spec.recipe, "-o", spec.outDir, "--parts", std::to_string(plan.partition.count),
+                   "--part", std::to_string(i)};
+      const auto f = frameArgs(plan, frame);
+      t.command.insert(t.command.end(), f.begin(), f.end());
+      t.command.insert(t.command.end(), {"--threads", "$SLURM_CPUS_PER_TASK"});
+      t.command.insert(t.command.end(), options.begin(), options.end());
+      t.inputs = {spec.recipe};
+      t.outputs = {outputPaths(recipe, spec.outDir, frame, part.suffix).vdb};
+      t.memoryBytes = withOverhead(estimateBoxBytes(recipe, part.range));
+      t.cpus = spec.cpusPerTask > 0 ? spec.cpusPerTask : cpusFor(rangeVoxels(part.range));
+      t.key = partBakeKey(recipe, half, part, spec.quality, spec.precision);
+      merge.inputs.push_back(t.outputs[0]);
+      merge.after.push_back(t.id);
+      plan.tasks.push_back(std::move(t));
+    }
+    merge.command = {spec.vdbake, "merge", "-o"};
+    const OutputPaths out = outputPaths(recipe, spec.outDir, frame);
+    merge.command.push_back(out.vdb);
+    merge.command.insert(merge.command.end(), merge.inputs.begin(), merge.inputs.end());
+    merge.outputs = out.previews;
+    merge.outputs.push_back(out.vdb);
+    merge.memoryBytes = withOverhead(std::min(estimateBakeBytes(recipe), UINT64_MAX - largestPart) + largestPart);
+    merge.cpus = 1;
+    plan.tasks.push_back(std::move(merge));
+  }
+  return plan;
+}
+
+bool taskDone(const Recipe& recipe, const FarmTask& task, const FarmSpec& spec, const FarmPlan& plan) {
+  if (task.kind == "merge") return outputsUpToDate(outputPaths(recipe, spec.outDir, task.frame), task.key);
+  OutputPaths p = outputPaths(recipe, spec.outDir, task.frame, partSuffix(task.part, plan.partition.count));
+  p.previews.clear();
+  return outputsUpToDate(p, task.key);
+}
+
+std::string farmPlanJson(const FarmPlan& plan, const FarmSpec& spec) {
+  json::Writer w;
+  w.beginObject();
+  w.key("vdbake").value(spec.vdbake);
+  w.key("version").value(VDBAKE_VERSION);
+  w.key("recipe").value(spec.recipe);
+  w.key("out").value(spec.outDir);
+  w.key("parts").value(plan.partition.count);
+  w.key("partition").value(describePartition(plan.partition));
+  w.key("frames").beginArray();
+  for (int64_t f : plan.frames) w.value(f);
+  w.end();
+  w.key("tasks").beginArray();
+  for (const FarmTask& t : plan.tasks) {
+    w.beginObject();
+    w.key("id").value(t.id);
+    w.key("kind").value(t.kind);
+    w.key("frame").value(t.frame);
+    if (t.kind == "part") w.key("part").value(t.part);
+    const auto list = [&w](const char* name, const std::vector<std::string>& items) {
+      w.key(name).beginArray();
+      for (const auto& s : items) w.value(s);
+      w.end();
+    };
+    list("command", t.command);
+    list("inputs", t.inputs);
+    list("outputs", t.outputs);
+    list("after", t.after);
+    w.key("resources").beginObject();
+    w.key("memory_bytes").value(t.memoryBytes);
+    w.key("cpus").value(t.cpus);
+    w.end();
+    w.key("key").value(t.key);
+    w.end();
+  }
+  w.end();
+  w.end();
+  return w.str();
+}
+
+std::string shellQuote(const std::string& s) {
+  // $SLURM_CPUS_PER_TASK stays a variable for the shell to expand at run time.
+  if (s == "$SLURM_CPUS_PER_TASK") return "\"$SLURM_CPUS_PER_TASK\"";
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+}  // namespace vdbake::cli
