@@ -119,6 +119,39 @@ TEST(Partition, PartMemoryIsItsShareOfTheLeaves) {
   EXPECT_EQ(estimateBoxBytes(r, VoxelRange::whole(r.domain)), estimateBakeBytes(r));
 }
 
+/// The comparison the merge tests rely on sees a changed voxel, an inactive value, a tile and a class.
+TEST(GridCompare, SeesEveryKindOfDifference) {
+  openvdb::initialize();
+  const Recipe r = loadRecipe(VDBAKE_SOURCE_DIR "/recipes/flame.toml", {"domain.voxel_size=0.04"});
+  BakeOptions options;
+  options.frame = 1;
+  const BakeResult a = bake(r, options);
+  const auto copy = [&a] {
+    openvdb::GridPtrVec c;
+    for (const auto& g : a.grids) c.push_back(g->deepCopyGrid());
+    return c;
+  };
+  EXPECT_EQ(compareGridSets(a.grids, copy()), "");
+  auto grid = [](openvdb::GridPtrVec& v) { return openvdb::gridPtrCast<openvdb::FloatGrid>(v[0]); };
+  auto voxel = copy();
+  auto leaf = grid(voxel)->tree().beginLeaf();
+  const openvdb::Coord c = leaf->beginValueOn().getCoord();
+  leaf->setValueOn(c, leaf->getValue(c) + 1e-6f);
+  EXPECT_NE(compareGridSets(a.grids, voxel).find("values differ"), std::string::npos);
+  auto hidden = copy();
+  auto hiddenLeaf = grid(hidden)->tree().beginLeaf();
+  if (auto off = hiddenLeaf->beginValueOff()) {
+    hiddenLeaf->setValueOff(off.getCoord(), 0.5f);
+    EXPECT_NE(compareGridSets(a.grids, hidden), "");
+  }
+  auto tile = copy();
+  grid(tile)->tree().addTile(1, openvdb::Coord(-64, -64, -64), 0.25f, true);
+  EXPECT_NE(compareGridSets(a.grids, tile), "");
+  auto cls = copy();
+  cls[0]->setGridClass(openvdb::GRID_LEVEL_SET);
+  EXPECT_NE(compareGridSets(a.grids, cls).find("classes"), std::string::npos);
+}
+
 template <typename GridT>
 void mergeInto(openvdb::GridBase& into, openvdb::GridBase& from) {
   if (auto* a = dynamic_cast<GridT*>(&into)) static_cast<GridT&>(*a).tree().merge(dynamic_cast<GridT&>(from).tree(),

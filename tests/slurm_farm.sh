@@ -10,87 +10,16 @@ set -euo pipefail
 vdbake="$(realpath "$1")"
 recipes="$(realpath "$2")"
 skip() { echo "SKIP: $*"; exit 77; }
-for c in munged slurmctld slurmd sbatch scontrol scancel sinfo; do
-  command -v "$c" >/dev/null || skip "$c is not installed (scripts/deps test installs slurmctld slurmd slurm-client munge)"
-done
-[[ $(id -u) -eq 0 ]] || skip "slurmd must run as root to start jobs; run this test as root"
-id slurm >/dev/null 2>&1 && id munge >/dev/null 2>&1 || skip "the slurm and munge users are missing (reinstall the packages)"
 
 t="$(mktemp -d /tmp/vdbake-slurm.XXXXXX)"
-chmod 755 "$t"
-mkdir -p "$t/state" "$t/spool" "$t/munge" "$t/out"
-chown slurm "$t/state"
-chown munge "$t/munge"
-chmod 700 "$t/munge"
-stop() {
-  set +e
-  [[ -f "$t/conf" ]] && SLURM_CONF="$t/slurm.conf" scancel --user=root >/dev/null 2>&1
-  for pid in "$t/slurmd.pid" "$t/state/slurmctld.pid" "$t/munge/munged.pid"; do
-    [[ -f "$pid" ]] && kill "$(cat "$pid")" 2>/dev/null
-  done
-  sleep 1
-  rm -rf "$t"
-}
-trap stop EXIT
+# shellcheck source=tests/slurm_local.sh
+. "$(dirname "$0")/slurm_local.sh"
+trap 'slurm_stop "$t"; rm -rf "$t"' EXIT
+slurm_start "$t" || skip "$slurm_error"
+mkdir -p "$t/out"
 
-# Private ports and socket, so this cluster never meets another on the machine.
-port=$((20000 + $$ % 20000))
-sock="$t/munge/munge.sock"
-su -s /bin/sh munge -c "/usr/sbin/munged --socket=$sock --pid-file=$t/munge/munged.pid --log-file=$t/munge/munged.log --seed-file=$t/munge/seed" ||
-  skip "munged does not start ($(tail -n 1 "$t/munge/munged.log" 2>/dev/null))"
-memory=$(( $(awk '/MemTotal/ {print int($2 / 1024)}' /proc/meminfo) / 2 ))
-cat >"$t/slurm.conf" <<CONF
-ClusterName=vdbake$$
-SlurmctldHost=localhost
-SlurmctldPort=$port
-SlurmdPort=$((port + 1))
-AuthType=auth/munge
-CredType=cred/munge
-AuthInfo=socket=$sock
-SlurmUser=slurm
-SlurmdUser=root
-StateSaveLocation=$t/state
-SlurmdSpoolDir=$t/spool
-SlurmctldPidFile=$t/state/slurmctld.pid
-SlurmdPidFile=$t/slurmd.pid
-SlurmctldLogFile=$t/state/slurmctld.log
-SlurmdLogFile=$t/slurmd.log
-ProctrackType=proctrack/linuxproc
-TaskPlugin=task/none
-JobAcctGatherType=jobacct_gather/none
-AccountingStorageType=accounting_storage/none
-SelectType=select/cons_tres
-SelectTypeParameters=CR_Core_Memory
-ReturnToService=2
-MpiDefault=none
-MinJobAge=600
-NodeName=localhost NodeAddr=127.0.0.1 CPUs=$(nproc) RealMemory=$memory State=UNKNOWN
-PartitionName=main Nodes=localhost Default=YES MaxTime=INFINITE State=UP
-CONF
-touch "$t/conf"
-export SLURM_CONF="$t/slurm.conf"
-/usr/sbin/slurmctld -f "$SLURM_CONF" || skip "slurmctld does not start: $(tail -n 3 "$t/state/slurmctld.log" 2>/dev/null)"
-/usr/sbin/slurmd -f "$SLURM_CONF" -N localhost || skip "slurmd does not start: $(tail -n 3 "$t/slurmd.log" 2>/dev/null)"
-for _ in $(seq 1 60); do
-  [[ "$(sinfo -h -o %T 2>/dev/null)" == "idle" ]] && break
-  sleep 0.5
-done
-[[ "$(sinfo -h -o %T 2>/dev/null)" == "idle" ]] || skip "the node never became idle: $(sinfo 2>&1 | tail -n 1)"
-echo "slurm up on port $port"
-
-# Waits until none of the jobs in file $1 is pending, running or requeued (300 s at most).
-wait_jobs() {
-  for _ in $(seq 1 600); do
-    local busy=0
-    while read -r id; do
-      [[ -z "$id" ]] && continue
-      scontrol show job "$id" 2>/dev/null | grep -Eq "JobState=(PENDING|RUNNING|CONFIGURING|COMPLETING|REQUEUED|RESIZING|SUSPENDED)" && busy=1
-    done <"$1"
-    [[ $busy -eq 0 ]] && return 0
-    sleep 0.5
-  done
-  echo "FAIL: jobs still running after 300 s"; squeue; return 1
-}
+wait_jobs() { slurm_wait_jobs "$1" 300 || { echo "FAIL: jobs still running after 300 s"; squeue; return 1; }; }
+echo "slurm up ($SLURM_CONF)"
 failed=0
 flame="$recipes/flame.toml"
 small=(--set domain.voxel_size=0.03)

@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/frames.h"
 #include "io/bake_output.h"
+#include "noise/precision.h"
 #include "util/json.h"
 
 namespace vdbake::cli {
@@ -85,12 +86,18 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
   const bool half = spec.half || recipe.half;
   const std::string wholeKey = bakeKey(recipe, half, keySettings(spec.quality, spec.precision));
   const std::vector<std::string> options = spec.bakeOptions();
-  // Merge: the output's grids plus one part; the output bounded by the bounds pass would need a
-  // pass per frame, so the worst case of the largest part twice plus the domain's leaves is not
-  // used: the merged frame can never exceed the single bake's worst case.
-  uint64_t largestPart = 0;
-  for (const VoxelRange& r : plan.partition.parts) largestPart = std::max(largestPart, estimateBoxBytes(recipe, r));
+  // A merge holds the output and one part. The worst case (every voxel active) is what makes a
+  // sparse frame too big for one node, so the merge asks for the bounds pass's bound instead:
+  // the frame's leaves that can hold an active voxel, twice (output, and a part within it).
+  Quality quality = recipe.quality;
+  if (!spec.quality.empty()) qualityPreset(spec.quality, &quality);
+  if (!spec.precision.empty()) {
+    noise::parsePrecision(spec.precision, &quality.precision);
+    quality.preset = "custom";
+  }
+  const uint64_t bytesPerLeaf = estimateBoxBytes(recipe, VoxelRange{{0, 0, 0}, {0, 0, 0}});
   for (int64_t frame : plan.frames) {
+    const LeafPlan bound = planLeaves(recipe, bakeTimeOf(recipe, frame, quality), !spec.noCull, VoxelRange::whole(recipe.domain));
     FarmTask merge;
     merge.kind = "merge";
     merge.frame = frame;
@@ -124,7 +131,8 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
     merge.command.insert(merge.command.end(), merge.inputs.begin(), merge.inputs.end());
     merge.outputs = out.previews;
     merge.outputs.push_back(out.vdb);
-    merge.memoryBytes = withOverhead(std::min(estimateBakeBytes(recipe), UINT64_MAX - largestPart) + largestPart);
+    const uint64_t kept = bound.stats.leavesKept + bound.tiles.size();
+    merge.memoryBytes = withOverhead(2 * kept * bytesPerLeaf);
     merge.cpus = 1;
     plan.tasks.push_back(std::move(merge));
   }
