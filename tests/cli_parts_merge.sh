@@ -76,11 +76,17 @@ refuse "another partition" "differs" "$vdbake" merge "${parts[0]}" "$p/two/flame
 refuse "another frame" "frame" "$vdbake" merge "${parts[0]}" "$p/f2/flame.part02of04_0002.vdb" "${parts[2]}" "${parts[3]}" -o "$p/m.vdb"
 "$vdbake" bake "$f" -o "$p/whole" --frames 1 >/dev/null
 refuse "a foreign file" "not a vdbake farm part" "$vdbake" merge "${parts[0]}" "$p/whole/flame_0001.vdb" "${parts[2]}" "${parts[3]}" -o "$p/m.vdb"
-/usr/bin/python3 - "${parts[1]}" "$p/version.vdb" <<'PY'
-import sys, pyopenvdb as vdb
-grids, meta = vdb.readAll(sys.argv[1])
-meta["vdbake:version"] = "0.0.9"
-vdb.write(sys.argv[2], grids=grids, metadata=meta)
+# Another program version: the part's vdbake:version string rewritten in place (same length).
+python3 - "${parts[1]}" "$p/version.vdb" <<'PY'
+import struct, sys
+data = bytearray(open(sys.argv[1], "rb").read())
+at = data.index(b"vdbake:version") + len(b"vdbake:version")
+(type_len,) = struct.unpack_from("<i", data, at)
+at += 4 + type_len
+(value_len,) = struct.unpack_from("<i", data, at)
+at += 4
+data[at:at + value_len] = b"9" * value_len
+open(sys.argv[2], "wb").write(data)
 PY
 refuse "another program version" "program version" "$vdbake" merge "${parts[0]}" "$p/version.vdb" "${parts[2]}" "${parts[3]}" -o "$p/m.vdb"
 size=$(stat -c %s "${parts[1]}")

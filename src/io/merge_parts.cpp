@@ -33,6 +33,13 @@ std::string text(const openvdb::MetaMap& m, const char* key) {
   return v ? v->str() : std::string();
 }
 
+/// A metadata value on one line of a message (overrides are one per line).
+std::string shown(std::string v) {
+  while (!v.empty() && v.back() == '\n') v.pop_back();
+  std::replace(v.begin(), v.end(), '\n', ' ');
+  return v.empty() ? "none" : v;
+}
+
 /// What every part of one bake must agree on, as (metadata key, what it means).
 const std::vector<std::pair<const char*, const char*>>& agreedKeys() {
   static const std::vector<std::pair<const char*, const char*>> keys = {
@@ -70,8 +77,8 @@ std::vector<PartFile> checkedParts(const std::vector<std::string>& paths) {
   for (const PartFile& f : parts)
     for (const auto& [key, what] : agreedKeys())
       if (text(*f.meta, key) != text(*first.meta, key))
-        throw MergeInputError(f.path + ": its " + what + " (" + text(*f.meta, key) + ") differs from " + first.path +
-                              "'s (" + text(*first.meta, key) + "): not parts of the same bake");
+        throw MergeInputError(f.path + ": its " + what + " (" + shown(text(*f.meta, key)) + ") differs from " + first.path +
+                              "'s (" + shown(text(*first.meta, key)) + "): not parts of the same bake");
   const int64_t count = first.meta->metaValue<int64_t>(meta::kPartCount);
   std::map<int64_t, std::string> byIndex;
   for (const PartFile& f : parts) {
