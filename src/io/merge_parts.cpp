@@ -12,6 +12,7 @@
 
 #include "io/bake_output.h"
 #include "io/image_writers.h"
+#include "io/output_set.h"
 #include "io/part_meta.h"
 #include "io/slice.h"
 #include "io/vdb_file.h"
@@ -140,7 +141,8 @@ std::vector<std::string> splitLines(const std::string& s) {
 }
 
 /// The recipe's preview slices of the merged grids, named after the output as `bake` names them.
-std::vector<std::string> writePreviews(const openvdb::MetaMap& m, const openvdb::GridPtrVec& grids, const std::string& out) {
+std::vector<std::string> writePreviews(const openvdb::MetaMap& m, const openvdb::GridPtrVec& grids, const std::string& out,
+                                       OutputSet& set) {
   Recipe recipe;
   try {
     recipe = parseRecipe(text(m, meta::kRecipe), text(m, meta::kRecipePath), splitLines(text(m, meta::kOverrides)));
@@ -155,8 +157,8 @@ std::vector<std::string> writePreviews(const openvdb::MetaMap& m, const openvdb:
   for (size_t i = 0; i < recipe.previews.size(); ++i) {
     const SliceImage img = sliceGrids(grids, box, recipe.previews[i].axis, recipe.previews[i].at);
     const std::string base = stem + "_slice" + std::to_string(i) + "_" + "xyz"[recipe.previews[i].axis];
-    writeExr(base + ".exr", img);
-    writePng(base + ".png", img.width, img.height, tonemap(img));
+    writeExr(set.add(base + ".exr"), img);
+    writePng(set.add(base + ".png"), img.width, img.height, tonemap(img));
     written.push_back(base + ".exr");
     written.push_back(base + ".png");
   }
@@ -225,9 +227,12 @@ MergeReport mergeParts(const std::vector<std::string>& paths, const MergeOptions
     fileMeta.removeMeta(key);
   fileMeta.removeMeta(meta::kBakeKey);
   fileMeta.insertMeta(meta::kBakeKey, openvdb::StringMetadata(wholeKey));
-  // Previews first, the .vdb last (as `bake` does): the .vdb's key marks the outputs current.
-  if (options.previews) report.previews = writePreviews(fileMeta, merged, report.output);
-  writeVdb(report.output, merged, fileMeta);
+  // Staged as one set, as `bake` writes: nothing is renamed unless every file was written, and
+  // the .vdb (whose key marks the outputs current) is renamed last.
+  OutputSet set;
+  if (options.previews) report.previews = writePreviews(fileMeta, merged, report.output, set);
+  writeVdb(set.add(report.output), merged, fileMeta);
+  set.commitAll();
   report.writeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - mergedAt).count();
   if (options.removeParts)
     for (const PartFile& p : parts) fs::remove(p.path);
