@@ -52,7 +52,9 @@ add_library(vdbake_core STATIC
   src/field/expr_bounds.cpp
   src/field/nodes_noise.cpp
   src/field/fractal.cpp
-  src/field/fractal_params.cpp
+  src/field/fractal_bounds.cpp
+  src/field/octave_schedule.cpp
+  src/field/param_groups.cpp
   src/field/nodes_vector.cpp
   src/field/nodes_shape.cpp
   src/field/nodes_warp.cpp
@@ -71,6 +73,9 @@ add_library(vdbake_core STATIC
   src/recipe/string_location.cpp
   src/recipe/hash.cpp
   src/util/json.cpp
+  src/field/param_json.cpp
+  src/recipe/recipe_json.cpp
+  src/recipe/recipe_edit.cpp
 )
 target_include_directories(vdbake_core PUBLIC src)
 target_compile_options(vdbake_core PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
@@ -101,7 +106,7 @@ add_library(vdbake_vdb STATIC
   src/io/grid_compare.cpp
   src/io/merge_parts.cpp
   src/bake/tradeoff.cpp
-  src/io/plot_png.cpp
+  src/io/plot_svg.cpp
   src/scene/mesh_file.cpp
   src/scene/mesh_obj.cpp
   src/scene/mesh_ply.cpp
@@ -133,6 +138,10 @@ add_executable(vdbake
   src/cli/cmd_farm.cpp
   src/cli/cmd_merge.cpp
   src/cli/cmd_compare.cpp
+  src/cli/cmd_recipe.cpp
+  src/cli/cmd_set.cpp
+  src/cli/recipe_input.cpp
+  src/cli/bake_events.cpp
 )
 target_compile_options(vdbake PRIVATE ${VDBAKE_WARNINGS})
 target_compile_definitions(vdbake PRIVATE VDBAKE_VERSION="${PROJECT_VERSION}")

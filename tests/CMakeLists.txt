@@ -100,3 +100,15 @@ set_tests_properties(cli_parts_merge PROPERTIES TIMEOUT 300)
 # vdbake farm on a real single-node Slurm started by the test (root; skips where Slurm is missing).
 add_test(NAME slurm_farm COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm_farm.sh $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR}/recipes)
 set_tests_properties(slurm_farm PROPERTIES TIMEOUT 600 LABELS slurm SKIP_RETURN_CODE 77)
+
+# What the Blender add-on asks of the command line: --version, list/recipe --json, set (byte for
+# byte), a recipe on stdin, bake --progress json and --no-previews.
+add_test(NAME cli_addon_commands COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_addon.sh $<TARGET_FILE:vdbake>
+  ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_addon_commands PROPERTIES TIMEOUT 120)
+
+# The add-on in headless Blender 3.4: install the zip, bake, import, material, sequence, render,
+# parameter edits, errors, cancel (tests/blender_addon.py).
+add_test(NAME blender_addon COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_addon.sh
+  $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
+set_tests_properties(blender_addon PROPERTIES TIMEOUT 600 LABELS blender)

@@ -30,6 +30,8 @@ Command addLevelSetCommand(CLI::App& app);
 Command addMergeCommand(CLI::App& app);
 Command addCompareCommand(CLI::App& app);
 Command addFarmCommand(CLI::App& app);
+Command addRecipeCommand(CLI::App& app);
+Command addSetCommand(CLI::App& app);
 
 constexpr int kExitOk = 0;
 constexpr int kExitRuntime = 1;
