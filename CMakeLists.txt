@@ -72,6 +72,7 @@ add_library(vdbake_core STATIC
   src/bake/cost_model.cpp
   src/bake/probe_boxes.cpp
   src/bake/region.cpp
+  src/bake/partition.cpp
   src/recipe/overrides.cpp
   src/recipe/recipe.cpp
   src/recipe/suggest.cpp
@@ -111,6 +112,7 @@ endif()
 add_library(vdbake_vdb STATIC
   src/bake/baker.cpp
   src/bake/memory_estimate.cpp
+  src/bake/box_memory.cpp
   src/bake/progress.cpp
   src/io/atomic_file.cpp
   src/io/checked_writer.cpp
@@ -125,6 +127,8 @@ add_library(vdbake_vdb STATIC
   src/io/exr_writer.cpp
   src/io/png_writer.cpp
   src/io/bake_output.cpp
+  src/io/grid_compare.cpp
+  src/io/merge_parts.cpp
   src/bake/tradeoff.cpp
   src/io/plot_svg.cpp
   src/bake/target_error.cpp
@@ -154,6 +158,12 @@ add_executable(vdbake
   src/cli/cmd_tradeoff.cpp
   src/cli/vdb_input.cpp
   src/cli/cmd_levelset.cpp
+  src/cli/bake_parts.cpp
+  src/cli/frames.cpp
+  src/cli/farm_plan.cpp
+  src/cli/cmd_farm.cpp
+  src/cli/cmd_merge.cpp
+  src/cli/cmd_compare.cpp
   src/cli/cmd_recipe.cpp
   src/cli/cmd_set.cpp
   src/cli/recipe_input.cpp

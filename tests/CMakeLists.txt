@@ -32,7 +32,8 @@ target_link_libraries(expr_tests PRIVATE vdbake_core GTest::gtest_main)
 gtest_discover_tests(expr_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The bake, files and slices.
-add_executable(bake_tests bake_test.cpp extremes_test.cpp determinism_test.cpp write_layer_test.cpp limits_test.cpp)
+add_executable(bake_tests bake_test.cpp extremes_test.cpp determinism_test.cpp write_layer_test.cpp limits_test.cpp
+  partition_test.cpp)
 target_compile_options(bake_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(bake_tests PRIVATE vdbake_vdb GTest::gtest_main)
 target_compile_definitions(bake_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -105,6 +106,16 @@ target_compile_options(scene_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(scene_tests PRIVATE vdbake_vdb GTest::gtest_main)
 target_compile_definitions(scene_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# Farm parts and merge through the command line: merged == single bake under every lever, and
+# every bad set of parts refused.
+add_test(NAME cli_parts_merge COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_parts_merge.sh $<TARGET_FILE:vdbake>
+  ${CMAKE_SOURCE_DIR}/recipes)
+set_tests_properties(cli_parts_merge PROPERTIES TIMEOUT 300)
+
+# vdbake farm on a real single-node Slurm started by the test (root; skips where Slurm is missing).
+add_test(NAME slurm_farm COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm_farm.sh $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR}/recipes)
+set_tests_properties(slurm_farm PROPERTIES TIMEOUT 600 LABELS slurm SKIP_RETURN_CODE 77)
 
 # What the Blender add-on asks of the command line: --version, list/recipe --json, set (byte for
 # byte), a recipe on stdin, bake --progress json and --no-previews.

@@ -9,12 +9,15 @@
 #include <vector>
 
 #include "bake/baker.h"
+#include "bake/box_memory.h"
 #include "bake/memory_estimate.h"
 #include "bake/progress.h"
 #include "cli/bake_events.h"
 #include "cli/bake_accuracy.h"
 #include "bake/region.h"
+#include "cli/bake_parts.h"
 #include "cli/commands.h"
+#include "cli/frames.h"
 #include "cli/recipe_input.h"
 #include "io/atomic_file.h"
 #include "io/bake_output.h"
@@ -44,6 +47,8 @@ struct BakeArgs {
   std::string quality;
   std::string precision;  ///< "float" | "double", overriding the preset's
   std::string targetError;  ///< --target-error: E or grid=E,... (bake/target_error.h)
+  int parts = 0;          ///< farm: the domain split into this many parts (0: whole)
+  int part = 0;           ///< farm: the part to bake, 1-based
 };
 
 /// A baked frame whose files are being written.
@@ -57,11 +62,10 @@ struct FrameWrite {
 
 /// Refuses a bake whose one-frame estimate exceeds the memory limit; returns true when two
 /// frames fit too (then a frame's write may overlap the next frame's bake).
-bool refuseIfTooLarge(const Recipe& recipe, const VoxelRange& range, const BakeArgs& args) {
+bool refuseIfTooLarge(const Recipe& recipe, const BakeArgs& args, uint64_t need) {
   uint64_t limit = defaultMemoryLimit();
   if (!args.maxMemory.empty() && !parseByteSize(args.maxMemory, &limit))
     throw UsageError("--max-memory " + args.maxMemory + ": expected a size like 512M, 20G or 2T");
-  const uint64_t need = estimateBakeBytes(recipe, range);
   if (need <= limit) return need <= limit / 2;
   std::string dims;
   for (int a = 0; a < 3; ++a) dims += (a ? " x " : "") + std::to_string(range.hi[a] - range.lo[a] + 1);
@@ -143,31 +147,6 @@ VoxelRange regionOf(const Recipe& recipe, const BakeArgs& args) {
   return r;
 }
 
-/// The frames to bake: the recipe's, or the --frames subset of them ("12" or "10-20").
-std::vector<int64_t> framesToBake(const Recipe& recipe, const std::string& arg) {
-  const Animation& a = recipe.animation;
-  if (!a.enabled) {
-    if (!arg.empty()) throw UsageError("--frames " + arg + ": " + recipe.path + " has no [animation]");
-    return {0};
-  }
-  int64_t first = a.first, last = a.last;
-  if (!arg.empty()) {
-    long long lo = 0, hi = 0;
-    char tail = 0;
-    const int n = std::sscanf(arg.c_str(), "%lld-%lld%c", &lo, &hi, &tail);
-    if (n == 1 && arg.find('-') == std::string::npos) hi = lo;
-    else if (n != 2) throw UsageError("--frames " + arg + ": expected a frame (12) or a range (10-20)");
-    if (lo > hi || lo < a.first || hi > a.last)
-      throw UsageError("--frames " + arg + ": the recipe's frames are " + std::to_string(a.first) + "-" +
-                       std::to_string(a.last));
-    first = lo;
-    last = hi;
-  }
-  std::vector<int64_t> frames;
-  for (int64_t f = first; f <= last; ++f) frames.push_back(f);
-  return frames;
-}
-
 int runBake(const BakeArgs& args, JsonBakeEvents* events) {
   // Human text goes to stderr when stdout carries the JSON events.
   std::FILE* out = events ? stderr : stdout;
@@ -185,24 +164,40 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
   }
   const BakeAccuracy accuracy =
       resolveBakeAccuracy(recipe, frames, {args.targetError, args.quality, args.precision, args.outDir, args.threads, args.dryRun, out}, &quality);
-  const VoxelRange range = regionOf(recipe, args);
+  // Farm parts: a box of the domain, its own file and memory estimate, no previews (the merge
+  // makes them), metadata naming the single bake it belongs to.
+  const std::optional<Partition> partition = partitionFor(recipe, args.parts, !args.region.empty());
+  if (args.part && !partition) throw UsageError("--part needs --parts N");
+  if (partition && !args.part && !args.dryRun) throw UsageError("--parts needs --part I (1 to N), or --dry-run");
+  const std::optional<PartChoice> part =
+      args.part ? std::optional<PartChoice>(choosePart(*partition, args.part)) : std::nullopt;
+  const VoxelRange range = part ? part->range : regionOf(recipe, args);
   if (args.dryRun) {
-    for (int64_t frame : frames)
+    for (int64_t frame : frames) {
+      if (partition && !part) {
+        printPartsDryRun(recipe, *partition, bakeTimeOf(recipe, frame, quality), !args.noCull);
+        continue;
+      }
       printDryRun(out, recipe, range, countLeaves(recipe, bakeTimeOf(recipe, frame, quality), !args.noCull, range), half);
+    }
     return kExitOk;
   }
-  const bool twoFramesFit = refuseIfTooLarge(recipe, range, args);
+  const bool twoFramesFit = refuseIfTooLarge(recipe, args, estimateBakeBytes(recipe, range));
   makeDirectories(args.outDir);
   setDurableWrites(!args.noFsync);
   if (const int swept = sweepStaleTemporaries(args.outDir))
     std::fprintf(stderr, "note: removed %d stale temporary file%s from %s (left by a killed bake)\n", swept,
                  swept == 1 ? "" : "s", args.outDir.c_str());
   // A region bake is a piece of the domain: its own files (NAME.region.vdb), never the full
-  // bake's, and its key names the voxels it covers.
-  const std::string stemSuffix = args.region.empty() ? "" : ".region";
-  const std::string key = bakeKey(recipe, half,
-                                  (args.region.empty() ? std::string("all") : describeRange(range)) + " quality " +
-                                      args.quality + " precision " + args.precision + accuracy.keyPart());
+  // bake's, and its key names the voxels it covers. A farm part keys itself and records the
+  // single bake's key, which its merge then carries.
+  const std::string stemSuffix = part ? part->suffix : args.region.empty() ? "" : ".region";
+  const std::string wholeKey =
+      bakeKey(recipe, half, (args.region.empty() ? std::string("all") : describeRange(range)) +
+                                keySettings(args.quality, args.precision) + accuracy.keyPart());
+  const std::string key = part ? partBakeKey(recipe, half, *part, args.quality, args.precision) : wholeKey;
+  openvdb::MetaMap extraMeta = part ? partMetadata(*part, wholeKey) : openvdb::MetaMap();
+  for (const auto& [name, value] : accuracy.metadata()) extraMeta.insertMeta(name, openvdb::StringMetadata(value));
   uint64_t leaves = 1;
   for (int a = 0; a < 3; ++a) leaves *= static_cast<uint64_t>(range.hi[a] / 8 - range.lo[a] / 8 + 1);
   if (events) events->start(recipe, frames, quality, args.outDir);
@@ -223,7 +218,8 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
     writing.reset();
   };
   for (int64_t frame : frames) {
-    const OutputPaths paths = outputPaths(recipe, args.outDir, frame, stemSuffix);
+    OutputPaths paths = outputPaths(recipe, args.outDir, frame, stemSuffix);
+    if (part) paths.previews.clear();
     if (!args.force && outputsUpToDate(paths, key)) {
       std::fprintf(out, "%s is up to date (same recipe, settings and version); --force bakes it again\n", paths.vdb.c_str());
       if (events) events->upToDate(frame, paths);
@@ -236,7 +232,7 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
     options.half = half;
     options.frame = frame;
     options.cull = !args.noCull;
-    if (!args.region.empty()) options.region = range;
+    options.region = range;
     options.quality = quality;
     if (events) events->beginFrame(frame);
     Progress progress(sink, leaves);
@@ -258,8 +254,8 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
     finishWrite();
     writing = std::make_unique<FrameWrite>(std::move(result), paths, frame);
     FrameWrite& w = *writing;
-    w.done = std::async(std::launch::async, [&recipe, &w, &key, half, frame, &quality, &accuracy] {
-      return writeBakeOutputs(recipe, w.result, w.paths, key, half, frame, quality, accuracy.metadata());
+    w.done = std::async(std::launch::async, [&recipe, &w, &key, half, frame, &quality, &extraMeta] {
+      return writeBakeOutputs(recipe, w.result, w.paths, key, half, frame, quality, extraMeta);
     });
   }
   finishWrite();
@@ -305,6 +301,9 @@ Command addBakeCommand(CLI::App& app) {
   cmd->add_option("--target-error", args->targetError,
                   "Cheapest sampling whose density RMSE is <= E (probed first): E, or grid=E,... for other grids");
   cmd->add_option("--region", args->region, "Bake only the world box x0,y0,z0,x1,y1,z1 (same voxels as the full bake there) into NAME.region.vdb");
+  cmd->add_option("--parts", args->parts, "Farm: split the domain into N leaf-aligned parts (with --part, or --dry-run)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--part", args->part, "Farm: bake part I (1 to N) of --parts N, as NAME.partIIofNN[_FFFF].vdb");
   cmd->add_option("--frames", args->frames, "Bake these frames of an animated recipe: 12 or 10-20");
   cmd->add_option("--max-memory", args->maxMemory, "Memory the bake may use (default 80% of RAM), e.g. 16G");
   cmd->add_option("--progress", args->progress,

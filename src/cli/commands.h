@@ -27,6 +27,9 @@ Command addInfoCommand(CLI::App& app);
 Command addSliceCommand(CLI::App& app);
 Command addTradeoffCommand(CLI::App& app);
 Command addLevelSetCommand(CLI::App& app);
+Command addMergeCommand(CLI::App& app);
+Command addCompareCommand(CLI::App& app);
+Command addFarmCommand(CLI::App& app);
 Command addRecipeCommand(CLI::App& app);
 Command addSetCommand(CLI::App& app);
 

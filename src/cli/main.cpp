@@ -54,7 +54,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "vdbake " VDBAKE_VERSION, "Print the version (vdbake 0.1.0) and exit");
   std::vector<Command> commands;
   for (auto add : {addBakeCommand, addListCommand, addInfoCommand, addSliceCommand, addTradeoffCommand,
-                    addLevelSetCommand, addRecipeCommand, addSetCommand}) commands.push_back(add(app));
+                    addLevelSetCommand, addMergeCommand, addCompareCommand, addFarmCommand, addRecipeCommand,
+                    addSetCommand}) commands.push_back(add(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

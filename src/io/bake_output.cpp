@@ -50,9 +50,7 @@ openvdb::CoordBBox domainIndexBox(const Domain& d) {
                                            static_cast<int>(d.dims[2] - 1)));
 }
 
-namespace {
-
-openvdb::MetaMap fileMetadata(const Recipe& recipe, const std::string& key, bool half, int64_t frame,
+openvdb::MetaMap bakeFileMetadata(const Recipe& recipe, const std::string& key, bool half, int64_t frame,
                               const Quality& q) {
   openvdb::MetaMap m;
   std::string overrides;
@@ -82,11 +80,9 @@ openvdb::MetaMap fileMetadata(const Recipe& recipe, const std::string& key, bool
   return m;
 }
 
-}  // namespace
-
 WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
                             const std::string& key, bool half, int64_t frame, const Quality& quality,
-                            const ExtraMetadata& extra) {
+                            const openvdb::MetaMap& extraMeta) {
   const auto start = std::chrono::steady_clock::now();
   // A directory where a file should go would only fail at the final rename; refuse before
   // anything is written.
@@ -100,15 +96,16 @@ WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, cons
   // as current.
   OutputSet set;
   const openvdb::CoordBBox box = domainIndexBox(recipe.domain);
-  for (size_t i = 0; i < recipe.previews.size(); ++i) {
+  // Paths without previews (a farm part: the merge makes them) write none.
+  for (size_t i = 0; i < recipe.previews.size() && 2 * i + 1 < paths.previews.size(); ++i) {
     const SliceImage img = sliceGrids(result.grids, box, recipe.previews[i].axis, recipe.previews[i].at);
     writeExr(set.add(paths.previews[2 * i]), img);
     writePng(set.add(paths.previews[2 * i + 1]), img.width, img.height, tonemap(img));
   }
-  openvdb::MetaMap metadata = fileMetadata(recipe, key, half, frame, quality);
-  for (const auto& [name, value] : extra) metadata.insertMeta(name, openvdb::StringMetadata(value));
+  openvdb::MetaMap meta = bakeFileMetadata(recipe, key, half, frame, quality);
+  for (auto it = extraMeta.beginMeta(); it != extraMeta.endMeta(); ++it) meta.insertMeta(it->first, *it->second);
   AtomicFile& vdb = set.add(paths.vdb);
-  writeVdb(vdb, result.grids, metadata);
+  writeVdb(vdb, result.grids, meta);
   const uint64_t vdbBytes = vdb.writer()->size();
   set.commitAll();
   WriteStats s;
