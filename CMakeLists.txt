@@ -92,6 +92,7 @@ add_library(vdbake_vdb STATIC
   src/io/temp_name.cpp
   src/io/temp_registry.cpp
   src/io/vdb_file.cpp
+  src/io/parallel_leaf_writer.cpp
   src/io/slice.cpp
   src/io/exr_writer.cpp
   src/io/png_writer.cpp

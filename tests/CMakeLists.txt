@@ -26,7 +26,8 @@ target_link_libraries(expr_tests PRIVATE vdbake_core GTest::gtest_main)
 gtest_discover_tests(expr_tests DISCOVERY_TIMEOUT 60)
 
 # The bake, files and slices.
-add_executable(bake_tests bake_test.cpp extremes_test.cpp determinism_test.cpp write_layer_test.cpp)
+add_executable(bake_tests bake_test.cpp extremes_test.cpp determinism_test.cpp write_layer_test.cpp
+  parallel_leaf_writer_test.cpp)
 target_compile_options(bake_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(bake_tests PRIVATE vdbake_vdb GTest::gtest_main)
 target_compile_definitions(bake_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

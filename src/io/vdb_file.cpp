@@ -5,6 +5,7 @@
 
 #include "io/atomic_file.h"
 #include "io/checked_streambuf.h"
+#include "io/parallel_leaf_writer.h"
 
 namespace vdbake {
 namespace {
@@ -12,7 +13,8 @@ namespace {
 // openvdb::io::File writes through a std::ofstream whose failures it never checks after the
 // open; openvdb::io::Stream would write the non-seekable layout (without the grid offsets
 // io::File records). The archive's own seekable write onto our checked stream is what
-// File::write does, minus the unchecked ofstream.
+// File::write does, minus the unchecked ofstream. The grids go in as shallow copies whose leaf
+// buffers compress on every thread (io/parallel_leaf_writer.h); the bytes are File::write's.
 class SeekableArchive : public openvdb::io::Archive {
  public:
   void writeTo(std::ostream& os, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& meta) const {
@@ -29,7 +31,7 @@ void writeVdb(AtomicFile& out, const openvdb::GridPtrVec& grids, const openvdb::
   try {
     SeekableArchive archive;
     archive.setCompression(openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK);
-    archive.writeTo(os, grids, fileMeta);
+    archive.writeTo(os, withParallelLeafWrites(grids), fileMeta);
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& e) {

@@ -1,0 +1,111 @@
+#include "io/parallel_leaf_writer.h"
+
+#include <algorithm>
+#include <ostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <tbb/parallel_pipeline.h>
+#include <tbb/task_arena.h>
+
+namespace vdbake {
+namespace {
+
+// Memory: the pipeline holds at most kTokensPerThread × threads chunks (capped at kMaxTokens),
+// each about kChunkBytes of leaf values before compression, so the writer's peak is at most
+// kMaxTokens × kChunkBytes (16 MiB, compressed strings are never larger than raw plus a small
+// header) on top of the grids — inside the memory rule's 64 MiB allowance. A chunk of many
+// leaves keeps the per-task overhead (a stream, a string) small next to the Blosc work.
+constexpr size_t kChunkBytes = 256 * 1024;
+constexpr size_t kTokensPerThread = 4;
+constexpr size_t kMaxTokens = 64;
+
+template <typename TreeT>
+void writeLeafBuffersInParallel(std::ostream& os, const TreeT& tree, bool toHalf) {
+  using LeafT = typename TreeT::LeafNodeType;
+  // The leaf iterator visits leaves in the order RootNode/InternalNode::writeBuffers does
+  // (root table order, then child-mask order at each level); the byte-identity test holds it.
+  std::vector<const LeafT*> leaves;
+  leaves.reserve(tree.leafCount());
+  for (auto it = tree.cbeginLeaf(); it; ++it) leaves.push_back(it.getLeaf());
+  if (leaves.empty()) return;
+
+  // Every chunk stream copies its OpenVDB state (iword/pword: compression, background pointer,
+  // stream metadata; and the exception mask) from this prototype, never from `os`, which the
+  // output stage writes meanwhile. The pointed-to StreamMetadata and background are only read
+  // while buffers are written for these single-pass grid types.
+  std::ostringstream prototype;
+  prototype.copyfmt(os);
+
+  const size_t perChunk = std::max<size_t>(1, kChunkBytes / sizeof(typename LeafT::ValueType) / LeafT::SIZE);
+  const size_t chunks = (leaves.size() + perChunk - 1) / perChunk;
+  const size_t threads = static_cast<size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
+  const size_t tokens = std::min(kMaxTokens, kTokensPerThread * threads);
+
+  size_t next = 0;
+  tbb::parallel_pipeline(
+      tokens,
+      tbb::make_filter<void, size_t>(tbb::filter_mode::serial_in_order,
+                                     [&](tbb::flow_control& fc) -> size_t {
+                                       if (next == chunks) {
+                                         fc.stop();
+                                         return 0;
+                                       }
+                                       return next++;
+                                     }) &
+          tbb::make_filter<size_t, std::string>(tbb::filter_mode::parallel,
+                                                [&](size_t chunk) {
+                                                  std::ostringstream bytes;
+                                                  bytes.copyfmt(prototype);
+                                                  const size_t end = std::min(leaves.size(), (chunk + 1) * perChunk);
+                                                  for (size_t i = chunk * perChunk; i < end; ++i)
+                                                    leaves[i]->writeBuffers(bytes, toHalf);
+                                                  return std::move(bytes).str();
+                                                }) &
+          tbb::make_filter<std::string, void>(tbb::filter_mode::serial_in_order, [&](const std::string& bytes) {
+            // The real stream: the checked write layer below it (and its fault injection)
+            // sees these writes exactly as it saw OpenVDB's own.
+            os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+          }));
+}
+
+template <typename TreeT>
+class ParallelWriteGrid final : public openvdb::Grid<TreeT> {
+ public:
+  explicit ParallelWriteGrid(openvdb::Grid<TreeT>& grid) : openvdb::Grid<TreeT>(grid, openvdb::ShallowCopy()) {}
+  void writeBuffers(std::ostream& os) const override {
+    writeLeafBuffersInParallel(os, this->tree(), this->saveFloatAsHalf());
+  }
+};
+
+template <typename GridT>
+bool wrapAs(const openvdb::GridBase::Ptr& grid, openvdb::GridPtrVec& out) {
+  // Point grids write their buffers in several passes through the stream metadata; they keep
+  // OpenVDB's serial path.
+  static_assert(!openvdb::HasMultiPassIO<GridT>::value, "single-pass buffer writes only");
+  if (!grid->isType<GridT>()) return false;
+  out.push_back(std::make_shared<ParallelWriteGrid<typename GridT::TreeType>>(static_cast<GridT&>(*grid)));
+  return true;
+}
+
+}  // namespace
+
+openvdb::GridPtrVec withParallelLeafWrites(const openvdb::GridPtrVec& grids) {
+  openvdb::GridPtrVec out;
+  out.reserve(grids.size());
+  for (const auto& g : grids) {
+    if (!g) {
+      out.push_back(g);
+      continue;
+    }
+    if (wrapAs<openvdb::FloatGrid>(g, out) || wrapAs<openvdb::DoubleGrid>(g, out) ||
+        wrapAs<openvdb::Vec3SGrid>(g, out) || wrapAs<openvdb::Vec3DGrid>(g, out) ||
+        wrapAs<openvdb::Int32Grid>(g, out))
+      continue;
+    out.push_back(g);
+  }
+  return out;
+}
+
+}  // namespace vdbake
