@@ -13,7 +13,7 @@ std::string BakeAccuracy::keyPart() const {
 
 std::string BakeAccuracy::expectedError() const { return expectedErrorText(resolution ? &*resolution : nullptr); }
 
-ExtraMetadata BakeAccuracy::metadata() const { return resolutionMetadata(resolution ? &*resolution : nullptr); }
+std::vector<std::pair<std::string, std::string>> BakeAccuracy::metadata() const { return resolutionMetadata(resolution ? &*resolution : nullptr); }
 
 BakeAccuracy resolveBakeAccuracy(const Recipe& recipe, const std::vector<int64_t>& frames, const AccuracyRequest& request,
                                  Quality* quality) {

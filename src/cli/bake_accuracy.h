@@ -27,7 +27,7 @@ struct BakeAccuracy {
   std::optional<TargetResolution> resolution;  ///< set when a target error was asked for
   std::string keyPart() const;                 ///< joins the bake key: the target, if any
   std::string expectedError() const;           ///< for the summary: the probe's bound, or "not measured"
-  ExtraMetadata metadata() const;
+  std::vector<std::pair<std::string, std::string>> metadata() const;  ///< for the .vdb: the probe figures
 };
 
 /// With a target error (flag or recipe), refuses explicit sampling levers (UsageError / RecipeError

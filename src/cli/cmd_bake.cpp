@@ -62,7 +62,8 @@ struct FrameWrite {
 
 /// Refuses a bake whose one-frame estimate exceeds the memory limit; returns true when two
 /// frames fit too (then a frame's write may overlap the next frame's bake).
-bool refuseIfTooLarge(const Recipe& recipe, const BakeArgs& args, uint64_t need) {
+bool refuseIfTooLarge(const Recipe& recipe, const VoxelRange& range, const BakeArgs& args) {
+  const uint64_t need = estimateBakeBytes(recipe, range);
   uint64_t limit = defaultMemoryLimit();
   if (!args.maxMemory.empty() && !parseByteSize(args.maxMemory, &limit))
     throw UsageError("--max-memory " + args.maxMemory + ": expected a size like 512M, 20G or 2T");
@@ -182,7 +183,7 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
     }
     return kExitOk;
   }
-  const bool twoFramesFit = refuseIfTooLarge(recipe, args, estimateBakeBytes(recipe, range));
+  const bool twoFramesFit = refuseIfTooLarge(recipe, range, args);
   makeDirectories(args.outDir);
   setDurableWrites(!args.noFsync);
   if (const int swept = sweepStaleTemporaries(args.outDir))
