@@ -112,7 +112,6 @@ endif()
 add_library(vdbake_vdb STATIC
   src/bake/baker.cpp
   src/bake/memory_estimate.cpp
-  src/bake/box_memory.cpp
   src/bake/progress.cpp
   src/io/atomic_file.cpp
   src/io/checked_writer.cpp

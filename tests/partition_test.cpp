@@ -7,7 +7,6 @@
 #include <openvdb/tools/Prune.h>
 
 #include "bake/baker.h"
-#include "bake/box_memory.h"
 #include "bake/memory_estimate.h"
 #include "bake/partition.h"
 #include "io/grid_compare.h"
@@ -110,13 +109,13 @@ TEST(Partition, PartMemoryIsItsShareOfTheLeaves) {
   const auto p = partitionDomain(r.domain, 4, &why);
   uint64_t sum = 0;
   for (const VoxelRange& part : p->parts) {
-    const uint64_t bytes = estimateBoxBytes(r, part);
+    const uint64_t bytes = estimateBakeBytes(r, part);
     EXPECT_LT(bytes, estimateBakeBytes(r));
     sum += bytes;
   }
   // Leaf-aligned parts share no leaf, so the parts' estimates add up to the whole one.
   EXPECT_NEAR(static_cast<double>(sum), static_cast<double>(estimateBakeBytes(r)), 4.0 * p->parts.size());
-  EXPECT_EQ(estimateBoxBytes(r, VoxelRange::whole(r.domain)), estimateBakeBytes(r));
+  EXPECT_EQ(estimateBakeBytes(r, VoxelRange::whole(r.domain)), estimateBakeBytes(r));
 }
 
 /// The comparison the merge tests rely on sees a changed voxel, an inactive value, a tile and a class.

@@ -2,7 +2,6 @@
 
 #include <cstdio>
 
-#include "bake/box_memory.h"
 #include "bake/memory_estimate.h"
 #include "cli/commands.h"
 #include "io/bake_output.h"
@@ -64,7 +63,7 @@ void printPartsDryRun(const Recipe& recipe, const Partition& partition, const Ba
   uint64_t largestBytes = 0;
   for (size_t i = 0; i < partition.parts.size(); ++i) {
     const VoxelRange& r = partition.parts[i];
-    const uint64_t bytes = estimateBoxBytes(recipe, r);
+    const uint64_t bytes = estimateBakeBytes(recipe, r);
     const LeafPlan plan = planLeaves(recipe, when, cull, r);
     std::printf("  part %zu: voxels [%lld..%lld] x [%lld..%lld] x [%lld..%lld] (%llu), memory <= %s; the bounds leave %llu of %llu leaves\n",
                 i + 1, static_cast<long long>(r.lo[0]), static_cast<long long>(r.hi[0]), static_cast<long long>(r.lo[1]),

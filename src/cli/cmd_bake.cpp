@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "bake/baker.h"
-#include "bake/box_memory.h"
+#include "bake/memory_estimate.h"
 #include "bake/memory_estimate.h"
 #include "bake/progress.h"
 #include "cli/bake_events.h"

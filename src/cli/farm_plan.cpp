@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <sstream>
 
-#include "bake/box_memory.h"
 #include "bake/memory_estimate.h"
 #include "cli/bake_parts.h"
 #include "cli/commands.h"
@@ -95,7 +94,7 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
     noise::parsePrecision(spec.precision, &quality.precision);
     quality.preset = "custom";
   }
-  const uint64_t bytesPerLeaf = estimateBoxBytes(recipe, VoxelRange{{0, 0, 0}, {0, 0, 0}});
+  const uint64_t bytesPerLeaf = estimateBakeBytes(recipe, VoxelRange{{0, 0, 0}, {0, 0, 0}});
   for (int64_t frame : plan.frames) {
     const LeafPlan bound = planLeaves(recipe, bakeTimeOf(recipe, frame, quality), !spec.noCull, VoxelRange::whole(recipe.domain));
     FarmTask merge;
@@ -118,7 +117,7 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
       t.command.insert(t.command.end(), options.begin(), options.end());
       t.inputs = {spec.recipe};
       t.outputs = {outputPaths(recipe, spec.outDir, frame, part.suffix).vdb};
-      t.memoryBytes = withOverhead(estimateBoxBytes(recipe, part.range));
+      t.memoryBytes = withOverhead(estimateBakeBytes(recipe, part.range));
       t.cpus = spec.cpusPerTask > 0 ? spec.cpusPerTask : cpusFor(rangeVoxels(part.range));
       t.key = partBakeKey(recipe, half, part, spec.quality, spec.precision);
       merge.inputs.push_back(t.outputs[0]);
