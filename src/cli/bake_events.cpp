@@ -1,5 +1,6 @@
 #include "cli/bake_events.h"
 
+#include "recipe/recipe_json.h"
 #include "util/json.h"
 
 namespace vdbake::cli {
@@ -19,14 +20,7 @@ void JsonBakeEvents::start(const Recipe& recipe, const std::vector<int64_t>& fra
   w.key("frames").beginArray();
   for (int64_t f : frames) w.value(f);
   w.end();
-  w.key("animation");
-  if (recipe.animation.enabled) {
-    const Animation& a = recipe.animation;
-    w.beginObject().key("first").value(a.first).key("last").value(a.last).key("fps").value(a.fps);
-    w.key("loop").value(a.loop).end();
-  } else {
-    w.null();
-  }
+  writeAnimationJson(w, recipe);
   w.key("dims").beginArray().value(recipe.domain.dims[0]).value(recipe.domain.dims[1]).value(recipe.domain.dims[2]).end();
   w.key("grids").beginArray();
   for (const auto& g : recipe.grids) w.value(g.name);

@@ -141,6 +141,17 @@ void writeGrids(json::Writer& w, const Recipe& recipe, const toml::table& root) 
 
 }  // namespace
 
+void writeAnimationJson(json::Writer& w, const Recipe& recipe) {
+  w.key("animation");
+  if (!recipe.animation.enabled) {
+    w.null();
+    return;
+  }
+  const Animation& a = recipe.animation;
+  w.beginObject().key("first").value(a.first).key("last").value(a.last).key("fps").value(a.fps);
+  w.key("loop").value(a.loop).end();
+}
+
 std::string recipeJson(const Recipe& recipe) {
   const toml::table root = toml::parse(recipe.text, recipe.path);  // validated already: parses
   json::Writer w;
@@ -152,14 +163,7 @@ std::string recipeJson(const Recipe& recipe) {
   writeDomain(w, recipe, root);
   writeFields(w, root);
   writeGrids(w, recipe, root);
-  w.key("animation");
-  if (recipe.animation.enabled) {
-    const Animation& a = recipe.animation;
-    w.beginObject().key("first").value(a.first).key("last").value(a.last).key("fps").value(a.fps);
-    w.key("loop").value(a.loop).end();
-  } else {
-    w.null();
-  }
+  writeAnimationJson(w, recipe);
   w.key("previews").beginArray();
   for (const auto& p : recipe.previews)
     w.beginObject().key("axis").value(std::string(1, "xyz"[p.axis])).key("at").value(p.at).end();

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "recipe/recipe.h"
+#include "util/json.h"
 
 namespace vdbake {
 
@@ -13,5 +14,9 @@ namespace vdbake {
 /// `location` "line:col" of the value in the text, or null when the recipe leaves it at its
 /// default. README "Machine-readable output" documents the shape.
 std::string recipeJson(const Recipe& recipe);
+
+/// `animation` as JSON: {"first", "last", "fps", "loop"}, or null for a still recipe (shared by
+/// `recipe --json` and the `start` event of `bake --progress json`).
+void writeAnimationJson(json::Writer& w, const Recipe& recipe);
 
 }  // namespace vdbake
