@@ -64,12 +64,13 @@ void printPartsDryRun(const Recipe& recipe, const Partition& partition, const Ba
   for (size_t i = 0; i < partition.parts.size(); ++i) {
     const VoxelRange& r = partition.parts[i];
     const uint64_t bytes = estimateBakeBytes(recipe, r);
-    const LeafPlan plan = planLeaves(recipe, when, cull, r);
-    std::printf("  part %zu: voxels [%lld..%lld] x [%lld..%lld] x [%lld..%lld] (%llu), memory <= %s; the bounds leave %llu of %llu leaves\n",
+    // Counted, never listed: a dry run must work on parts of domains far larger than memory.
+    const LeafCount count = countLeaves(recipe, when, cull, r);
+    std::printf("  part %zu: voxels [%lld..%lld] x [%lld..%lld] x [%lld..%lld] (%llu), memory <= %s; the bounds leave %s %.17g of %.17g leaves\n",
                 i + 1, static_cast<long long>(r.lo[0]), static_cast<long long>(r.hi[0]), static_cast<long long>(r.lo[1]),
                 static_cast<long long>(r.hi[1]), static_cast<long long>(r.lo[2]), static_cast<long long>(r.hi[2]),
                 static_cast<unsigned long long>(rangeVoxels(r)), formatBytes(static_cast<double>(bytes)).c_str(),
-                static_cast<unsigned long long>(plan.stats.leavesKept), static_cast<unsigned long long>(plan.stats.leavesTotal));
+                count.exact ? "exactly" : "at most", count.leavesKept, count.leavesTotal);
     if (bytes > largestBytes) {
       largestBytes = bytes;
       largest = i;
