@@ -26,10 +26,10 @@ if(VDBAKE_SANITIZE)
   # scripts/test --sanitize; the run-time options (halt on the first report) are set there.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
-  # GCC 12 with -fsanitize=address reports -Wmaybe-uninitialized inside libstdc++'s <regex>
-  # (std::function in _NFA::_M_insert_lookahead), a known false positive of the instrumented
-  # code; the Release build keeps the warning as an error.
-  add_compile_options(-Wno-error=maybe-uninitialized)
+  # Warnings stay warnings here: GCC 12 with -fsanitize=address reports false positives inside
+  # libstdc++ (-Wmaybe-uninitialized in <regex>'s std::function), and the Release build already
+  # holds our code to -Werror.
+  set(VDBAKE_WARNINGS -Wall -Wextra)
 endif()
 if(VDBAKE_FUZZ)
   # Coverage for libFuzzer in everything it calls; any UBSan finding stops the run.
