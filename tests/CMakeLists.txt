@@ -23,13 +23,15 @@ add_executable(core_tests
 )
 target_compile_options(core_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(core_tests PRIVATE vdbake_core GTest::gtest_main)
-gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;core")
+# Label unit-core: `-L unit` (a regex) still selects them, `-L core` selects them alone (CI's
+# sanitizer stage).
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit-core)
 
 # The expr language; its own binary because it counts allocations by replacing operator new.
 add_executable(expr_tests expr_test.cpp)
 target_compile_options(expr_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(expr_tests PRIVATE vdbake_core GTest::gtest_main)
-gtest_discover_tests(expr_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;core")
+gtest_discover_tests(expr_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit-core)
 
 # The bake, files and slices.
 add_executable(bake_tests bake_test.cpp extremes_test.cpp determinism_test.cpp write_layer_test.cpp limits_test.cpp
