@@ -114,6 +114,11 @@ gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 add_test(NAME cli_parts_merge COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_parts_merge.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR}/recipes)
 set_tests_properties(cli_parts_merge PROPERTIES TIMEOUT 300)
+# farm resolves every setting once: --target-error probed once and passed to each part as
+# --sampling (no part probes; merged = a single --target-error bake), --max-memory in every task.
+add_test(NAME cli_farm_settings COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_farm_settings.sh $<TARGET_FILE:vdbake>
+  ${CMAKE_SOURCE_DIR}/recipes)
+set_tests_properties(cli_farm_settings PROPERTIES TIMEOUT 300 LABELS cli)
 
 # vdbake farm on a real single-node Slurm started by the test (root; skips where Slurm is missing).
 add_test(NAME slurm_farm COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm_farm.sh $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR}/recipes)

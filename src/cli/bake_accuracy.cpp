@@ -15,9 +15,28 @@ std::string BakeAccuracy::expectedError() const { return expectedErrorText(resol
 
 std::vector<std::pair<std::string, std::string>> BakeAccuracy::metadata() const { return resolutionMetadata(resolution ? &*resolution : nullptr); }
 
+Quality samplingQuality(const Recipe& recipe, const std::string& name) {
+  std::string names;
+  for (const TargetCandidate& c : targetCandidates(recipe)) {
+    if (c.name == name) return c.quality;
+    names += (names.empty() ? "" : ", ") + c.name;
+  }
+  throw UsageError("--sampling " + name + ": expected one of " + names + " (what --target-error chooses from)");
+}
+
 BakeAccuracy resolveBakeAccuracy(const Recipe& recipe, const std::vector<int64_t>& frames, const AccuracyRequest& request,
                                  Quality* quality) {
   BakeAccuracy out;
+  if (!request.sampling.empty()) {
+    const std::string flag = "--sampling " + request.sampling;
+    if (!request.targetError.empty())
+      throw UsageError(flag + " and --target-error " + request.targetError + " both choose the sampling; use one");
+    if (!request.quality.empty()) throw UsageError(flag + " and --quality " + request.quality + " both choose the sampling; use one");
+    if (!request.precision.empty())
+      throw UsageError(flag + " and --precision " + request.precision + " both choose the sampling; use one");
+    *quality = samplingQuality(recipe, request.sampling);
+    return out;
+  }
   std::vector<ErrorTarget> targets;
   std::string source;  // who asked, for messages
   if (!request.targetError.empty()) {

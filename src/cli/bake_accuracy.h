@@ -21,6 +21,9 @@ struct AccuracyRequest {
   int threads = 0;
   bool dryRun = false;
   std::FILE* report = stdout;  ///< where the choice is printed (stderr when stdout carries JSON)
+  /// --sampling: a target's choice resolved elsewhere (a farm's job set), given by its candidate
+  /// name; it replaces any target error, so the task does not probe.
+  std::string sampling;
 };
 
 struct BakeAccuracy {
@@ -30,9 +33,16 @@ struct BakeAccuracy {
   std::vector<std::pair<std::string, std::string>> metadata() const;  ///< for the .vdb: the probe figures
 };
 
-/// With a target error (flag or recipe), refuses explicit sampling levers (UsageError / RecipeError
-/// naming both), resolves the target for `frames`, prints the choice and sets `quality` to it.
-/// Without one, leaves `quality` alone.
+/// The quality of --target-error's candidate `name` (ss1, ss1-band, ss2, ... ss4-band: float
+/// kernels, k^3 samples, band limit or not), exactly as a resolution would choose it. Throws
+/// UsageError naming the candidates for another name.
+Quality samplingQuality(const Recipe& recipe, const std::string& name);
+
+/// With --sampling, refuses --target-error, --quality and --precision beside it and sets `quality`
+/// to the candidate's (a recipe's target_error is not probed: the sampling is its resolution).
+/// Else, with a target error (flag or recipe), refuses explicit sampling levers (UsageError /
+/// RecipeError naming both), resolves the target for `frames`, prints the choice and sets
+/// `quality` to it. Without either, leaves `quality` alone.
 BakeAccuracy resolveBakeAccuracy(const Recipe& recipe, const std::vector<int64_t>& frames, const AccuracyRequest& request,
                                  Quality* quality);
 

@@ -43,13 +43,12 @@ openvdb::MetaMap partMetadata(const PartChoice& part, const std::string& wholeKe
   return m;
 }
 
-std::string keySettings(const std::string& quality, const std::string& precision) {
-  return " quality " + quality + " precision " + precision;
+std::string keySettings(const std::string& quality, const std::string& precision, const std::string& sampling) {
+  return " quality " + quality + " precision " + precision + (sampling.empty() ? "" : " sampling " + sampling);
 }
 
-std::string partBakeKey(const Recipe& recipe, bool half, const PartChoice& part, const std::string& quality,
-                        const std::string& precision) {
-  return bakeKey(recipe, half, "part" + part.suffix + keySettings(quality, precision));
+std::string partBakeKey(const Recipe& recipe, bool half, const PartChoice& part, const std::string& settings) {
+  return bakeKey(recipe, half, "part" + part.suffix + settings);
 }
 
 std::string describePartition(const Partition& p) {

@@ -47,6 +47,7 @@ struct BakeArgs {
   std::string quality;
   std::string precision;  ///< "float" | "double", overriding the preset's
   std::string targetError;  ///< --target-error: E or grid=E,... (bake/target_error.h)
+  std::string sampling;     ///< --sampling: a target's resolved choice (ss1 ... ss4-band), from `farm`
   int parts = 0;          ///< farm: the domain split into this many parts (0: whole)
   int part = 0;           ///< farm: the part to bake, 1-based
 };
@@ -163,8 +164,9 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
     noise::parsePrecision(args.precision, &quality.precision);  // CLI11 checked the name
     quality.preset = "custom";
   }
-  const BakeAccuracy accuracy =
-      resolveBakeAccuracy(recipe, frames, {args.targetError, args.quality, args.precision, args.outDir, args.threads, args.dryRun, out}, &quality);
+  const AccuracyRequest request{args.targetError, args.quality, args.precision, args.outDir, args.threads, args.dryRun, out,
+                                args.sampling};
+  const BakeAccuracy accuracy = resolveBakeAccuracy(recipe, frames, request, &quality);
   // Farm parts: a box of the domain, its own file and memory estimate, no previews (the merge
   // makes them), metadata naming the single bake it belongs to.
   const std::optional<Partition> partition = partitionFor(recipe, args.parts, !args.region.empty());
@@ -193,10 +195,10 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
   // bake's, and its key names the voxels it covers. A farm part keys itself and records the
   // single bake's key, which its merge then carries.
   const std::string stemSuffix = part ? part->suffix : args.region.empty() ? "" : ".region";
+  const std::string settings = keySettings(args.quality, args.precision, args.sampling) + accuracy.keyPart();
   const std::string wholeKey =
-      bakeKey(recipe, half, (args.region.empty() ? std::string("all") : describeRange(range)) +
-                                keySettings(args.quality, args.precision) + accuracy.keyPart());
-  const std::string key = part ? partBakeKey(recipe, half, *part, args.quality, args.precision) : wholeKey;
+      bakeKey(recipe, half, (args.region.empty() ? std::string("all") : describeRange(range)) + settings);
+  const std::string key = part ? partBakeKey(recipe, half, *part, settings) : wholeKey;
   openvdb::MetaMap extraMeta = part ? partMetadata(*part, wholeKey) : openvdb::MetaMap();
   for (const auto& [name, value] : accuracy.metadata()) extraMeta.insertMeta(name, openvdb::StringMetadata(value));
   uint64_t leaves = 1;
@@ -301,6 +303,8 @@ Command addBakeCommand(CLI::App& app) {
       ->check(CLI::IsMember({"float", "double"}));
   cmd->add_option("--target-error", args->targetError,
                   "Cheapest sampling whose density RMSE is <= E (probed first): E, or grid=E,... for other grids");
+  cmd->add_option("--sampling", args->sampling,
+                  "A --target-error choice given explicitly (ss1, ss1-band, ss2, ss2-band, ss4, ss4-band); farm tasks get it");
   cmd->add_option("--region", args->region, "Bake only the world box x0,y0,z0,x1,y1,z1 (same voxels as the full bake there) into NAME.region.vdb");
   cmd->add_option("--parts", args->parts, "Farm: split the domain into N leaf-aligned parts (with --part, or --dry-run)")
       ->check(CLI::Range(1, 100000));

@@ -14,9 +14,11 @@
 #include <vector>
 
 #include "bake/memory_estimate.h"
+#include "cli/bake_accuracy.h"
 #include "cli/bake_parts.h"
 #include "cli/commands.h"
 #include "cli/farm_plan.h"
+#include "cli/frames.h"
 #include "io/atomic_file.h"
 #include "io/vdb_file.h"
 
@@ -38,6 +40,8 @@ struct FarmArgs {
   std::vector<std::string> sets;
   bool half = false;
   std::string quality, precision;
+  std::string targetError;
+  std::string maxMemory;
   bool noCull = false;
   int cpusPerTask = 0;
   std::string statusDir;
@@ -211,6 +215,7 @@ FarmSpec specOf(const FarmArgs& a) {
   s.half = a.half;
   s.quality = a.quality;
   s.precision = a.precision;
+  s.maxMemory = a.maxMemory;
   s.noCull = a.noCull;
   s.parts = a.parts;
   s.frames = a.frames;
@@ -279,8 +284,22 @@ int runFarm(const FarmArgs& args) {
   if (args.recipe.empty()) throw UsageError("farm needs a recipe (or: farm status OUTDIR)");
   if (!args.slurm && args.plan.empty()) throw UsageError("farm writes Slurm job sets: pass --slurm (or --plan json for the task graph)");
   FarmSpec spec = specOf(args);
+  uint64_t limit = 0;
+  if (!args.maxMemory.empty() && !parseByteSize(args.maxMemory, &limit))
+    throw UsageError("--max-memory " + args.maxMemory + ": expected a size like 512M, 20G or 2T");
   const Recipe original = loadRecipe(args.recipe, args.sets);
   partitionFor(original, args.parts, false);  // refuses a count the domain cannot take before writing
+  // A target error (flag or the recipe's) is resolved here, once, for every frame of the set:
+  // each part then bakes the chosen sampling (--sampling) instead of probing the whole domain
+  // itself, and all parts of a frame use the same one. The probe's sidecar lands in OUTDIR.
+  Quality quality = original.quality;
+  const AccuracyRequest request{args.targetError, args.quality, args.precision, spec.outDir, 0, false,
+                                args.plan == "json" ? stderr : stdout, ""};
+  const BakeAccuracy accuracy = resolveBakeAccuracy(original, framesToBake(original, args.frames), request, &quality);
+  if (accuracy.resolution) {
+    spec.sampling = accuracy.resolution->choice.candidate;
+    spec.targetError = formatTargets(accuracy.resolution->targets);
+  }
   fs::create_directories(spec.jobDir + "/logs");
   spec.recipe = snapshotRecipe(args.recipe, args.sets, spec.jobDir + "/recipe");
   const Recipe recipe = loadRecipe(spec.recipe, spec.sets);
@@ -366,6 +385,9 @@ Command addFarmCommand(CLI::App& app) {
       ->check(CLI::IsMember({"draft", "preview", "final", "reference"}));
   cmd->add_option("--precision", args->precision, "Noise kernels: float or double")->check(CLI::IsMember({"float", "double"}));
   cmd->add_flag("--no-cull", args->noCull, "Evaluate every leaf (same voxels, slower)");
+  cmd->add_option("--target-error", args->targetError,
+                  "Resolved once, here: every part bakes the cheapest sampling meeting E (E, or grid=E,...)");
+  cmd->add_option("--max-memory", args->maxMemory, "Memory each task's bake may use (passed to every task), e.g. 16G");
   auto* status = cmd->add_subcommand("status", "Which frames and parts of a job set are done, stale, missing or failed");
   status->add_option("outdir", args->statusDir, "The job set's output directory")->required();
   return {cmd, [args, status]() { return status->parsed() ? runStatus(args->statusDir) : runFarm(*args); }};

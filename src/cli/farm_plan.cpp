@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "bake/memory_estimate.h"
+#include "cli/bake_accuracy.h"
 #include "cli/bake_parts.h"
 #include "cli/commands.h"
 #include "cli/frames.h"
@@ -39,6 +40,8 @@ std::vector<std::string> FarmSpec::bakeOptions() const {
   if (half) a.push_back("--half");
   if (!quality.empty()) a.insert(a.end(), {"--quality", quality});
   if (!precision.empty()) a.insert(a.end(), {"--precision", precision});
+  if (!sampling.empty()) a.insert(a.end(), {"--sampling", sampling});
+  if (!maxMemory.empty()) a.insert(a.end(), {"--max-memory", maxMemory});
   if (noCull) a.push_back("--no-cull");
   return a;
 }
@@ -47,7 +50,8 @@ std::string FarmSpec::serialise() const {
   std::ostringstream o;
   o << "vdbake=" << vdbake << "\nrecipe=" << recipe << "\nout=" << outDir << "\nparts=" << parts << "\nframes=" << frames
     << "\npartition=" << partition << "\nmax_parallel=" << maxParallel << "\ncpus_per_task=" << cpusPerTask
-    << "\nhalf=" << half << "\nquality=" << quality << "\nprecision=" << precision << "\nno_cull=" << noCull << "\n";
+    << "\nhalf=" << half << "\nquality=" << quality << "\nprecision=" << precision << "\nsampling=" << sampling
+    << "\ntarget_error=" << targetError << "\nmax_memory=" << maxMemory << "\nno_cull=" << noCull << "\n";
   for (const auto& s : sets) o << "set=" << s << "\n";
   return o.str();
 }
@@ -70,6 +74,9 @@ FarmSpec FarmSpec::parse(const std::string& text) {
     else if (k == "half") s.half = v == "1";
     else if (k == "quality") s.quality = v;
     else if (k == "precision") s.precision = v;
+    else if (k == "sampling") s.sampling = v;
+    else if (k == "target_error") s.targetError = v;
+    else if (k == "max_memory") s.maxMemory = v;
     else if (k == "no_cull") s.noCull = v == "1";
     else if (k == "set") s.sets.push_back(v);
   }
@@ -83,7 +90,8 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
   plan.frames = framesToBake(recipe, spec.frames);
   plan.animated = recipe.animation.enabled;
   const bool half = spec.half || recipe.half;
-  const std::string wholeKey = bakeKey(recipe, half, "all" + keySettings(spec.quality, spec.precision));
+  const std::string settings = keySettings(spec.quality, spec.precision, spec.sampling);
+  const std::string wholeKey = bakeKey(recipe, half, "all" + settings);
   const std::vector<std::string> options = spec.bakeOptions();
   // A merge holds the output and one part. The worst case (every voxel active) is what makes a
   // sparse frame too big for one node, so the merge asks for the bounds pass's bound instead:
@@ -94,6 +102,7 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
     noise::parsePrecision(spec.precision, &quality.precision);
     quality.preset = "custom";
   }
+  if (!spec.sampling.empty()) quality = samplingQuality(recipe, spec.sampling);
   const uint64_t bytesPerLeaf = estimateBakeBytes(recipe, VoxelRange{{0, 0, 0}, {0, 0, 0}});
   for (int64_t frame : plan.frames) {
     const LeafPlan bound = planLeaves(recipe, bakeTimeOf(recipe, frame, quality), !spec.noCull, VoxelRange::whole(recipe.domain));
@@ -119,7 +128,7 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
       t.outputs = {outputPaths(recipe, spec.outDir, frame, part.suffix).vdb};
       t.memoryBytes = withOverhead(estimateBakeBytes(recipe, part.range));
       t.cpus = spec.cpusPerTask > 0 ? spec.cpusPerTask : cpusFor(rangeVoxels(part.range));
-      t.key = partBakeKey(recipe, half, part, spec.quality, spec.precision);
+      t.key = partBakeKey(recipe, half, part, settings);
       merge.inputs.push_back(t.outputs[0]);
       merge.after.push_back(t.id);
       plan.tasks.push_back(std::move(t));
@@ -157,6 +166,11 @@ std::string farmPlanJson(const FarmPlan& plan, const FarmSpec& spec) {
   w.key("frames").beginArray();
   for (int64_t f : plan.frames) w.value(f);
   w.end();
+  // A target error is resolved once, here: its choice is in every part's command (--sampling).
+  if (spec.targetError.empty()) w.key("target_error").null();
+  else w.key("target_error").value(spec.targetError);
+  if (spec.sampling.empty()) w.key("sampling").null();
+  else w.key("sampling").value(spec.sampling);
   w.key("tasks").beginArray();
   for (const FarmTask& t : plan.tasks) {
     w.beginObject();

@@ -21,13 +21,19 @@ struct FarmSpec {
   std::vector<std::string> sets;
   bool half = false;
   std::string quality, precision;
+  /// A target error's choice, resolved once when the job set is written (`bake --sampling`):
+  /// every part of every frame bakes with it and none probes. Empty without a target.
+  std::string sampling;
+  std::string targetError;  ///< the target as resolved ("density=0.01"), recorded beside the choice
+  std::string maxMemory;    ///< --max-memory as given (empty: each task's default)
   bool noCull = false;
   int parts = 1;
   std::string frames;    ///< as given (empty: the recipe's)
   std::string partition; ///< Slurm partition (empty: the default)
   int maxParallel = 0;   ///< array throttle %K (0: none)
   int cpusPerTask = 0;   ///< 0: from the part's size
-  /// The bake options as command-line arguments (--set ..., --half, ...), the same for every task.
+  /// The bake options as command-line arguments (--set ..., --half, --sampling, --max-memory, ...),
+  /// the same for every task.
   std::vector<std::string> bakeOptions() const;
   /// One argument per line: how `farm status` and re-submission recover the spec.
   std::string serialise() const;

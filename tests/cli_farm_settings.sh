@@ -1,0 +1,128 @@
+#!/usr/bin/env bash
+# `vdbake farm` resolves every setting once, when it writes the job set, and passes it to every
+# task: a --target-error (flag or recipe) is probed once and each part gets the chosen sampling
+# (`bake --sampling`) instead of --target-error, so no part probes and all parts of a frame bake
+# the same quality; --max-memory reaches every part's command. Checked on the plan JSON, then by
+# running the planned commands (no Slurm needed) and comparing with a single --target-error bake.
+#   tests/cli_farm_settings.sh VDBAKE RECIPES_DIR
+set -euo pipefail
+vdbake="$1"
+recipes="$2"
+t="$(mktemp -d)"
+trap 'rm -rf "$t"' EXIT
+failed=0
+fail() { echo "FAIL $*"; failed=1; }
+
+small=(--set domain.resolution=32)
+target=1e-2
+
+# commands PLAN.json: the plan's sampling and target, then each task's kind and command, one task
+# a line (tab separated, $SLURM_CPUS_PER_TASK as 1), in plan order.
+commands() {
+  python3 -c '
+import json, sys
+plan = json.load(open(sys.argv[1]))
+print(plan["sampling"] if plan["sampling"] is not None else "-", plan["target_error"] or "-")
+for t in plan["tasks"]:
+    print("\t".join([t["kind"]] + [a.replace("$SLURM_CPUS_PER_TASK", "1") for a in t["command"]]))
+' "$1"
+}
+
+# --- a target error given to farm: resolved once, passed as --sampling ---
+out="$t/farm"
+"$vdbake" farm "$recipes/marble.toml" --plan json --parts 4 -o "$out" "${small[@]}" --target-error "$target" \
+  --max-memory 3G >"$t/plan.json" 2>"$t/farm.err" || { fail "farm --plan json --target-error"; cat "$t/farm.err"; }
+grep -q "chose" "$t/farm.err" || fail "farm did not report the target's choice: $(cat "$t/farm.err")"
+commands "$t/plan.json" >"$t/commands"
+read -r sampling recorded <"$t/commands"
+[[ "$sampling" == ss* ]] || fail "the plan records no resolved sampling ($sampling)"
+[[ "$recorded" == "density=0.01" ]] || fail "the plan records target $recorded, expected density=0.01"
+parts=0
+while IFS=$'\t' read -r -a argv; do
+  kind="${argv[0]}"
+  argv=("${argv[@]:1}")
+  line="${argv[*]}"
+  [[ "$line" == *--target-error* ]] && fail "a $kind task still carries --target-error: $line"
+  [[ "$kind" == part ]] || continue
+  parts=$((parts + 1))
+  [[ "$line" == *"--sampling $sampling"* ]] || fail "part task without --sampling $sampling: $line"
+  [[ "$line" == *"--max-memory 3G"* ]] || fail "part task without --max-memory 3G: $line"
+done < <(tail -n +2 "$t/commands")
+[[ $parts -eq 4 ]] || fail "the plan has $parts part tasks, expected 4"
+grep -q "^sampling=$sampling$" "$out/farm/spec" || fail "the job set's spec lacks sampling=$sampling"
+grep -q -- "--sampling' '$sampling'" "$out/farm/part.sbatch" || fail "part.sbatch does not pass --sampling $sampling"
+
+# Run the planned tasks as a farm would: no part probes (it prints no choice and writes no
+# sidecar of its own), and the merged frame equals a single bake that resolves the target itself.
+rm -f "$out"/*.probe
+while IFS=$'\t' read -r -a argv; do
+  kind="${argv[0]}"
+  argv=("${argv[@]:1}")
+  "${argv[@]}" >"$t/task.log" 2>&1 || { fail "$kind task failed: ${argv[*]}"; cat "$t/task.log"; }
+  grep -qi "target error\|probe" "$t/task.log" && fail "a $kind task probed: $(cat "$t/task.log")"
+done < <(tail -n +2 "$t/commands")
+ls "$out"/*.probe >/dev/null 2>&1 && fail "a part task wrote a probe sidecar (it probed)"
+"$vdbake" bake "$recipes/marble.toml" -o "$t/single" "${small[@]}" --target-error "$target" >"$t/single.log" 2>&1 \
+  || { fail "single bake --target-error"; cat "$t/single.log"; }
+grep -q "chose $sampling " "$t/single.log" || fail "the single bake chose otherwise than the farm ($sampling): $(grep chose "$t/single.log")"
+"$vdbake" compare "$t/single/marble.vdb" "$out/marble.vdb" >/dev/null \
+  || fail "the farm's merged frame differs from the single --target-error bake"
+"$vdbake" farm status "$out" >"$t/status" 2>&1 || fail "farm status"
+grep -q "1 of 1 frames merged" "$t/status" || fail "farm status does not find the frame merged: $(cat "$t/status")"
+echo "ok   farm --target-error $target: resolved once to $sampling, passed to 4 parts with --max-memory, merged = single bake"
+
+# --- the recipe's own [quality] target_error: resolved by farm too; parts do not probe it ---
+{ cat "$recipes/marble.toml"; printf '\n[quality]\ntarget_error = %s\n' "$target"; } >"$t/marble_te.toml"
+"$vdbake" farm "$t/marble_te.toml" --plan json --parts 2 -o "$t/recipe_te" "${small[@]}" >"$t/plan2.json" 2>"$t/farm2.err" \
+  || { fail "farm of a recipe with target_error"; cat "$t/farm2.err"; }
+commands "$t/plan2.json" >"$t/commands2"
+read -r sampling2 _ <"$t/commands2"
+[[ "$sampling2" == "$sampling" ]] || fail "the recipe's target_error resolved to $sampling2, the flag's to $sampling"
+IFS=$'\t' read -r -a argv < <(sed -n 2p "$t/commands2")
+argv=("${argv[@]:1}")
+"${argv[@]}" >"$t/task2.log" 2>&1 || { fail "part of the recipe-target farm"; cat "$t/task2.log"; }
+grep -qi "target error\|probe" "$t/task2.log" && fail "a part probed the recipe's target_error: $(cat "$t/task2.log")"
+echo "ok   a recipe's target_error: resolved by farm to $sampling2, its parts do not probe"
+
+# --- --max-memory reaches the task: a limit below the part's estimate refuses it there ---
+"$vdbake" farm "$recipes/marble.toml" --plan json --parts 2 -o "$t/tight" "${small[@]}" --max-memory 1K >"$t/plan3.json" \
+  || fail "farm --max-memory 1K"
+commands "$t/plan3.json" >"$t/commands3"
+IFS=$'\t' read -r -a argv < <(sed -n 2p "$t/commands3")
+argv=("${argv[@]:1}")
+status=0
+"${argv[@]}" >"$t/task3.log" 2>&1 || status=$?
+if [[ $status -ne 2 ]] || ! grep -q "memory limit is 1.0 KiB" "$t/task3.log"; then
+  fail "a part under farm --max-memory 1K: exit $status, $(cat "$t/task3.log")"
+else
+  echo "ok   farm --max-memory 1K reaches the part task: $(tail -n 1 "$t/task3.log" | cut -c1-80)..."
+fi
+
+# --- without a target nothing changes: no --sampling, no target recorded ---
+"$vdbake" farm "$recipes/marble.toml" --plan json --parts 2 -o "$t/plain" "${small[@]}" --quality final >"$t/plan4.json"
+commands "$t/plan4.json" >"$t/commands4"
+read -r none recorded4 <"$t/commands4"
+[[ "$none" == "-" && "$recorded4" == "-" ]] || fail "a farm without a target records sampling $none, target $recorded4"
+grep -q -- "--sampling" "$t/commands4" && fail "a farm without a target passes --sampling"
+grep -q -- "--quality	final" "$t/commands4" || fail "farm --quality final does not reach the tasks"
+echo "ok   farm without a target: --quality final passed, no --sampling"
+
+# --- refusals: one line, exit 2 ---
+refuse() {  # refuse WHAT EXPECTED-TEXT COMMAND...
+  local what="$1" text="$2"; shift 2
+  local err status=0
+  err="$("$@" 2>&1 >/dev/null)" || status=$?
+  if [[ $status -ne 2 ]]; then fail "$what: exit $status, expected 2 ($err)"; return; fi
+  if [[ "$(printf '%s\n' "$err" | wc -l)" -ne 1 || "$err" != *"$text"* ]]; then fail "$what: message '$err'"; return; fi
+  echo "ok   refuses $what: $err"
+}
+m="$recipes/marble.toml"
+refuse "farm --max-memory junk" "expected a size" "$vdbake" farm "$m" --plan json --parts 2 -o "$t/x" --max-memory lots
+refuse "farm --target-error with --quality" "both choose the sampling" \
+  "$vdbake" farm "$m" --plan json --parts 2 -o "$t/x" --target-error "$target" --quality final
+refuse "bake --sampling of no candidate" "expected one of" "$vdbake" bake "$m" -o "$t/x" --sampling ss3
+refuse "bake --sampling with --target-error" "both choose the sampling" \
+  "$vdbake" bake "$m" -o "$t/x" --sampling ss2 --target-error "$target"
+refuse "bake --sampling with --quality" "both choose the sampling" "$vdbake" bake "$m" -o "$t/x" --sampling ss2 --quality final
+[[ -e "$t/x" ]] && fail "a refused command wrote $t/x"
+exit $failed
