@@ -96,6 +96,12 @@ add_test(NAME blender_render_flame COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_fla
   $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
 set_tests_properties(blender_render_flame PROPERTIES TIMEOUT 900 LABELS blender)
 
+# A frame's 4 farm parts side by side in Blender render like the merged file (seams measured
+# against sampling noise; controls: a part missing, a part one voxel off).
+add_test(NAME blender_render_parts COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_parts.sh
+  $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
+set_tests_properties(blender_render_parts PROPERTIES TIMEOUT 900 LABELS blender)
+
 # Every gallery recipe baked coarse, density and color sliced, compared with tests/golden/
 # (tests/golden_slices.sh ... --update rewrites the references after a deliberate change).
 add_test(NAME golden_slices COMMAND ${CMAKE_SOURCE_DIR}/tests/golden_slices.sh $<TARGET_FILE:vdbake>

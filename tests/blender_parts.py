@@ -44,11 +44,15 @@ def parse_args():
     p.add_argument("--out-dir", required=True, help="where the PNGs go")
     p.add_argument("--resolution", type=int, default=160)
     p.add_argument("--samples", type=int, default=16)
-    p.add_argument("--max-seam", type=float, help="limit on the mean |difference| of seam pixels")
-    p.add_argument("--max-mean", type=float, help="limit on the mean |difference| elsewhere")
-    p.add_argument("--max-noise-ratio", type=float,
-                   help="limit on (max |parts - merged| elsewhere) / (max |noise - merged| elsewhere)")
-    p.add_argument("--expect-fail", action="store_true", help="the comparison must fail")
+    p.add_argument("--voxel-size", type=float, required=True, help="the bake's voxel size (world units)")
+    p.add_argument("--max-seam-ratio", type=float, default=float("inf"),
+                   help="limit on mean |parts - merged| / mean |noise - merged| over the seam pixels")
+    p.add_argument("--max-elsewhere-ratio", type=float, default=float("inf"),
+                   help="the same over the other pixels")
+    p.add_argument("--max-seam-bias", type=float, default=float("inf"),
+                   help="limit on |mean (parts - merged)| over the seam pixels (0..1)")
+    p.add_argument("--controls", action="store_true",
+                   help="also render part 1 left out and part 1 one voxel off; both must fail")
     return p.parse_args(argv)
 
 
@@ -143,6 +147,45 @@ def stats(a, b, mask, want):
     return len(pairs), max(diffs), sum(diffs) / len(pairs), signed / len(pairs)
 
 
+def load_parts(paths, grids, mat):
+    obs, boxes = [], []
+    for path in paths:
+        ob, part_grids = volume_object(path)
+        if sorted(part_grids) != sorted(grids):
+            raise RuntimeError("%s has grids %s, the merged file %s" % (path, sorted(part_grids), sorted(grids)))
+        ob.data.materials.append(mat)
+        obs.append(ob)
+        boxes.append(br.world_bbox(ob))
+    return obs, boxes
+
+
+def compare(label, img, img_merged, img_noise, mask, limits):
+    """Prints the figures of `img` against the merged render beside sampling noise's, and
+    returns the limits it breaks."""
+    figures = {}
+    for name, other in ((label, img), ("noise", img_noise)):
+        for where, want in (("seam", True), ("elsewhere", False)):
+            n, mx, mean, bias = stats(other, img_merged, mask, want)
+            figures[name, where] = (mx, mean, bias)
+            print("blender_parts: %-8s vs merged, %-9s (%5d px): max |diff| %.4f, mean %.5f, mean signed %+.5f"
+                  " (x255: %.1f, %.2f, %+.2f)" % (name, where, n, mx, mean, bias, mx * 255, mean * 255, bias * 255))
+    seam_ratio = figures[label, "seam"][1] / max(figures["noise", "seam"][1], 1e-9)
+    else_ratio = figures[label, "elsewhere"][1] / max(figures["noise", "elsewhere"][1], 1e-9)
+    bias = figures[label, "seam"][2]
+    print("blender_parts: %s: mean |diff| / noise's: seam %.3f, elsewhere %.3f; seam bias %+.5f"
+          % (label, seam_ratio, else_ratio, bias))
+    broken = []
+    if seam_ratio > limits.max_seam_ratio:
+        broken.append("%s: seam pixels differ %.2fx as much as sampling noise moves them (> %g)"
+                      % (label, seam_ratio, limits.max_seam_ratio))
+    if else_ratio > limits.max_elsewhere_ratio:
+        broken.append("%s: pixels away from the seams differ %.2fx as much as sampling noise (> %g)"
+                      % (label, else_ratio, limits.max_elsewhere_ratio))
+    if abs(bias) > limits.max_seam_bias:
+        broken.append("%s: seam pixels are %+.4f brighter on average (|bias| > %g)" % (label, bias, limits.max_seam_bias))
+    return broken
+
+
 def main():
     args = parse_args()
     if not bpy.app.build_options.openvdb:
@@ -161,49 +204,42 @@ def main():
     _, _, img_noise = render(os.path.join(args.out_dir, "noise.png"), 1)
 
     scene.collection.objects.unlink(merged)
-    boxes = []
-    for path in args.parts:
-        ob, part_grids = volume_object(path)
-        if sorted(part_grids) != sorted(grids):
-            raise RuntimeError("%s has grids %s, the merged file %s" % (path, sorted(part_grids), sorted(grids)))
-        ob.data.materials.append(mat)
-        boxes.append(br.world_bbox(ob))
+    obs, boxes = load_parts(args.parts, grids, mat)
     _, _, img_parts = render(os.path.join(args.out_dir, "parts.png"), 0)
 
     # Faces of neighbouring parts lie within a voxel; any gap under a quarter of the thinnest
     # part's side tells neighbours from parts that only share a plane far off.
     planes = seams(boxes, 0.25 * min(min(hb[i] - lb[i] for i in range(3)) for lb, hb in boxes))
+    if not planes:
+        raise RuntimeError("the parts' boxes share no face: not one frame's parts?")
     mask = seam_mask(seam_segments(planes, lo, hi, scene.camera.location), w, h)
     print("blender_parts: %d parts, seam planes %s; %d of %d pixels within %g px of a seam"
           % (len(args.parts), ", ".join("%s=%g" % ("xyz"[a], c) for a, c in planes), sum(mask), w * h,
              SEAM_RADIUS_PX))
-    figures = {}
-    for label, other in (("parts", img_parts), ("noise", img_noise)):
-        for where, want in (("seam", True), ("elsewhere", False)):
-            n, mx, mean, bias = stats(other, img_merged, mask, want)
-            figures[label, where] = (mx, mean)
-            print("blender_parts: %-5s vs merged, %-9s (%5d px): max |diff| %.4f, mean %.5f, mean signed %+.5f"
-                  " (x255: %.1f, %.2f, %+.2f)" % (label, where, n, mx, mean, bias, mx * 255, mean * 255, bias * 255))
-    ratio = figures["parts", "elsewhere"][0] / max(figures["noise", "elsewhere"][0], 1e-9)
-    print("blender_parts: max elsewhere, parts / noise: %.3f" % ratio)
+    failures = compare("parts", img_parts, img_merged, img_noise, mask, args)
 
-    failures = []
-    if args.max_seam is not None and figures["parts", "seam"][1] > args.max_seam:
-        failures.append("seam pixels differ by %.5f on average (> %g)" % (figures["parts", "seam"][1], args.max_seam))
-    if args.max_mean is not None and figures["parts", "elsewhere"][1] > args.max_mean:
-        failures.append("pixels away from the seams differ by %.5f on average (> %g)"
-                        % (figures["parts", "elsewhere"][1], args.max_mean))
-    if args.max_noise_ratio is not None and ratio > args.max_noise_ratio:
-        failures.append("away from the seams the parts differ %.2fx more than sampling noise (> %g)"
-                        % (ratio, args.max_noise_ratio))
+    if args.controls:
+        # The comparison must catch what a broken farm would show: a part missing, and a part
+        # one voxel out of place (a gap along each seam it has above it, the texture shifted).
+        obs[0].hide_render = True
+        _, _, img = render(os.path.join(args.out_dir, "control_missing.png"), 0)
+        obs[0].hide_render = False
+        if not compare("missing", img, img_merged, img_noise, mask, args):
+            failures.append("control: the render without part 1 passed the comparison")
+        lo0, hi0 = boxes[0]
+        for axis in range(3):
+            if any(a == axis and abs(c - hi0[axis]) < 0.25 * (hi0[axis] - lo0[axis]) for a, c in planes):
+                obs[0].location[axis] -= args.voxel_size
+        print("blender_parts: control: part 1 moved by (%g, %g, %g)" % tuple(obs[0].location))
+        _, _, img = render(os.path.join(args.out_dir, "control_shifted.png"), 0)
+        if not compare("shifted", img, img_merged, img_noise, mask, args):
+            failures.append("control: the render with part 1 one voxel off passed the comparison")
+
     for f in failures:
-        print("blender_parts: %s: %s" % ("as expected" if args.expect_fail else "CHECK FAILED", f),
-              file=sys.stderr)
-    if args.expect_fail != bool(failures):
-        if args.expect_fail:
-            print("blender_parts: CHECK FAILED: the control passed the comparison", file=sys.stderr)
+        print("blender_parts: CHECK FAILED: " + f, file=sys.stderr)
+    if failures:
         sys.exit(1)
-    print("blender_parts: check passed" + (" (the control failed it, as it must)" if args.expect_fail else ""))
+    print("blender_parts: check passed" + (" (and both controls failed it)" if args.controls else ""))
 
 
 if __name__ == "__main__":
