@@ -2,23 +2,26 @@
 
     blender -b --factory-startup --python-exit-code 1 -P tests/blender_parts.py -- \
         --merged OUT/marble.vdb --parts OUT/marble.part01of04.vdb ... --out-dir DIR \
-        [--resolution 160] [--samples 16] [--max-seam F --max-mean F --max-noise-ratio F]
-        [--expect-fail]
+        --voxel-size V [--resolution 160] [--samples 16] [--density 10] [--closeup VOXELS] \
+        [--max-seam-ratio F] [--max-elsewhere-ratio F] [--max-seam-bias F] [--controls]
 
 One scene (scripts/blender_render.py's material, camera, lights, world and Cycles settings),
-rendered three times at the same samples and seed:
+rendered at the same samples and seed (noise.png excepted):
   merged.png       the merged .vdb as one Volume object
   noise.png        the same with another seed: what sampling noise alone moves a pixel by
   parts.png        every part as its own Volume object, one shared material, no overlap
-The camera frames the merged file's bounding box in every render. Each pixel is classed
-"seam" when it lies within SEAM_RADIUS_PX of a seam (a plane between two parts, where it
+The camera frames the merged file's bounding box in every render (or, --closeup, looks square
+onto a face where the seams cross it, a voxel then many pixels wide). Each pixel is classed
+"seam" when it lies within SEAM_RADIUS_VOXELS of a seam (a plane between two parts, where it
 meets a face of the volume turned to the camera), else "elsewhere"; the comparison prints
 the max and mean |parts - merged| of each class (16-bit PNG values 0..1, max over channels)
 beside the noise render's, and fails (exit 1) when a figure exceeds its limit. With
---expect-fail the comparison must fail (a control: parts missing must not pass).
+--controls two broken renders must fail the same comparison: the part nearest the camera
+left out, and that part moved one voxel off its neighbours.
 """
 
 import argparse
+import math
 import os
 import sys
 import traceback
@@ -30,10 +33,12 @@ from mathutils import Vector
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
 import blender_render as br  # noqa: E402  (needs the path above)
 
-# Pixels within this distance of a projected seam line count as "seam". A voxel here is about
-# 1.1 px (marble at voxel_size 0.025 framed at 160 px); Cycles' trilinear lookup reaches one voxel
-# across a border, so 3 px covers the seam with room for the line's rasterisation.
-SEAM_RADIUS_PX = 3.0
+# Pixels within this distance of a projected seam line count as "seam": 1.5 voxels (Cycles'
+# trilinear lookup reaches one voxel across a border) but at least 3 px, for the line's
+# rasterisation. Framing the whole bake, a voxel is about 1.1 px (marble at voxel_size 0.025 at
+# 160 px), so 3 px; in a --closeup, 1.5 voxels.
+SEAM_RADIUS_VOXELS = 1.5
+SEAM_RADIUS_MIN_PX = 3.0
 
 
 def parse_args():
@@ -44,6 +49,8 @@ def parse_args():
     p.add_argument("--out-dir", required=True, help="where the PNGs go")
     p.add_argument("--resolution", type=int, default=160)
     p.add_argument("--samples", type=int, default=16)
+    p.add_argument("--density", type=float, default=10.0,
+                   help="multiplier on the density grid (scripts/blender_render.py's default 10)")
     p.add_argument("--voxel-size", type=float, required=True, help="the bake's voxel size (world units)")
     p.add_argument("--max-seam-ratio", type=float, default=float("inf"),
                    help="limit on mean |parts - merged| / mean |noise - merged| over the seam pixels")
@@ -51,6 +58,9 @@ def parse_args():
                    help="the same over the other pixels")
     p.add_argument("--max-seam-bias", type=float, default=float("inf"),
                    help="limit on |mean (parts - merged)| over the seam pixels (0..1)")
+    p.add_argument("--closeup", type=float, metavar="VOXELS",
+                   help="look square onto a face where the seams cross it, VOXELS voxels across "
+                        "(the default frames the whole bake)")
     p.add_argument("--controls", action="store_true",
                    help="also render part 1 left out and part 1 one voxel off; both must fail")
     return p.parse_args(argv)
@@ -115,7 +125,35 @@ def seam_segments(planes, lo, hi, cam_pos):
     return segs
 
 
-def seam_mask(segs, w, h):
+def closeup_camera(planes, lo, hi, voxels, voxel_size):
+    """A camera square onto a face of the box, centred where the seams cross it, showing
+    `voxels` voxels across: a seam then spans many pixels. The face is one a seam crosses, of
+    those the overview camera sees, best lit by the key light first: +z, -y, +x (the key
+    light's direction is (-0.6, -1, 1.2): +x gets only the fill). Returns pixels per voxel."""
+    scene = bpy.context.scene
+    seam_axes = {a for a, _ in planes}
+    face = next(a for a in (2, 1, 0) if seam_axes - {a})
+    side = -1 if face == 1 else 1
+    centre = (lo + hi) / 2
+    for a, c in planes:
+        if a != face:
+            centre[a] = c
+    centre[face] = hi[face] if side > 0 else lo[face]
+    normal = Vector((0, 0, 0))
+    normal[face] = side
+    cam = scene.camera
+    half_angle = cam.data.angle / 2
+    dist = voxels * voxel_size / 2 / math.tan(half_angle)
+    cam.location = centre + normal * dist
+    cam.rotation_euler = (-normal).to_track_quat("-Z", "Z" if face != 2 else "Y").to_euler()
+    cam.data.clip_start = dist * 0.1
+    cam.data.clip_end = dist + (hi - lo).length * 2
+    print("blender_parts: close-up of the %s%s face at (%.3f, %.3f, %.3f), %g voxels across"
+          % ("+" if side > 0 else "-", "xyz"[face], centre.x, centre.y, centre.z, voxels))
+    return scene.render.resolution_x / voxels
+
+
+def seam_mask(segs, w, h, radius):
     scene = bpy.context.scene
     cam = scene.camera
     lines = []
@@ -131,7 +169,7 @@ def seam_mask(segs, w, h):
                 dx, dy = bx - ax, by - ay
                 t = max(0.0, min(1.0, ((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy or 1.0)))
                 best = min(best, ((px - ax - t * dx) ** 2 + (py - ay - t * dy) ** 2) ** 0.5)
-            mask.append(best <= SEAM_RADIUS_PX)
+            mask.append(best <= radius)
     return mask
 
 
@@ -192,48 +230,58 @@ def main():
         raise RuntimeError("this Blender was built without OpenVDB")
     br.clear_scene()
     merged, grids = volume_object(args.merged)
-    mat = br.make_material(grids, 10.0, 2500.0, emission=False, smoke=0.8)
+    mat = br.make_material(grids, args.density, 2500.0, emission=False, smoke=0.8)
     merged.data.materials.append(mat)
     lo, hi = br.world_bbox(merged)
-    br.add_camera_and_light(lo, hi)
-    os.makedirs(args.out_dir, exist_ok=True)
-    br.setup_render(os.path.join(args.out_dir, "merged.png"), args.samples, args.resolution)
-    scene = bpy.context.scene
-    scene.render.image_settings.color_depth = "16"  # finer than 8 bits: the seams' figures are small
-    w, h, img_merged = render(os.path.join(args.out_dir, "merged.png"), 0)
-    _, _, img_noise = render(os.path.join(args.out_dir, "noise.png"), 1)
-
-    scene.collection.objects.unlink(merged)
     obs, boxes = load_parts(args.parts, grids, mat)
-    _, _, img_parts = render(os.path.join(args.out_dir, "parts.png"), 0)
-
     # Faces of neighbouring parts lie within a voxel; any gap under a quarter of the thinnest
     # part's side tells neighbours from parts that only share a plane far off.
     planes = seams(boxes, 0.25 * min(min(hb[i] - lb[i] for i in range(3)) for lb, hb in boxes))
     if not planes:
         raise RuntimeError("the parts' boxes share no face: not one frame's parts?")
-    mask = seam_mask(seam_segments(planes, lo, hi, scene.camera.location), w, h)
-    print("blender_parts: %d parts, seam planes %s; %d of %d pixels within %g px of a seam"
-          % (len(args.parts), ", ".join("%s=%g" % ("xyz"[a], c) for a, c in planes), sum(mask), w * h,
-             SEAM_RADIUS_PX))
+    br.add_camera_and_light(lo, hi)
+    os.makedirs(args.out_dir, exist_ok=True)
+    br.setup_render(os.path.join(args.out_dir, "merged.png"), args.samples, args.resolution)
+    scene = bpy.context.scene
+    scene.render.image_settings.color_depth = "16"  # finer than 8 bits: the seams' figures are small
+    voxel_px = args.resolution / ((hi - lo).length / args.voxel_size)  # about, for the overview
+    if args.closeup:
+        voxel_px = closeup_camera(planes, lo, hi, args.closeup, args.voxel_size)
+    radius = max(SEAM_RADIUS_MIN_PX, SEAM_RADIUS_VOXELS * voxel_px)
+
+    for ob in obs:
+        ob.hide_render = True
+    w, h, img_merged = render(os.path.join(args.out_dir, "merged.png"), 0)
+    _, _, img_noise = render(os.path.join(args.out_dir, "noise.png"), 1)
+    merged.hide_render = True
+    for ob in obs:
+        ob.hide_render = False
+    _, _, img_parts = render(os.path.join(args.out_dir, "parts.png"), 0)
+
+    mask = seam_mask(seam_segments(planes, lo, hi, scene.camera.location), w, h, radius)
+    print("blender_parts: %d parts, seam planes %s; %d of %d pixels within %.1f px of a seam"
+          % (len(args.parts), ", ".join("%s=%g" % ("xyz"[a], c) for a, c in planes), sum(mask), w * h, radius))
     failures = compare("parts", img_parts, img_merged, img_noise, mask, args)
 
     if args.controls:
         # The comparison must catch what a broken farm would show: a part missing, and a part
-        # one voxel out of place (a gap along each seam it has above it, the texture shifted).
-        obs[0].hide_render = True
+        # one voxel out of place (a gap along each seam above it, its texture shifted). The part
+        # is the one nearest the camera, so that it is in view.
+        cam_pos = scene.camera.location
+        near = min(range(len(obs)), key=lambda i: ((boxes[i][0] + boxes[i][1]) / 2 - cam_pos).length)
+        ob, (lo_n, hi_n) = obs[near], boxes[near]
+        ob.hide_render = True
         _, _, img = render(os.path.join(args.out_dir, "control_missing.png"), 0)
-        obs[0].hide_render = False
+        ob.hide_render = False
         if not compare("missing", img, img_merged, img_noise, mask, args):
-            failures.append("control: the render without part 1 passed the comparison")
-        lo0, hi0 = boxes[0]
+            failures.append("control: the render without part %d passed the comparison" % (near + 1))
         for axis in range(3):
-            if any(a == axis and abs(c - hi0[axis]) < 0.25 * (hi0[axis] - lo0[axis]) for a, c in planes):
-                obs[0].location[axis] -= args.voxel_size
-        print("blender_parts: control: part 1 moved by (%g, %g, %g)" % tuple(obs[0].location))
+            if any(a == axis and abs(c - hi_n[axis]) < 0.25 * (hi_n[axis] - lo_n[axis]) for a, c in planes):
+                ob.location[axis] -= args.voxel_size
+        print("blender_parts: control: part %d moved by (%g, %g, %g)" % ((near + 1,) + tuple(ob.location)))
         _, _, img = render(os.path.join(args.out_dir, "control_shifted.png"), 0)
         if not compare("shifted", img, img_merged, img_noise, mask, args):
-            failures.append("control: the render with part 1 one voxel off passed the comparison")
+            failures.append("control: the render with part %d one voxel off passed the comparison" % (near + 1))
 
     for f in failures:
         print("blender_parts: CHECK FAILED: " + f, file=sys.stderr)
