@@ -44,6 +44,7 @@ done
 #                         part shifted 1.11    0.58       -0.00003
 #                         parts, 64 samples: 0.97, 0.28, +0.0006
 #   close-up, 24 voxels   parts        0.960   0.698      -0.00026
+#                         parts, 64 samples: 0.979, 0.705, +0.00003 (noise's own: +0.00015)
 #   (voxel 6.7 px)        part missing 3.24    1.66       +0.013
 #                         part shifted 1.84    0.83       -0.0246   (a dark line along the gap)
 #
