@@ -73,6 +73,7 @@ add_library(vdbake_core STATIC
   src/field/blackbody.cpp
   src/recipe/toml_util.cpp
   src/bake/culling.cpp
+  src/bake/cull_report.cpp
   src/bake/cost_model.cpp
   src/bake/probe_boxes.cpp
   src/bake/region.cpp
@@ -115,6 +116,7 @@ endif()
 # Everything that touches OpenVDB / OpenEXR.
 add_library(vdbake_vdb STATIC
   src/bake/baker.cpp
+  src/bake/bake_settings.cpp
   src/bake/memory_estimate.cpp
   src/bake/progress.cpp
   src/io/atomic_file.cpp

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -10,18 +11,40 @@ namespace vdbake {
 
 uint64_t estimateBakeBytes(const Recipe& recipe) { return estimateBakeBytes(recipe, VoxelRange::whole(recipe.domain)); }
 
-uint64_t estimateBakeBytes(const Recipe& recipe, const VoxelRange& range) {
-  double leaves = 1;  // leaves meeting the range (leaves are aligned to the domain's origin)
+double rangeLeaves(const VoxelRange& range) {
+  double leaves = 1;
   for (int a = 0; a < 3; ++a)
     leaves *= range.hi[a] < range.lo[a] ? 0.0 : static_cast<double>(range.hi[a] / 8 - range.lo[a] / 8 + 1);
+  return leaves;
+}
+
+double leafBytes(const GridSpec& grid) {
+  const double valueBytes = grid.kind == GridKind::kScalar ? 4.0 : 12.0;
+  // Values, the value mask, origin and buffer bookkeeping, and the assembly slot pointer.
+  return 512.0 * valueBytes + 64.0 + 32.0 + 16.0;
+}
+
+double leafBytes(const Recipe& recipe) {
   double perLeaf = 0;
-  for (const auto& g : recipe.grids) {
-    const double valueBytes = g.kind == GridKind::kScalar ? 4.0 : 12.0;
-    // Values, the value mask, origin and buffer bookkeeping, and the assembly slot pointer.
-    perLeaf += 512.0 * valueBytes + 64.0 + 32.0 + 16.0;
-  }
-  const double bytes = leaves * perLeaf;
+  for (const auto& g : recipe.grids) perLeaf += leafBytes(g);
+  return perLeaf;
+}
+
+uint64_t estimateBakeBytes(const Recipe& recipe, const VoxelRange& range) {
+  const double bytes = rangeLeaves(range) * leafBytes(recipe);
   return bytes >= 1.8e19 ? UINT64_MAX : static_cast<uint64_t>(bytes);
+}
+
+BoundsEstimate estimateFromBounds(const Recipe& recipe, const VoxelRange& range, const LeafCount& count, bool half) {
+  BoundsEstimate e;
+  double voxels = 1;  // a double: dry runs take domains whose voxels overflow 64 bits
+  for (int a = 0; a < 3; ++a) voxels *= static_cast<double>(range.hi[a] - range.lo[a] + 1);
+  e.activeVoxels = std::min(count.leavesKept * 512.0 + count.tileVoxels, voxels);
+  for (const auto& g : recipe.grids) {
+    e.memoryBytes += count.leavesKept * leafBytes(g);
+    e.fileBytes += e.activeVoxels * (g.kind == GridKind::kScalar ? 4.0 : 12.0) * (half ? 0.5 : 1.0);
+  }
+  return e;
 }
 
 uint64_t defaultMemoryLimit() {

@@ -15,6 +15,24 @@ uint64_t estimateBakeBytes(const Recipe& recipe);
 /// The same for the voxels of `range` only (a --region bake, a farm part).
 uint64_t estimateBakeBytes(const Recipe& recipe, const VoxelRange& range);
 
+/// Leaves meeting `range` (leaves are aligned to the domain's origin; 0 when the range is
+/// empty). A double: a domain may hold up to 2^81 leaves.
+double rangeLeaves(const VoxelRange& range);
+
+/// What one leaf of `grid` costs the bake: its values, value mask, origin and buffer
+/// bookkeeping, and its slot in the assembly.
+double leafBytes(const GridSpec& grid);
+/// The same for a leaf of every grid of the recipe.
+double leafBytes(const Recipe& recipe);
+
+/// What the bounds alone say a range costs (--dry-run): given what countLeaves left of it.
+struct BoundsEstimate {
+  double activeVoxels = 0;  ///< per grid, at most (kept leaves whole, plus tiles; within the range)
+  double memoryBytes = 0;   ///< the kept leaves of every grid
+  double fileBytes = 0;     ///< the active voxels of every grid, before compression (`half`: 2 bytes a float)
+};
+BoundsEstimate estimateFromBounds(const Recipe& recipe, const VoxelRange& range, const LeafCount& count, bool half);
+
 /// Default limit: 80% of physical memory.
 uint64_t defaultMemoryLimit();
 

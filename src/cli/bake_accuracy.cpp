@@ -7,10 +7,6 @@
 
 namespace vdbake::cli {
 
-std::string BakeAccuracy::keyPart() const {
-  return resolution ? " target " + formatTargets(resolution->targets) : std::string();
-}
-
 std::string BakeAccuracy::expectedError() const { return expectedErrorText(resolution ? &*resolution : nullptr); }
 
 std::vector<std::pair<std::string, std::string>> BakeAccuracy::metadata() const { return resolutionMetadata(resolution ? &*resolution : nullptr); }
@@ -24,25 +20,40 @@ Quality samplingQuality(const Recipe& recipe, const std::string& name) {
   throw UsageError("--sampling " + name + ": expected one of " + names + " (what --target-error chooses from)");
 }
 
-BakeAccuracy resolveBakeAccuracy(const Recipe& recipe, const std::vector<int64_t>& frames, const AccuracyRequest& request,
-                                 Quality* quality) {
-  BakeAccuracy out;
-  if (!request.sampling.empty()) {
-    const std::string flag = "--sampling " + request.sampling;
-    if (!request.targetError.empty())
-      throw UsageError(flag + " and --target-error " + request.targetError + " both choose the sampling; use one");
-    if (!request.quality.empty()) throw UsageError(flag + " and --quality " + request.quality + " both choose the sampling; use one");
-    if (!request.precision.empty())
-      throw UsageError(flag + " and --precision " + request.precision + " both choose the sampling; use one");
-    *quality = samplingQuality(recipe, request.sampling);
-    return out;
+BakeSettings requestedSettings(const Recipe& recipe, bool half, const SamplingRequest& asked) {
+  BakeSettings out;
+  out.half = half;
+  out.asked = asked;
+  out.quality = recipe.quality;
+  if (!overrideQuality(asked.quality, asked.precision, &out.quality)) {
+    Quality unused;
+    if (!asked.quality.empty() && !qualityPreset(asked.quality, &unused))
+      throw UsageError("--quality " + asked.quality + ": presets are draft, preview, final, reference");
+    throw UsageError("--precision " + asked.precision + ": expected float or double");
   }
+  if (!asked.sampling.empty()) {
+    const std::string flag = "--sampling " + asked.sampling;
+    if (!asked.targetError.empty())
+      throw UsageError(flag + " and --target-error " + asked.targetError + " both choose the sampling; use one");
+    if (!asked.quality.empty()) throw UsageError(flag + " and --quality " + asked.quality + " both choose the sampling; use one");
+    if (!asked.precision.empty())
+      throw UsageError(flag + " and --precision " + asked.precision + " both choose the sampling; use one");
+    out.quality = samplingQuality(recipe, asked.sampling);
+  }
+  return out;
+}
+
+BakeAccuracy resolveBakeAccuracy(const Recipe& recipe, const std::vector<int64_t>& frames, const AccuracyRequest& request,
+                                 BakeSettings* settings) {
+  BakeAccuracy out;
+  const SamplingRequest& asked = settings->asked;
+  if (!asked.sampling.empty()) return out;  // the sampling is a target's resolution made elsewhere
   std::vector<ErrorTarget> targets;
   std::string source;  // who asked, for messages
-  if (!request.targetError.empty()) {
-    source = "--target-error " + request.targetError;
+  if (!asked.targetError.empty()) {
+    source = "--target-error " + asked.targetError;
     try {
-      targets = parseErrorTargets(request.targetError);
+      targets = parseErrorTargets(asked.targetError);
     } catch (const std::invalid_argument& e) {
       throw UsageError(source + ": " + e.what());
     }
@@ -55,16 +66,17 @@ BakeAccuracy resolveBakeAccuracy(const Recipe& recipe, const std::vector<int64_t
   } else {
     return out;
   }
-  if (!request.quality.empty())
-    throw UsageError(source + " and --quality " + request.quality + " both choose the sampling; use one");
-  if (!request.precision.empty())
-    throw UsageError(source + " and --precision " + request.precision + " both choose the sampling; use one");
+  if (!asked.quality.empty())
+    throw UsageError(source + " and --quality " + asked.quality + " both choose the sampling; use one");
+  if (!asked.precision.empty())
+    throw UsageError(source + " and --precision " + asked.precision + " both choose the sampling; use one");
   ResolveOptions options;
   options.threads = request.threads;
   options.cacheDir = request.outDir;
   options.writeCache = !request.dryRun;
   out.resolution = resolveTargetError(recipe, frames, targets, options);
-  *quality = out.resolution->choice.quality;
+  settings->quality = out.resolution->choice.quality;
+  settings->target = formatTargets(out.resolution->targets);
   std::fprintf(request.report, "%s\n", describeResolution(*out.resolution).c_str());
   return out;
 }

@@ -43,14 +43,6 @@ openvdb::MetaMap partMetadata(const PartChoice& part, const std::string& wholeKe
   return m;
 }
 
-std::string keySettings(const std::string& quality, const std::string& precision, const std::string& sampling) {
-  return " quality " + quality + " precision " + precision + (sampling.empty() ? "" : " sampling " + sampling);
-}
-
-std::string partBakeKey(const Recipe& recipe, bool half, const PartChoice& part, const std::string& settings) {
-  return bakeKey(recipe, half, "part" + part.suffix + settings);
-}
-
 std::string describePartition(const Partition& p) {
   return std::to_string(p.count) + " parts, " + std::to_string(p.splits[0]) + " x " + std::to_string(p.splits[1]) + " x " +
          std::to_string(p.splits[2]) + ", aligned to " + std::to_string(p.alignment) + " voxels";

@@ -33,15 +33,6 @@ openvdb::MetaMap partMetadata(const PartChoice& part, const std::string& wholeKe
 /// leaves of it, then the largest part.
 void printPartsDryRun(const Recipe& recipe, const Partition& partition, const BakeTime& when, bool cull);
 
-/// What of the command line joins a bake key besides the recipe and --region: the --quality,
-/// --precision and --sampling arguments as given (an empty --sampling adds nothing, so keys
-/// without it stay what they were).
-std::string keySettings(const std::string& quality, const std::string& precision, const std::string& sampling = "");
-
-/// The bake key of a part (its own: parts of one bake differ in it; the single bake's key is in
-/// its metadata). `settings`: keySettings(...), plus a target error's key part when one is asked.
-std::string partBakeKey(const Recipe& recipe, bool half, const PartChoice& part, const std::string& settings);
-
 /// The partition in words, as merged files record it.
 std::string describePartition(const Partition& partition);
 

@@ -9,7 +9,8 @@
 #include <vector>
 
 #include "bake/baker.h"
-#include "bake/memory_estimate.h"
+#include "bake/cull_report.h"
+#include "bake/bake_settings.h"
 #include "bake/memory_estimate.h"
 #include "bake/progress.h"
 #include "cli/bake_events.h"
@@ -23,7 +24,6 @@
 #include "io/bake_output.h"
 #include "io/temp_name.h"
 #include "noise/noise.h"
-#include "noise/precision.h"
 
 namespace vdbake::cli {
 namespace {
@@ -78,40 +78,17 @@ bool refuseIfTooLarge(const Recipe& recipe, const VoxelRange& range, const BakeA
                     std::to_string(need / (uint64_t{1} << 30) + 1) + "G) to try anyway; --dry-run counts without baking");
 }
 
-void printCullStats(std::FILE* out, const CullStats& c) {
-  std::fprintf(out, "  culling: %llu of %llu leaves evaluated (%.1f%% of the domain's voxels skipped)\n",
-              static_cast<unsigned long long>(c.leavesKept), static_cast<unsigned long long>(c.leavesTotal),
-              c.leavesTotal ? 100.0 * (1.0 - static_cast<double>(c.leavesKept) / static_cast<double>(c.leavesTotal)) : 0.0);
-  const auto line = [out](const char* what, uint64_t tested, uint64_t culled, uint64_t tiles) {
-    std::fprintf(out, "    %s: %llu bounded, %llu proven empty, %llu constant (tiles)\n", what,
-                static_cast<unsigned long long>(tested), static_cast<unsigned long long>(culled),
-                static_cast<unsigned long long>(tiles));
-  };
-  for (int l = 0; l < kCullLevels; ++l) {
-    if (l == kCullLevels - 1) line("boxes of 64^3 to 16^3 voxels", c.boxesTested, c.boxesCulled, c.boxesTiled);
-    const std::string what = "level " + std::to_string(l) + " (" + std::to_string(kCullNodeVoxels[l]) + "^3 voxel nodes)";
-    line(what.c_str(), c.tested[l], c.culled[l], c.tiles[l]);
-  }
-}
-
 /// --dry-run: what the bounds alone say, counted without listing leaves (any domain size).
 void printDryRun(std::FILE* out, const Recipe& recipe, const VoxelRange& range, const LeafCount& count, bool half) {
-  const double leafVoxels = 512.0;
+  const BoundsEstimate e = estimateFromBounds(recipe, range, count, half);
   double rangeVoxels = 1;
   for (int a = 0; a < 3; ++a) rangeVoxels *= static_cast<double>(range.hi[a] - range.lo[a] + 1);
-  const double activeBound = std::min(count.leavesKept * leafVoxels + count.tileVoxels, rangeVoxels);
-  double memory = 0, file = 0;
-  for (const auto& g : recipe.grids) {
-    const double bytes = g.kind == GridKind::kScalar ? 4.0 : 12.0;
-    memory += count.leavesKept * (leafVoxels * bytes + 112.0);
-    file += activeBound * bytes * (half ? 0.5 : 1.0);
-  }
   std::fprintf(out, "dry run of %s: %lld x %lld x %lld voxels (%.4g); the bounds leave %s %.17g of %.17g leaves\n",
               recipe.name.c_str(), static_cast<long long>(range.hi[0] - range.lo[0] + 1),
               static_cast<long long>(range.hi[1] - range.lo[1] + 1), static_cast<long long>(range.hi[2] - range.lo[2] + 1),
               rangeVoxels, count.exact ? "exactly" : "at most", count.leavesKept, count.leavesTotal);
-  std::fprintf(out, "  active voxels <= %.17g per grid, memory <= %s, file <= %s before compression\n", activeBound,
-              formatBytes(memory).c_str(), formatBytes(file).c_str());
+  std::fprintf(out, "  active voxels <= %.17g per grid, memory <= %s, file <= %s before compression\n", e.activeVoxels,
+              formatBytes(e.memoryBytes).c_str(), formatBytes(e.fileBytes).c_str());
   std::fprintf(out, "  %llu boxes bounded%s\n", static_cast<unsigned long long>(count.boxesBounded),
               count.exact ? "" : " (the budget ran out: undecided boxes count whole, an upper bound)");
 }
@@ -126,7 +103,7 @@ void printSummary(std::FILE* out, const Recipe& recipe, const BakeResult& result
               s.seconds > 0 ? static_cast<double>(s.domainVoxels) / s.seconds * 1e-6 : 0.0);
   std::fprintf(out, "  time: %.3f s bounding, %.3f s evaluating leaves, %.3f s assembling trees (SIMD %s)\n",
               s.planSeconds, s.evaluateSeconds, s.assembleSeconds, noise::activeTarget());
-  if (stats) printCullStats(out, s.cull);
+  if (stats) std::fputs(describeCullStats(s.cull).c_str(), out);
   for (const auto& g : result.grids)
     std::fprintf(out, "  grid %-12s %-6s %12llu active voxels  %10s in memory\n", g->getName().c_str(),
                 g->valueType().c_str(), static_cast<unsigned long long>(g->activeVoxelCount()),
@@ -156,17 +133,11 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
   Recipe recipe = loadRecipe(args.input, args.sets);
   if (args.noPreviews) recipe.previews.clear();
   const std::vector<int64_t> frames = framesToBake(recipe, args.frames);
-  const bool half = args.half || recipe.half;
-  Quality quality = recipe.quality;
-  if (!args.quality.empty() && !qualityPreset(args.quality, &quality))
-    throw UsageError("--quality " + args.quality + ": presets are draft, preview, final, reference");
-  if (!args.precision.empty()) {
-    noise::parsePrecision(args.precision, &quality.precision);  // CLI11 checked the name
-    quality.preset = "custom";
-  }
-  const AccuracyRequest request{args.targetError, args.quality, args.precision, args.outDir, args.threads, args.dryRun, out,
-                                args.sampling};
-  const BakeAccuracy accuracy = resolveBakeAccuracy(recipe, frames, request, &quality);
+  BakeSettings settings =
+      requestedSettings(recipe, args.half || recipe.half, {args.quality, args.precision, args.sampling, args.targetError});
+  const BakeAccuracy accuracy = resolveBakeAccuracy(recipe, frames, {args.outDir, args.threads, args.dryRun, out}, &settings);
+  const bool half = settings.half;
+  const Quality& quality = settings.quality;
   // Farm parts: a box of the domain, its own file and memory estimate, no previews (the merge
   // makes them), metadata naming the single bake it belongs to.
   const std::optional<Partition> partition = partitionFor(recipe, args.parts, !args.region.empty());
@@ -195,14 +166,11 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
   // bake's, and its key names the voxels it covers. A farm part keys itself and records the
   // single bake's key, which its merge then carries.
   const std::string stemSuffix = part ? part->suffix : args.region.empty() ? "" : ".region";
-  const std::string settings = keySettings(args.quality, args.precision, args.sampling) + accuracy.keyPart();
-  const std::string wholeKey =
-      bakeKey(recipe, half, (args.region.empty() ? std::string("all") : describeRange(range)) + settings);
-  const std::string key = part ? partBakeKey(recipe, half, *part, settings) : wholeKey;
+  const std::string wholeKey = args.region.empty() ? settings.wholeKey(recipe) : settings.regionKey(recipe, range);
+  const std::string key = part ? settings.partKey(recipe, part->suffix) : wholeKey;
   openvdb::MetaMap extraMeta = part ? partMetadata(*part, wholeKey) : openvdb::MetaMap();
   for (const auto& [name, value] : accuracy.metadata()) extraMeta.insertMeta(name, openvdb::StringMetadata(value));
-  uint64_t leaves = 1;
-  for (int a = 0; a < 3; ++a) leaves *= static_cast<uint64_t>(range.hi[a] / 8 - range.lo[a] / 8 + 1);
+  const auto leaves = static_cast<uint64_t>(rangeLeaves(range));  // the progress total: a bake's range fits memory
   if (events) events->start(recipe, frames, quality, args.outDir);
   uint64_t baked = 0, upToDate = 0;
   TextProgressSink textSink("baking " + recipe.name);

@@ -292,10 +292,9 @@ int runFarm(const FarmArgs& args) {
   // A target error (flag or the recipe's) is resolved here, once, for every frame of the set:
   // each part then bakes the chosen sampling (--sampling) instead of probing the whole domain
   // itself, and all parts of a frame use the same one. The probe's sidecar lands in OUTDIR.
-  Quality quality = original.quality;
-  const AccuracyRequest request{args.targetError, args.quality, args.precision, spec.outDir, 0, false,
-                                args.plan == "json" ? stderr : stdout, ""};
-  const BakeAccuracy accuracy = resolveBakeAccuracy(original, framesToBake(original, args.frames), request, &quality);
+  BakeSettings settings = requestedSettings(original, false, {args.quality, args.precision, "", args.targetError});
+  const BakeAccuracy accuracy = resolveBakeAccuracy(original, framesToBake(original, args.frames),
+                                                    {spec.outDir, 0, false, args.plan == "json" ? stderr : stdout}, &settings);
   if (accuracy.resolution) {
     spec.sampling = accuracy.resolution->choice.candidate;
     spec.targetError = formatTargets(accuracy.resolution->targets);

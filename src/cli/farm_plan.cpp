@@ -11,7 +11,6 @@
 #include "cli/commands.h"
 #include "cli/frames.h"
 #include "io/bake_output.h"
-#include "noise/precision.h"
 #include "util/json.h"
 
 namespace vdbake::cli {
@@ -89,21 +88,16 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
   plan.partition = *partitionFor(recipe, spec.parts, false);
   plan.frames = framesToBake(recipe, spec.frames);
   plan.animated = recipe.animation.enabled;
-  const bool half = spec.half || recipe.half;
-  const std::string settings = keySettings(spec.quality, spec.precision, spec.sampling);
-  const std::string wholeKey = bakeKey(recipe, half, "all" + settings);
+  // The settings every part bakes with, as its bake resolves them from the options it is given
+  // (so a task's key here is the key its output will carry).
+  const BakeSettings settings = requestedSettings(recipe, spec.half || recipe.half, {spec.quality, spec.precision, spec.sampling, ""});
+  const std::string wholeKey = settings.wholeKey(recipe);
   const std::vector<std::string> options = spec.bakeOptions();
   // A merge holds the output and one part. The worst case (every voxel active) is what makes a
   // sparse frame too big for one node, so the merge asks for the bounds pass's bound instead:
   // the frame's leaves that can hold an active voxel, twice (output, and a part within it).
-  Quality quality = recipe.quality;
-  if (!spec.quality.empty()) qualityPreset(spec.quality, &quality);
-  if (!spec.precision.empty()) {
-    noise::parsePrecision(spec.precision, &quality.precision);
-    quality.preset = "custom";
-  }
-  if (!spec.sampling.empty()) quality = samplingQuality(recipe, spec.sampling);
-  const uint64_t bytesPerLeaf = estimateBakeBytes(recipe, VoxelRange{{0, 0, 0}, {0, 0, 0}});
+  const Quality& quality = settings.quality;
+  const auto bytesPerLeaf = static_cast<uint64_t>(leafBytes(recipe));
   for (int64_t frame : plan.frames) {
     const LeafPlan bound = planLeaves(recipe, bakeTimeOf(recipe, frame, quality), !spec.noCull, VoxelRange::whole(recipe.domain));
     FarmTask merge;
@@ -128,7 +122,7 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
       t.outputs = {outputPaths(recipe, spec.outDir, frame, part.suffix).vdb};
       t.memoryBytes = withOverhead(estimateBakeBytes(recipe, part.range));
       t.cpus = spec.cpusPerTask > 0 ? spec.cpusPerTask : cpusFor(rangeVoxels(part.range));
-      t.key = partBakeKey(recipe, half, part, settings);
+      t.key = settings.partKey(recipe, part.suffix);
       merge.inputs.push_back(t.outputs[0]);
       merge.after.push_back(t.id);
       plan.tasks.push_back(std::move(t));

@@ -8,7 +8,6 @@
 #include "io/output_set.h"
 #include "io/slice.h"
 #include "io/vdb_file.h"
-#include "recipe/hash.h"
 #include "recipe/toml_util.h"
 
 namespace vdbake {
@@ -30,11 +29,6 @@ OutputPaths outputPaths(const Recipe& recipe, const std::string& outDir, int64_t
     p.previews.push_back((dir / (stem + ".png")).string());
   }
   return p;
-}
-
-std::string bakeKey(const Recipe& recipe, bool half, const std::string& region) {
-  const std::string s = recipe.hash + (half ? " half " : " full ") + "region " + region + " " + VDBAKE_VERSION_STRING;
-  return toHex(fnv1a64(s));
 }
 
 bool outputsUpToDate(const OutputPaths& paths, const std::string& key) {

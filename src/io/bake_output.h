@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "bake/bake_settings.h"  // bakeKey: the key outputsUpToDate compares
 #include "bake/baker.h"
 #include "recipe/recipe.h"
 
@@ -22,10 +23,6 @@ struct OutputPaths {
 /// bake, `.part03of04` for a farm part (`flame.part03of04_0001.vdb`).
 OutputPaths outputPaths(const Recipe& recipe, const std::string& outDir, int64_t frame,
                         const std::string& stemSuffix = "");
-
-/// Identifies what a bake produces: recipe, overrides, options (half, --region) and program
-/// version. Two bakes with the same key produce the same file.
-std::string bakeKey(const Recipe& recipe, bool half, const std::string& region);
 
 /// True when `paths` already hold a bake with this key (so the bake can be skipped).
 bool outputsUpToDate(const OutputPaths& paths, const std::string& key);

@@ -199,10 +199,7 @@ class RecipeBuilder {
       q.bandLimit = mRead.boolean(*b, "quality.band_limit");
       q.preset = "custom";
     }
-    if (const auto* p = t.get("precision")) {
-      noise::parsePrecision(mRead.choice(*p, "quality.precision", {"float", "double"}), &q.precision);
-      q.preset = "custom";
-    }
+    if (const auto* p = t.get("precision")) setQualityPrecision(mRead.choice(*p, "quality.precision", {"float", "double"}), &q);
   }
 
   void readAnimation(const toml::node& node) {
@@ -476,6 +473,20 @@ bool qualityPreset(const std::string& name, Quality* q) {
     return false;
   }
   *q = p;
+  return true;
+}
+
+bool setQualityPrecision(const std::string& name, Quality* q) {
+  if (!noise::parsePrecision(name, &q->precision)) return false;
+  q->preset = "custom";
+  return true;
+}
+
+bool overrideQuality(const std::string& preset, const std::string& precision, Quality* q) {
+  Quality out = *q;
+  if (!preset.empty() && !qualityPreset(preset, &out)) return false;
+  if (!precision.empty() && !setQualityPrecision(precision, &out)) return false;
+  *q = out;
   return true;
 }
 

@@ -84,6 +84,13 @@ struct Quality {
 /// reference (every octave, 4^3 samples, double kernels). Returns false for an unknown name.
 bool qualityPreset(const std::string& name, Quality* quality);
 const std::vector<std::string>& qualityPresetNames();
+/// Sets the kernel precision by name ("float", "double"), which makes the sampling a "custom"
+/// preset, as every lever set beside a preset does. Returns false for an unknown name.
+bool setQualityPrecision(const std::string& name, Quality* quality);
+/// A preset and a precision given on top of `*quality` (a command line's --quality and
+/// --precision, a farm's spec; empty: not given): the preset replaces the sampling, then the
+/// precision joins it. Returns false, with `*quality` untouched, for an unknown name.
+bool overrideQuality(const std::string& preset, const std::string& precision, Quality* quality);
 
 struct Recipe {
   std::string name;  ///< output stem

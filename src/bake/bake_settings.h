@@ -1,0 +1,43 @@
+// The settings a bake runs with, resolved once (from the command line, a farm's spec, a
+// target error's probe), and the bake key built from them: every caller that names a bake
+// (bake, its farm parts, farm's task list, the merge that carries a part's whole key) asks
+// this one object, so two spellings of one key cannot drift.
+#pragma once
+
+#include <string>
+
+#include "bake/culling.h"
+#include "recipe/recipe.h"
+
+namespace vdbake {
+
+/// The levers that choose the sampling, as they were given (empty: not given). The key records
+/// them as given rather than the quality they resolve to, so keys made before stay the same.
+struct SamplingRequest {
+  std::string quality;      ///< --quality preset name
+  std::string precision;    ///< --precision: float | double
+  std::string sampling;     ///< --sampling: a target error's choice made elsewhere (a farm's)
+  std::string targetError;  ///< --target-error as given (only checked: the key holds the resolved target)
+};
+
+struct BakeSettings {
+  bool half = false;        ///< --half or the recipe's half
+  Quality quality;          ///< the sampling the bake runs with, resolved
+  SamplingRequest asked;    ///< what chose it
+  std::string target;       ///< a target error resolved for this bake (formatTargets), "" when none
+
+  /// What of the settings joins a key besides the recipe, half and the scope.
+  std::string keyText() const;
+  /// The key of a bake of the whole domain (also the key a farm's merged file carries).
+  std::string wholeKey(const Recipe& recipe) const;
+  /// The key of a --region bake: it names the voxels the region covers.
+  std::string regionKey(const Recipe& recipe, const VoxelRange& range) const;
+  /// The key of a farm part, its own (parts of one bake differ in it); `partSuffix`: ".part03of04".
+  std::string partKey(const Recipe& recipe, const std::string& partSuffix) const;
+};
+
+/// Identifies what a bake produces: recipe, overrides, options (half, the scope of the domain
+/// and the settings' key text) and program version. Two bakes with the same key produce the same file.
+std::string bakeKey(const Recipe& recipe, bool half, const std::string& scope);
+
+}  // namespace vdbake
