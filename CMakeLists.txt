@@ -133,6 +133,7 @@ add_library(vdbake_vdb STATIC
   src/io/exr_writer.cpp
   src/io/png_writer.cpp
   src/io/bake_output.cpp
+  src/io/frame_sequence_writer.cpp
   src/io/grid_compare.cpp
   src/io/merge_parts.cpp
   src/bake/tradeoff.cpp

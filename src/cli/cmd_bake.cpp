@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <future>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,6 +20,7 @@
 #include "cli/recipe_input.h"
 #include "io/atomic_file.h"
 #include "io/bake_output.h"
+#include "io/frame_sequence_writer.h"
 #include "io/temp_name.h"
 #include "noise/noise.h"
 
@@ -50,15 +49,6 @@ struct BakeArgs {
   std::string sampling;     ///< --sampling: a target's resolved choice (ss1 ... ss4-band), from `farm`
   int parts = 0;          ///< farm: the domain split into this many parts (0: whole)
   int part = 0;           ///< farm: the part to bake, 1-based
-};
-
-/// A baked frame whose files are being written.
-struct FrameWrite {
-  FrameWrite(BakeResult r, OutputPaths p, int64_t f) : result(std::move(r)), paths(std::move(p)), frame(f) {}
-  BakeResult result;
-  OutputPaths paths;
-  int64_t frame;
-  std::future<WriteStats> done;
 };
 
 /// Refuses a bake whose one-frame estimate exceeds the memory limit; returns true when two
@@ -175,19 +165,17 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
   uint64_t baked = 0, upToDate = 0;
   TextProgressSink textSink("baking " + recipe.name);
   ProgressSink* sink = events ? static_cast<ProgressSink*>(events) : args.progress == "text" ? &textSink : nullptr;
-  // OpenVDB writes a grid serially (~0.4 GB/s of float input), so a sequence writes each frame
-  // on its own thread while the next frame bakes: at most one write in flight, so at most two
-  // frames' grids in memory (when the estimate says two fit; otherwise frame by frame). Summaries
-  // print in frame order; a failed write stops the sequence with its error.
-  std::unique_ptr<FrameWrite> writing;
-  const auto finishWrite = [&] {
-    if (!writing) return;
-    const WriteStats written = writing->done.get();
-    printSummary(out, recipe, writing->result, writing->paths, written, args.stats, accuracy.expectedError());
-    if (events) events->frame(writing->frame, writing->paths, writing->result, written);
-    ++baked;
-    writing.reset();
-  };
+  // A sequence writes each frame while the next one bakes, when two frames fit (io/frame_sequence_writer.h).
+  FrameSequenceWriter writer(
+      twoFramesFit,
+      [&recipe, &key, half, &quality, &extraMeta](const BakeResult& result, const OutputPaths& paths, int64_t frame) {
+        return writeBakeOutputs(recipe, result, paths, key, half, frame, quality, extraMeta);
+      },
+      [&](const BakeResult& result, const OutputPaths& paths, int64_t frame, const WriteStats& written) {
+        printSummary(out, recipe, result, paths, written, args.stats, accuracy.expectedError());
+        if (events) events->frame(frame, paths, result, written);
+        ++baked;
+      });
   for (int64_t frame : frames) {
     OutputPaths paths = outputPaths(recipe, args.outDir, frame, stemSuffix);
     if (part) paths.previews.clear();
@@ -197,7 +185,7 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
       ++upToDate;
       continue;
     }
-    if (!twoFramesFit) finishWrite();
+    writer.beforeBake();
     BakeOptions options;
     options.threads = args.threads;
     options.half = half;
@@ -215,21 +203,16 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
       // The frame still being written finishes first: its summary, or its own error, is reported
       // before this bake's error.
       try {
-        finishWrite();
+        writer.finish();
       } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
       }
       throw;
     }
     progress.finish();
-    finishWrite();
-    writing = std::make_unique<FrameWrite>(std::move(result), paths, frame);
-    FrameWrite& w = *writing;
-    w.done = std::async(std::launch::async, [&recipe, &w, &key, half, frame, &quality, &extraMeta] {
-      return writeBakeOutputs(recipe, w.result, w.paths, key, half, frame, quality, extraMeta);
-    });
+    writer.write(std::move(result), std::move(paths), frame);
   }
-  finishWrite();
+  writer.finish();
   if (events)
     events->summary(baked, upToDate, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   return kExitOk;
