@@ -6,10 +6,15 @@ not run). scripts/bench_live starts it under Xvfb:
 
 Turns Live Preview on for the bundled marble at 128^3, then edits a parameter (turbulence
 frequency) --edits times, each after the previous preview reached the viewport, and prints per
-edit: debounce (edit -> vdbake started), vdbake's bake and write seconds, the rest of the
-process (start-up, recipe read), Blender's reload, and the first viewport redraw after it."""
+edit (ms): launch (edit -> vdbake started), vdbake's own bake and write seconds, the rest of the
+process until it reported the frame written (start-up, recipe, tree assembly), the wait until
+Blender's main loop took the event (timers run only between redraws), Blender's reload, then
+the wait for the next viewport draw and that draw itself (PRE_VIEW -> POST_VIEW, the first
+draw showing the new grids); `reloaded` and `drawn` are the totals from the edit. Also prints
+the load average, the GL renderer and the viewport anti-aliasing preference."""
 
 import argparse
+import gpu
 import json
 import os
 import statistics
@@ -20,8 +25,10 @@ import traceback
 import bpy
 
 A = None
-DRAWS = []
+DRAWS = []      # (PRE_VIEW time, POST_VIEW time) of each viewport draw
+_draw_began = [None]
 RESULTS = []
+LOAD = []
 
 
 def parse():
@@ -32,11 +39,16 @@ def parse():
     p.add_argument("--out", required=True)
     p.add_argument("--edits", type=int, default=12)
     p.add_argument("--screenshot")
+    p.add_argument("--viewport-aa", help="set Preferences > Viewport > Anti-Aliasing (OFF, FXAA, 5, 8, 11, 16, 32)")
     return p.parse_args(argv)
 
 
-def on_draw():
-    DRAWS.append(time.monotonic())
+def on_draw_begin():
+    _draw_began[0] = time.monotonic()
+
+
+def on_draw_end():
+    DRAWS.append((_draw_began[0], time.monotonic()))
 
 
 def setup():
@@ -52,7 +64,10 @@ def setup():
     s.live_resolution = 128
     bpy.ops.vdbake.load_params()
     s.live_preview = True
-    bpy.types.SpaceView3D.draw_handler_add(on_draw, (), "WINDOW", "POST_VIEW")
+    if A.viewport_aa:
+        bpy.context.preferences.system.viewport_aa = A.viewport_aa
+    bpy.types.SpaceView3D.draw_handler_add(on_draw_begin, (), "WINDOW", "PRE_VIEW")
+    bpy.types.SpaceView3D.draw_handler_add(on_draw_end, (), "WINDOW", "POST_VIEW")
     for window in bpy.context.window_manager.windows:
         for area in window.screen.areas:
             if area.type == "VIEW_3D":
@@ -77,12 +92,17 @@ def driver():
                 raise RuntimeError("no preview reached the viewport in 30 s: %s" % scene.vdbake.last_error)
             yield 0.005
         h = live.HISTORY[-1]
-        while not any(d > h["reloaded"] for d in DRAWS):
+        while not any(begin > h["reloaded"] for begin, _ in DRAWS):
             yield 0.002
-        h["drawn"] = next(d for d in DRAWS if d > h["reloaded"])
+        h["draw_began"], h["drawn"] = next(d for d in DRAWS if d[0] > h["reloaded"])
         if n:
             RESULTS.append(h)
-        yield 0.3  # let the viewport settle before the next edit
+        # Each edit comes from an idle viewport, as a user's would: Blender's progressive
+        # anti-aliasing redraws several times after a change; wait until 0.3 s pass without a
+        # draw (at most 10 s).
+        settle = time.monotonic() + 10
+        while time.monotonic() < settle and DRAWS and time.monotonic() - DRAWS[-1][1] < 0.3:
+            yield 0.05
     if A.screenshot:
         # The whole window: the viewport with the live volume and the Properties editor's
         # Object Data tab with the vdbake panel on top.
@@ -106,12 +126,18 @@ def driver():
 def report():
     rows = []
     for h in RESULTS:
-        process = (h["exited"] - h["started"]) - h["bake_seconds"] - h["write_seconds"]
-        rows.append(dict(debounce=h["started"] - h["changed"], bake=h["bake_seconds"], write=h["write_seconds"],
-                         process=process, reload=h["reloaded"] - h["exited"], draw=h["drawn"] - h["reloaded"],
-                         total=h["drawn"] - h["changed"], voxels=h["voxels"]))
-    keys = ["debounce", "bake", "write", "process", "reload", "draw", "total"]
-    print("bench_live: %d edits of marble at 128^3 (live preview, draft, no previews)" % len(rows))
+        vdbake = h["frame_received"] - h["started"]
+        rows.append(dict(launch=h["started"] - h["changed"], bake=h["bake_seconds"], write=h["write_seconds"],
+                         process=vdbake - h["bake_seconds"] - h["write_seconds"], vdbake=vdbake,
+                         to_main=h["seen"] - h["frame_received"], reload=h["reloaded"] - h["seen"],
+                         to_draw=h["draw_began"] - h["reloaded"], draw=h["drawn"] - h["draw_began"],
+                         reloaded=h["reloaded"] - h["changed"], drawn=h["drawn"] - h["changed"], voxels=h["voxels"]))
+    keys = ["launch", "vdbake", "bake", "write", "process", "to_main", "reload", "to_draw", "draw", "reloaded", "drawn"]
+    print("bench_live: %d edits of marble at 128^3 (live preview, draft, no previews), %d active voxels"
+          % (len(rows), rows[0]["voxels"] if rows else 0))
+    print("bench_live: load average %s at the start, %s at the end; GL %s; viewport_aa %s"
+          % (LOAD[0], " ".join("%.2f" % x for x in os.getloadavg()), gpu.platform.renderer_get(),
+             bpy.context.preferences.system.viewport_aa))
     print("  %-9s %8s %8s %8s" % ("ms", "median", "min", "max"))
     for k in keys:
         v = [1000 * r[k] for r in rows]
@@ -124,6 +150,7 @@ def report():
 def main():
     global A
     A = parse()
+    LOAD.append(" ".join("%.2f" % x for x in os.getloadavg()))
     os.makedirs(A.out, exist_ok=True)
     steps = {"gen": None}
 

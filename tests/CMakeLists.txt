@@ -131,6 +131,12 @@ add_test(NAME blender_addon COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_addon.sh
   $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
 set_tests_properties(blender_addon PROPERTIES TIMEOUT 600 LABELS blender)
 
+# The add-on's UI path in a windowed Blender under Xvfb (modal Bake, Live Preview into its own
+# folder, a newer edit cancelling a running preview); skips only where Xvfb cannot run.
+add_test(NAME blender_addon_live COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_addon_live.sh
+  $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
+set_tests_properties(blender_addon_live PROPERTIES TIMEOUT 300 LABELS blender SKIP_RETURN_CODE 77)
+
 # Accuracy on demand (bake --target-error): whole-domain checks of the chosen settings on the
 # bundled recipes at 64^3. Heavy: outside the sanitizer run.
 add_executable(target_error_tests target_error_test.cpp)

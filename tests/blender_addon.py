@@ -202,7 +202,7 @@ def main():
     flinks = {(l.from_node.name, l.to_socket.name) for l in fm.node_tree.links}
     check(("flame_strength", "Blackbody Intensity") in flinks and ("flame", "Value") in flinks,
           "flame x strength feeds Blackbody Intensity %s" % sorted(flinks))
-    check(fv.velocity_grid == "", "no velocity grid, no motion blur")
+    check(fv.velocity_grid not in fgrids, "no velocity grid, no motion blur (%r)" % fv.velocity_grid)
 
     # Cancel: SIGTERM leaves no file and no temporary behind.
     from vdbake import runner

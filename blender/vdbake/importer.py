@@ -66,8 +66,8 @@ def import_bake(context, name, frames, loop, force_reload=True):
     grids = load_grids(context, ob)
     if "velocity" in grids:
         vol.velocity_grid = "velocity"  # motion blur
-    elif vol.velocity_grid:
-        vol.velocity_grid = ""
+    # Without one the name stays Blender's default ("velocity", no such grid: no motion blur);
+    # setting "" would report "Could not find grid with name" in the status bar on every import.
     ensure_material(ob, grids)
     for other in context.view_layer.objects.selected:
         other.select_set(False)

@@ -9,6 +9,7 @@ import shutil
 import signal
 import subprocess
 import threading
+import time
 
 # The add-on requires a vdbake with the same major.minor as itself.
 REQUIRED_VERSION = (0, 1)
@@ -87,7 +88,10 @@ def first_error(stderr):
 
 class BakeJob:
     """One `vdbake bake --progress json` run. start() returns at once; events() drains what the
-    reader thread parsed; done is set once the process exited and both pipes are read."""
+    reader thread parsed; done is set once the process exited and both pipes are read. Each
+    event carries "received": time.monotonic() when the reader thread read it (the main thread
+    may see it much later: a software-rendered redraw blocks Blender's timers), and
+    started_at / exited_at say when the process was started and when it had exited."""
 
     def __init__(self, exe, args, stdin_text=None):
         self.cmd = [exe, "bake"] + args + ["--progress", "json"]
@@ -98,8 +102,11 @@ class BakeJob:
         self.stderr = ""
         self.cancelled = False
         self.done = threading.Event()
+        self.started_at = None
+        self.exited_at = None
 
     def start(self):
+        self.started_at = time.monotonic()
         self.proc = subprocess.Popen(self.cmd, stdin=subprocess.PIPE if self.stdin_text is not None else subprocess.DEVNULL,
                                      stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, bufsize=1)
         self._stderr_thread = threading.Thread(target=self._read_stderr, daemon=True)
@@ -125,10 +132,13 @@ class BakeJob:
             if not line:
                 continue
             try:
-                self.queue.put(json.loads(line))
+                event = json.loads(line)
             except ValueError:
-                self.queue.put({"event": "text", "message": line})
+                event = {"event": "text", "message": line}
+            event["received"] = time.monotonic()
+            self.queue.put(event)
         self.returncode = self.proc.wait()
+        self.exited_at = time.monotonic()
         self._stderr_thread.join()
         self.done.set()
 

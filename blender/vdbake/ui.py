@@ -5,7 +5,7 @@ import os
 
 import bpy
 
-from . import bake, ops, params, runner
+from . import bake, live, ops, params, runner
 
 QUALITY_ITEMS = [
     ("draft", "Draft", "Band limited at twice the voxel spacing: fastest"),
@@ -56,7 +56,8 @@ class VDBAKE_PG_settings(bpy.types.PropertyGroup):
     frames: bpy.props.StringProperty(name="Frames", description="12 or 10-20; empty: every frame of the recipe")
     output_dir: bpy.props.StringProperty(name="Output", subtype="DIR_PATH",
                                          description="Bakes go to OUTPUT/NAME/; empty: //vdbake/ (a temporary folder for an unsaved .blend)")
-    live_preview: bpy.props.BoolProperty(name="Live Preview", description="Re-bake a draft on every parameter edit")
+    live_preview: bpy.props.BoolProperty(name="Live Preview", description="Re-bake a draft on every parameter edit",
+                                         update=lambda self, context: live.on_toggle(self, context))
     live_resolution: bpy.props.IntProperty(name="Live Resolution", default=bake.LIVE_RESOLUTION_CAP, min=8, max=512,
                                            description="Largest resolution of a live preview bake")
     overrides: bpy.props.CollectionProperty(type=ops.VDBAKE_PG_override)

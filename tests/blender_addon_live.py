@@ -1,0 +1,177 @@
+"""The add-on's UI path in a windowed Blender (tests/blender_addon_live.sh runs it under Xvfb;
+the modal bake and the live preview run on the UI's timers, which `blender -b` never runs):
+
+    blender --factory-startup -noaudio --python-exit-code 1 --python tests/blender_addon_live.py -- \
+        --zip build/vdbake_blender.zip --vdbake build/vdbake --work DIR
+
+Checks: the Bake button's modal operator bakes and imports into OUTPUT/marble/; with Live
+Preview on, a parameter edit re-bakes into OUTPUT/marble_live/ (the final bake's file stays byte
+for byte), swaps the new file into the same object, and the grids Blender loaded hold other
+voxels; a newer edit cancels a preview bake still running, which leaves no file or temporary
+behind and never reaches the viewport."""
+
+import argparse
+import hashlib
+import os
+import sys
+import time
+import traceback
+
+import bpy
+
+FAILURES = []
+A = None
+
+
+def check(cond, what):
+    print(("  ok   " if cond else "  FAIL ") + what, flush=True)
+    if not cond:
+        FAILURES.append(what)
+
+
+def parse():
+    argv = sys.argv[sys.argv.index("--") + 1:]
+    p = argparse.ArgumentParser()
+    p.add_argument("--zip", required=True)
+    p.add_argument("--vdbake", required=True)
+    p.add_argument("--work", required=True)
+    return p.parse_args(argv)
+
+
+def digest(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+def loaded_density(ob):
+    """(file Blender loaded for `ob`, a fingerprint of its density voxels read with pyopenvdb)."""
+    import pyopenvdb
+    ev = ob.evaluated_get(bpy.context.evaluated_depsgraph_get()).data
+    ev.grids.load()
+    path = bpy.path.abspath(ev.grids.frame_filepath)
+    grid = pyopenvdb.read(path, "density")
+    acc = grid.getConstAccessor()
+    lo, hi = grid.evalActiveVoxelBoundingBox()
+    samples = tuple(round(acc.getValue((lo[0] + (hi[0] - lo[0]) * i // 7, lo[1] + (hi[1] - lo[1]) * i // 5,
+                                        lo[2] + (hi[2] - lo[2]) * i // 3)), 6) for i in range(8))
+    return path, (grid.activeVoxelCount(), tuple(hi), samples)
+
+
+def wait_for(cond, seconds, what):
+    """Yields (to the UI loop) until cond() holds; fails the test after `seconds`."""
+    deadline = time.monotonic() + seconds
+    while not cond():
+        if time.monotonic() > deadline:
+            raise RuntimeError("timed out after %d s waiting for %s (panel: %r %r)" % (
+                seconds, what, bpy.context.scene.vdbake.status, bpy.context.scene.vdbake.last_error))
+        yield 0.02
+
+
+def steps():
+    from vdbake import live, ops, params
+    scene = bpy.context.scene
+    s = scene.vdbake
+    out = os.path.join(os.path.abspath(A.work), "out")
+    s.output_dir = out + os.sep
+    s.source = "BUNDLED"
+    s.bundled = "marble"
+
+    # The Bake button: the modal operator with its timer, as a click runs it.
+    window = bpy.context.window_manager.windows[0]
+    area = next(a for a in window.screen.areas if a.type == "VIEW_3D")
+    with bpy.context.temp_override(window=window, screen=window.screen, area=area):
+        r = bpy.ops.vdbake.bake(quality="draft", resolution=32)
+    check(r == {"RUNNING_MODAL"}, "the Bake operator runs modal in the UI (%s)" % r)
+    yield from wait_for(lambda: not ops.RUNNING, 60, "the final bake")
+    final = os.path.join(out, "marble", "marble.vdb")
+    ob = bpy.data.objects.get("marble")
+    check(ob is not None and os.path.isfile(final), "the final bake wrote marble/marble.vdb and made the object")
+    check(bpy.path.abspath(ob.data.filepath) == final, "the object reads the final bake")
+    final_digest = digest(final)
+    final_mtime = os.stat(final).st_mtime_ns
+    path0, voxels0 = loaded_density(ob)
+
+    # Live preview: an edit re-bakes into marble_live/ and swaps it into the same object (at
+    # the final bake's resolution, so only the edit changes the voxels).
+    bpy.ops.vdbake.load_params()
+    ident = {e["key"]: i for i, e in params.PARAMS}["fields.turb.frequency"]
+    s.live_resolution = 32
+    s.live_preview = True
+    before = len(live.HISTORY)
+    setattr(scene.vdbake_params, ident, (3.5, 3.5, 3.5))
+    yield from wait_for(lambda: len(live.HISTORY) > before, 60, "the live preview of the first edit")
+    h = live.HISTORY[-1]
+    live_vdb = os.path.join(out, "marble_live", "marble.vdb")
+    check(h["vdb"] == live_vdb and os.path.isfile(live_vdb), "the preview went to marble_live/ (%s)" % h["vdb"])
+    check(digest(final) == final_digest and os.stat(final).st_mtime_ns == final_mtime,
+          "the final bake's file is untouched")
+    check(bpy.data.objects.get("marble") == ob and len([o for o in bpy.data.objects if o.type == "VOLUME"]) == 1,
+          "the preview reuses the volume object")
+    path1, voxels1 = loaded_density(ob)
+    check(path1 == live_vdb, "Blender loaded the preview file (%s)" % path1)
+    check(voxels1 != voxels0, "the loaded grids changed (%s -> %s)" % (voxels0[:2], voxels1[:2]))
+    check(s.status.startswith("Live preview:") and s.last_error == "", "the panel reports the preview (%r)" % s.status)
+
+    # A second edit: another preview, other voxels again.
+    before = len(live.HISTORY)
+    setattr(scene.vdbake_params, ident, (1.5, 1.5, 1.5))
+    yield from wait_for(lambda: len(live.HISTORY) > before, 60, "the live preview of the second edit")
+    path2, voxels2 = loaded_density(ob)
+    check(path2 == live_vdb and voxels2 not in (voxels0, voxels1), "a second edit shows other voxels")
+
+    # A newer edit cancels the preview bake still running: a slow one (320^3), then, once it
+    # is evaluating, a fast one (24^3).
+    yield from wait_for(lambda: live.STATE["tracker"] is None, 30, "the preview bake to exit")
+    s.live_resolution = 320
+    before = len(live.HISTORY)
+    setattr(scene.vdbake_params, ident, (2.5, 2.5, 2.5))
+    slow = live.STATE["tracker"]
+    check(slow is not None, "the edit started a preview bake at once")
+    yield from wait_for(lambda: slow.progress > 0 or slow.job.done.is_set(), 60,
+                        "the slow preview bake to start evaluating")
+    check(not slow.job.done.is_set(), "the slow preview bake is still running when the next edit comes")
+    s.live_resolution = 24
+    setattr(scene.vdbake_params, ident, (4.5, 4.5, 4.5))
+    yield from wait_for(lambda: slow.job.done.is_set(), 30, "the cancelled bake to exit")
+    check(slow.job.cancelled and slow.job.returncode == 143, "the newer edit cancelled it (SIGTERM, exit %s)"
+          % slow.job.returncode)
+    yield from wait_for(lambda: len(live.HISTORY) > before, 60, "the preview of the newer edit")
+    yield from wait_for(lambda: live.STATE["tracker"] is None, 30, "the newer preview bake to exit")
+    check(len(live.HISTORY) == before + 1, "only the newer edit reached the viewport (%d previews)"
+          % (len(live.HISTORY) - before))
+    left = sorted(os.listdir(os.path.join(out, "marble_live")))
+    check(left == ["marble.vdb"], "no partial file or temporary left in marble_live/ (%s)" % left)
+    path3, voxels3 = loaded_density(ob)
+    check(path3 == live_vdb and voxels3[1] == (23, 23, 23), "the viewport shows the newer 24^3 preview (%s)"
+          % (voxels3[1],))
+    check(digest(final) == final_digest, "the final bake's file is still untouched")
+
+
+def main():
+    global A
+    A = parse()
+    state = {"gen": None}
+
+    def tick():
+        try:
+            if state["gen"] is None:
+                bpy.ops.preferences.addon_install(filepath=os.path.abspath(A.zip), overwrite=True)
+                bpy.ops.preferences.addon_enable(module="vdbake")
+                bpy.context.preferences.addons["vdbake"].preferences.executable = os.path.abspath(A.vdbake)
+                for ob in list(bpy.data.objects):
+                    bpy.data.objects.remove(ob, do_unlink=True)
+                state["gen"] = steps()
+            return next(state["gen"])
+        except StopIteration:
+            pass
+        except BaseException:
+            traceback.print_exc()
+            FAILURES.append("exception")
+        print("blender_addon_live: %s" % ("%d check(s) failed" % len(FAILURES) if FAILURES else "all checks passed"),
+              flush=True)
+        os._exit(1 if FAILURES else 0)
+
+    bpy.app.timers.register(tick, first_interval=0.5)
+
+
+main()
