@@ -12,6 +12,7 @@ good volume, a Text datablock recipe on stdin, and a cancelled bake that leaves 
 import argparse
 import hashlib
 import os
+import subprocess
 import sys
 import time
 import traceback
@@ -203,6 +204,83 @@ def main():
     check(("flame_strength", "Blackbody Intensity") in flinks and ("flame", "Value") in flinks,
           "flame x strength feeds Blackbody Intensity %s" % sorted(flinks))
     check(fv.velocity_grid not in fgrids, "no velocity grid, no motion blur (%r)" % fv.velocity_grid)
+
+    # Slices as Blender images: the flame's (density as Y, flame and temperature named).
+    slices = [p for p in s.last_slices.split("\n") if p]
+    check(len(slices) == 4 and all(os.path.isfile(p) and p.endswith("_slice0_y.exr") for p in slices),
+          "the panel lists the flame's 4 EXR slices (%s)" % [os.path.basename(p) for p in slices])
+    r = bpy.ops.vdbake.open_slices()
+    images = {bpy.path.abspath(i.filepath): i for i in bpy.data.images}
+    check(r == {"FINISHED"} and all(p in images for p in slices), "Open Slices loads them as Blender images")
+    img = images.get(slices[0])
+    peak = max(img.pixels[:]) if img is not None else 0.0
+    check(img is not None and img.size[:] == (18, 24) and 0.1 < peak, "a flame slice shows non-zero values "
+          "in Blender (%s, max %.3f)" % (tuple(img.size) if img else None, peak))
+
+    # A recipe with temperature alone: its slice repeats the channel as Y, which Blender shows.
+    temp = bpy.data.texts.new("hot.toml")
+    temp.from_string('name = "hot"\n[domain]\nmin = [-1, -1, -1]\nmax = [1, 1, 1]\nresolution = 24\n'
+                     '[fields.heat]\ntype = "expr"\nexpr = "clamp(1 - r, 0, 1)"\n'
+                     '[grids.temperature]\nfield = "heat"\n[[preview]]\naxis = "z"\nat = 0.04\n')
+    s.source = "TEXT"
+    s.text = temp
+    r = bpy.ops.vdbake.bake(quality="draft")
+    check(r == {"FINISHED"}, "temperature-only recipe baked")
+    hot = [p for p in s.last_slices.split("\n") if p]
+    r = bpy.ops.vdbake.open_slices(filepath=hot[0] if hot else "")
+    img = next((i for i in bpy.data.images if hot and bpy.path.abspath(i.filepath) == hot[0]), None)
+    px = list(img.pixels[:]) if img is not None else []
+    y = px[0::4]
+    import pyopenvdb
+    grid = pyopenvdb.read(os.path.join(s.output_dir, "hot", "hot.vdb"), "temperature")
+    k = int(round(grid.transform.worldToIndex((0.0, 0.0, 0.04))[2]))
+    plane = [v["value"] for v in grid.citerOnValues() if v["min"][2] <= k <= v["max"][2]]
+    check(r == {"FINISHED"} and img is not None and y and abs(max(y) - max(plane)) < 2e-3 and max(y) > 0.9,
+          "a temperature slice shows its values in Blender (max %.4f, the grid's plane %.4f)"
+          % (max(y) if y else 0.0, max(plane) if plane else 0.0))
+    check(y == px[1::4] == px[2::4], "shown as gray (Y)")
+    s.source = "BUNDLED"
+
+    # A farm part set imports as one collection of volumes with one material.
+    parts_dir = os.path.join(a.work, "parts")
+    flame_recipe = os.path.join(a.source, "recipes", "flame.toml")
+    for i in range(1, 5):
+        subprocess.run([os.path.abspath(a.vdbake), "bake", flame_recipe, "-o", parts_dir, "--quality", "draft",
+                        "--set", "domain.resolution=24", "--frames", "1-2", "--parts", "4", "--part", str(i),
+                        "--progress", "none"], check=True, capture_output=True)
+    r = bpy.ops.vdbake.import_parts(filepath=os.path.join(parts_dir, "flame.part03of04_0002.vdb"))
+    coll = bpy.data.collections.get("flame parts")
+    pobs = sorted(coll.objects, key=lambda o: o.name) if coll else []
+    check(r == {"FINISHED"} and coll is not None and coll.name in scene.collection.children,
+          "the part set is one collection in the scene")
+    check([o.name for o in pobs] == ["flame.part%02dof04" % i for i in range(1, 5)] and all(o.type == "VOLUME" for o in pobs),
+          "one volume object per part (%s)" % [o.name for o in pobs])
+    mats = {o.data.materials[0].name if o.data.materials else None for o in pobs}
+    check(len(mats) == 1 and None not in mats, "every part has the same material (%s)" % mats)
+    pm = pobs[0].data.materials[0] if pobs and pobs[0].data.materials else None
+    pmlinks = {(l.from_node.name, l.to_socket.name) for l in pm.node_tree.links} if pm else set()
+    check(("flame_strength", "Blackbody Intensity") in pmlinks, "the parts' material is the fire material %s" % sorted(pmlinks))
+    scene.frame_set(2)
+    for o in pobs:
+        pev = o.evaluated_get(bpy.context.evaluated_depsgraph_get()).data
+        pev.grids.load()
+        want = "%s_0002.vdb" % o.name
+        check(o.data.is_sequence and o.data.frame_start == 1 and o.data.frame_duration == 2
+              and os.path.basename(pev.grids.frame_filepath) == want
+              and {g.name for g in pev.grids} == {"density", "flame", "temperature"},
+              "%s: a 2-frame sequence, scene frame 2 shows %s with the fire grids" % (o.name, want))
+    centers = {tuple(round(sum(c[i] for c in o.bound_box) / 8, 3) for i in range(3)) for o in pobs}
+    check(len(centers) == 4, "the parts cover different boxes")
+    check(bpy.data.objects.get("flame") is not None and bpy.data.objects["flame"].users_collection[0] != coll,
+          "the single bake's flame object is not one of the parts")
+    r = bpy.ops.vdbake.import_parts(filepath=os.path.join(parts_dir, "flame.part01of04_0001.vdb"))
+    check(r == {"FINISHED"} and len([c for c in bpy.data.collections if c.get("vdbake_parts") == "flame"]) == 1
+          and len(coll.objects) == 4, "importing the set again reuses the collection and its objects")
+    os.remove(os.path.join(parts_dir, "flame.part02of04_0001.vdb"))
+    os.remove(os.path.join(parts_dir, "flame.part02of04_0002.vdb"))
+    expect_error(lambda: bpy.ops.vdbake.import_parts(filepath=os.path.join(parts_dir, "flame.part01of04_0001.vdb")),
+                 "part 2 of 4 missing", "a part set with a part missing")
+    scene.frame_set(1)
 
     # Cancel: SIGTERM leaves no file and no temporary behind.
     from vdbake import runner

@@ -179,4 +179,10 @@ def finish(context, tracker):
     settings.status = "Baked %s: %d frame%s" % (tracker.name, len(frames), "" if len(frames) == 1 else "s")
     settings.progress = 100.0
     settings.last_output = os.path.dirname(frames[0][1])
+    settings.last_slices = "\n".join(p for e in tracker.frame_events for p in e.get("previews", []) if p.endswith(".exr"))
     return ob, None
+
+
+def last_slices(settings):
+    """The EXR slices the last bake reported (every frame's), in frame order."""
+    return [p for p in settings.last_slices.split("\n") if p]

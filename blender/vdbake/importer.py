@@ -3,6 +3,7 @@ material, transform and the user's edits stay), sequences mapped so scene frame 
 N, and a Principled Volume material wired to the grids the bake wrote."""
 
 import os
+import re
 
 import bpy
 
@@ -48,22 +49,15 @@ def import_bake(context, name, frames, loop, force_reload=True):
     first_number, first_path, _ = frames[0]
     new_path = _path_for_blender(first_path)
     animated = len(frames) > 1 or first_number != 0
-    vol.is_sequence = animated
-    if animated:
-        numbers = [f[0] for f in frames]
-        first, last = min(numbers), max(numbers)
-        # Blender shows file (scene frame - frame_start + 1 + frame_offset); start = first and
-        # offset = first - 1 make scene frame N show file N. REPEAT for looping recipes: frame
-        # last + 1 equals frame first, so the cycle has no jump.
-        vol.frame_start = first
-        vol.frame_offset = first - 1
-        vol.frame_duration = last - first + 1
-        vol.sequence_mode = "REPEAT" if loop else "CLIP"
+    # The grids are read from the first file as a single volume: at a scene frame outside the
+    # sequence Blender would load none. The frame mapping comes after.
+    vol.is_sequence = False
     if force_reload or vol.filepath != new_path:
         reload_file(context, vol, new_path)
     heavy = max(f[2] for f in frames) > BOUNDS_DISPLAY_VOXELS
     ob.display_type = "BOUNDS" if heavy else "TEXTURED"
     grids = load_grids(context, ob)
+    map_sequence(vol, [f[0] for f in frames] if animated else None, loop)
     if "velocity" in grids:
         vol.velocity_grid = "velocity"  # motion blur
     # Without one the name stays Blender's default ("velocity", no such grid: no motion blur);
@@ -75,6 +69,94 @@ def import_bake(context, name, frames, loop, force_reload=True):
         ob.select_set(True)
         context.view_layer.objects.active = ob
     return ob
+
+
+def map_sequence(vol, numbers, loop):
+    """numbers: the frame numbers of a sequence, or None for a single file."""
+    vol.is_sequence = numbers is not None
+    if numbers is None:
+        return
+    first, last = min(numbers), max(numbers)
+    # Blender shows file (scene frame - frame_start + 1 + frame_offset); start = first and
+    # offset = first - 1 make scene frame N show file N. REPEAT for looping recipes: frame
+    # last + 1 equals frame first, so the cycle has no jump.
+    vol.frame_start = first
+    vol.frame_offset = first - 1
+    vol.frame_duration = last - first + 1
+    vol.sequence_mode = "REPEAT" if loop else "CLIP"
+
+
+# A farm part: NAME.partIIofNN.vdb or NAME.partIIofNN_FFFF.vdb (README, "Farms").
+PART_FILE = re.compile(r"^(?P<name>.+)\.part(?P<part>\d+)of(?P<count>\d+)(?:_(?P<frame>\d+))?\.vdb$")
+
+
+def find_part_set(path):
+    """From any file of a part set: (name, count, {part: {frame: path}}) with frame None for an
+    unanimated recipe. Raises ValueError naming what is missing or inconsistent."""
+    folder, base = os.path.split(os.path.abspath(path))
+    m = PART_FILE.match(base)
+    if not m:
+        raise ValueError("%s is not a farm part (NAME.partIIofNN[_FFFF].vdb)" % base)
+    name, count_text = m.group("name"), m.group("count")
+    parts = {}
+    for f in sorted(os.listdir(folder)):
+        fm = PART_FILE.match(f)
+        if fm and fm.group("name") == name and fm.group("count") == count_text:
+            frame = int(fm.group("frame")) if fm.group("frame") is not None else None
+            parts.setdefault(int(fm.group("part")), {})[frame] = os.path.join(folder, f)
+    count = int(count_text)
+    missing = [i for i in range(1, count + 1) if i not in parts]
+    if missing:
+        raise ValueError("%s: part%s %s of %d missing in %s" % (name, "s" if len(missing) > 1 else "",
+                                                               ", ".join(map(str, missing)), count, folder))
+    frames = set(parts[1])
+    for i, by_frame in parts.items():
+        if set(by_frame) != frames:
+            odd = sorted(f for f in set(by_frame) ^ frames if f is not None)
+            raise ValueError("%s: part %d of %d has other frames than part 1 (%s)" % (name, i, count, odd))
+    return name, count, parts
+
+
+def import_parts(context, path):
+    """A farm part set as one collection (`NAME parts`) of Volume objects, one per part, all
+    with one material, each mapped as a sequence like a single bake's. Re-importing reuses the
+    collection, its objects and the material. Returns the collection."""
+    name, count, parts = find_part_set(path)
+    coll = next((c for c in bpy.data.collections if c.get("vdbake_parts") == name), None)
+    if coll is None:
+        coll = bpy.data.collections.new(name + " parts")
+        coll["vdbake_parts"] = name
+    if coll.name not in context.scene.collection.children:
+        context.scene.collection.children.link(coll)
+    objects, grids = [], {}
+    for i in range(1, count + 1):
+        by_frame = parts[i]
+        numbers = sorted(f for f in by_frame if f is not None)
+        first_path = by_frame[numbers[0]] if numbers else by_frame[None]
+        m = PART_FILE.match(os.path.basename(first_path))
+        label = "%s.part%sof%s" % (name, m.group("part"), m.group("count"))
+        ob = next((o for o in coll.objects if o.get("vdbake_part") == i), None)
+        if ob is None:
+            ob = bpy.data.objects.new(label, bpy.data.volumes.new(label))
+            ob["vdbake_part"] = i
+            ob["vdbake_recipe"] = name + " parts"  # never taken for the single bake's object
+            coll.objects.link(ob)
+        vol = ob.data
+        vol.is_sequence = False  # grids read from the first file, as in import_bake
+        reload_file(context, vol, _path_for_blender(first_path))
+        part_grids = load_grids(context, ob)
+        map_sequence(vol, numbers or None, False)
+        grids.update(part_grids)
+        if "velocity" in part_grids:
+            vol.velocity_grid = "velocity"
+        objects.append(ob)
+    # One material from every part's grids: a part where a grid is empty may not hold it.
+    mat = ensure_material(objects[0], grids)
+    for ob in objects[1:]:
+        if ob.data.materials[:] != [mat]:
+            ob.data.materials.clear()
+            ob.data.materials.append(mat)
+    return coll
 
 
 def reload_file(context, vol, path):

@@ -1,9 +1,11 @@
 """Operators: bake (synchronous in background mode, a subprocess followed by a modal timer in
 the UI), cancel, load the recipe's parameters, apply the overrides to the recipe."""
 
+import os
+
 import bpy
 
-from . import bake, params, runner
+from . import bake, importer, params, runner
 
 # The one final bake running from the UI: {"job", "tracker"}; cancel terminates it.
 RUNNING = {}
@@ -174,5 +176,57 @@ class VDBAKE_OT_apply_overrides(bpy.types.Operator):
         return bpy.ops.vdbake.load_params()
 
 
+class VDBAKE_OT_open_slices(bpy.types.Operator):
+    """Open the bake's EXR slices as Blender images (shown in an open Image Editor). Slices
+    carry density as Y, color as RGB, and without density their first float grid (flame,
+    temperature) as Y too: the layers Blender's Image Editor shows"""
+    bl_idname = "vdbake.open_slices"
+    bl_label = "Open Slices"
+
+    filepath: bpy.props.StringProperty(name="Slice", subtype="FILE_PATH", description="One slice; empty: every slice of the last bake")
+
+    def execute(self, context):
+        paths = [bpy.path.abspath(self.filepath)] if self.filepath else bake.last_slices(context.scene.vdbake)
+        paths = [p for p in paths if os.path.isfile(p)]
+        if not paths:
+            self.report({"ERROR"}, "no slices: bake a recipe with [[preview]] slices first")
+            return {"CANCELLED"}
+        images = []
+        for path in paths:
+            img = bpy.data.images.load(path, check_existing=True)
+            img.reload()  # a re-bake rewrote the file: show its pixels, not the cached ones
+            images.append(img)
+        for area in context.screen.areas if context.screen else []:
+            if area.type == "IMAGE_EDITOR":
+                area.spaces.active.image = images[0]
+        self.report({"INFO"}, "opened %d slice%s" % (len(images), "" if len(images) == 1 else "s"))
+        return {"FINISHED"}
+
+
+class VDBAKE_OT_import_parts(bpy.types.Operator):
+    """Import a farm part set (NAME.partIIofNN[_FFFF].vdb) as one collection of Volume objects
+    sharing one material"""
+    bl_idname = "vdbake.import_parts"
+    bl_label = "Import Parts"
+
+    filepath: bpy.props.StringProperty(name="Part", subtype="FILE_PATH", description="Any part file of the set")
+    filter_glob: bpy.props.StringProperty(default="*.part*of*.vdb", options={"HIDDEN"})
+
+    def invoke(self, context, event):
+        context.window_manager.fileselect_add(self)
+        return {"RUNNING_MODAL"}
+
+    def execute(self, context):
+        try:
+            coll = importer.import_parts(context, bpy.path.abspath(self.filepath))
+        except (ValueError, RuntimeError) as e:
+            self.report({"ERROR"}, str(e))
+            context.scene.vdbake.last_error = str(e)
+            return {"CANCELLED"}
+        context.scene.vdbake.status = "Imported %s: %d parts" % (coll.name, len(coll.objects))
+        self.report({"INFO"}, context.scene.vdbake.status)
+        return {"FINISHED"}
+
+
 CLASSES = (VDBAKE_PG_override, VDBAKE_OT_bake, VDBAKE_OT_cancel, VDBAKE_OT_load_params,
-           VDBAKE_OT_clear_overrides, VDBAKE_OT_apply_overrides)
+           VDBAKE_OT_clear_overrides, VDBAKE_OT_apply_overrides, VDBAKE_OT_open_slices, VDBAKE_OT_import_parts)

@@ -66,6 +66,7 @@ class VDBAKE_PG_settings(bpy.types.PropertyGroup):
     last_error: bpy.props.StringProperty()
     last_error_line: bpy.props.StringProperty()
     last_output: bpy.props.StringProperty()
+    last_slices: bpy.props.StringProperty()  # the last bake's EXR slices, one path a line
     loaded_recipe: bpy.props.StringProperty()
 
 
@@ -88,6 +89,8 @@ def draw_panel(layout, context):
     if not s.output_dir and not bpy.data.filepath:
         col.label(text="Unsaved .blend: bakes go to a temporary folder", icon="INFO")
     row = layout.row(align=True)
+    row.operator("vdbake.import_parts", text="Import Farm Parts...", icon="OUTLINER_COLLECTION")
+    row = layout.row(align=True)
     if ops.RUNNING:
         row.prop(s, "progress", text="Baking", slider=True)
         row.operator("vdbake.cancel", icon="CANCEL")
@@ -107,14 +110,16 @@ def draw_panel(layout, context):
     row.prop(s, "live_preview", toggle=True, icon="PLAY")
     row.prop(s, "live_resolution", text="Max")
     draw_params(layout, context)
-    if s.last_output and os.path.isdir(s.last_output):
-        exrs = sorted(f for f in os.listdir(s.last_output) if f.endswith(".exr"))
-        if exrs:
-            box = layout.box()
-            box.label(text="Slices (open in the Image Editor)")
-            for f in exrs[:6]:
-                op = box.operator("image.open", text=f, icon="IMAGE_DATA")
-                op.filepath = os.path.join(s.last_output, f)
+    slices = bake.last_slices(s)
+    if slices:
+        box = layout.box()
+        row = box.row()
+        row.label(text="Slices (Blender images)")
+        row.operator("vdbake.open_slices", text="Open All", icon="IMAGE_DATA").filepath = ""
+        for path in slices[:6]:
+            box.operator("vdbake.open_slices", text=os.path.basename(path), icon="IMAGE_DATA").filepath = path
+        if len(slices) > 6:
+            box.label(text="... and %d more" % (len(slices) - 6))
 
 
 def draw_params(layout, context):
