@@ -95,6 +95,12 @@ def driver():
         while not any(begin > h["reloaded"] for begin, _ in DRAWS):
             yield 0.002
         h["draw_began"], h["drawn"] = next(d for d in DRAWS if d[0] > h["reloaded"])
+        # Viewport draws that ran between the edit and the swap: on a software-rendered
+        # viewport each takes CPU from vdbake.
+        during = [(begin, end) for begin, end in DRAWS if end > h["changed"] and begin < h["seen"]]
+        h["draws_before"] = len(during)
+        h["draws_before_seconds"] = sum(end - begin for begin, end in during)
+        h["draws_before_first"] = during[0][0] - h["changed"] if during else None
         if n:
             RESULTS.append(h)
         # Each edit comes from an idle viewport, as a user's would: Blender's progressive
@@ -131,7 +137,9 @@ def report():
                          process=vdbake - h["bake_seconds"] - h["write_seconds"], vdbake=vdbake,
                          to_main=h["seen"] - h["frame_received"], reload=h["reloaded"] - h["seen"],
                          to_draw=h["draw_began"] - h["reloaded"], draw=h["drawn"] - h["draw_began"],
-                         reloaded=h["reloaded"] - h["changed"], drawn=h["drawn"] - h["changed"], voxels=h["voxels"]))
+                         reloaded=h["reloaded"] - h["changed"], drawn=h["drawn"] - h["changed"], voxels=h["voxels"],
+                         draws_before=h["draws_before"], draws_before_seconds=h["draws_before_seconds"],
+                         draws_before_first=h["draws_before_first"]))
     keys = ["launch", "vdbake", "bake", "write", "process", "to_main", "reload", "to_draw", "draw", "reloaded", "drawn"]
     print("bench_live: %d edits of marble at 128^3 (live preview, draft, no previews), %d active voxels"
           % (len(rows), rows[0]["voxels"] if rows else 0))
@@ -142,6 +150,9 @@ def report():
     for k in keys:
         v = [1000 * r[k] for r in rows]
         print("  %-9s %8.1f %8.1f %8.1f" % (k, statistics.median(v), min(v), max(v)))
+    print("  viewport draws between the edit and the swap: median %s (max %d), %.0f ms of drawing (median)"
+          % (statistics.median(r["draws_before"] for r in rows), max(r["draws_before"] for r in rows),
+             1000 * statistics.median(r["draws_before_seconds"] for r in rows)))
     with open(os.path.join(A.out, "bench_live.json"), "w") as f:
         json.dump(rows, f, indent=1)
     bpy.ops.wm.quit_blender()

@@ -119,6 +119,19 @@ def steps():
     path2, voxels2 = loaded_density(ob)
     check(path2 == live_vdb and voxels2 not in (voxels0, voxels1), "a second edit shows other voxels")
 
+    # A burst of edits (a slider drag): the first bakes at once, the rest wait for 50 ms of
+    # quiet, and the preview that stays is the last edit's.
+    yield from wait_for(lambda: live.STATE["tracker"] is None, 30, "the preview bake to exit")
+    before = len(live.HISTORY)
+    setattr(scene.vdbake_params, ident, (2.0, 2.0, 2.0))
+    first_edit_done = time.monotonic()
+    setattr(scene.vdbake_params, ident, (2.25, 2.25, 2.25))
+    check(live.STATE["pending"] is not None, "an edit right after another waits for quiet")
+    yield from wait_for(lambda: live.STATE["tracker"] is None and live.STATE["pending"] is None
+                        and len(live.HISTORY) > before, 60, "the burst's preview")
+    check(live.HISTORY[-1]["changed"] >= first_edit_done, "the preview shown is the burst's last edit")
+    check([o.name for o in s.overrides] == ["fields.turb.frequency=[2.25, 2.25, 2.25]"], "one override, the last value")
+
     # A newer edit cancels the preview bake still running: a slow one (320^3), then, once it
     # is evaluating, a fast one (24^3).
     yield from wait_for(lambda: live.STATE["tracker"] is None, 30, "the preview bake to exit")
