@@ -103,6 +103,8 @@ def main():
     grids = {g.name: g.data_type for g in ev.grids}
     check(grids == {"density": "FLOAT", "color": "VECTOR_FLOAT"}, "grids density FLOAT, color VECTOR_FLOAT (%s)" % grids)
     check(not vol.is_sequence, "a still recipe is no sequence")
+    check([g.name for g in ev.grids][ev.grids.active_index] == "density", "the viewport draws density (active grid %d of %s)"
+          % (ev.grids.active_index, [g.name for g in ev.grids]))
     mat = vol.materials[0]
     nodes = mat.node_tree.nodes
     pv = next(n for n in nodes if n.bl_idname == "ShaderNodeVolumePrincipled")

@@ -57,6 +57,7 @@ def import_bake(context, name, frames, loop, force_reload=True):
     heavy = max(f[2] for f in frames) > BOUNDS_DISPLAY_VOXELS
     ob.display_type = "BOUNDS" if heavy else "TEXTURED"
     grids = load_grids(context, ob)
+    show_density(vol, grids)
     map_sequence(vol, [f[0] for f in frames] if animated else None, loop)
     if "velocity" in grids:
         vol.velocity_grid = "velocity"  # motion blur
@@ -145,6 +146,7 @@ def import_parts(context, path):
         vol.is_sequence = False  # grids read from the first file, as in import_bake
         reload_file(context, vol, _path_for_blender(first_path))
         part_grids = load_grids(context, ob)
+        show_density(vol, part_grids)
         map_sequence(vol, numbers or None, False)
         grids.update(part_grids)
         if "velocity" in part_grids:
@@ -168,6 +170,17 @@ def reload_file(context, vol, path):
     vol.grids.unload()
     context.view_layer.update()
     vol.filepath = path
+
+
+def show_density(vol, grids):
+    """The viewport (Solid and Workbench) draws the volume's active grid, the file's first by
+    default; vdbake writes `color` before `density`, so without this a marble shows its colour
+    vector as fog, and every re-bake converts three channels to a viewport texture, not one.
+    The index is the file's grid order (`grids` is in it); the original volume has no grids
+    loaded, so its getter reads 0, but the evaluated copy takes the stored value."""
+    names = list(grids)
+    if "density" in names:
+        vol.grids.active_index = names.index("density")
 
 
 def load_grids(context, ob):
