@@ -1,5 +1,6 @@
 """Operators: bake (synchronous in background mode, a subprocess followed by a modal timer in
-the UI), cancel, load the recipe's parameters, apply the overrides to the recipe."""
+the UI), cancel, load the recipe's parameters, apply the overrides to the recipe, open the
+bake's slices as images, import a farm part set as one collection."""
 
 import os
 

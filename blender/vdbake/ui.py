@@ -89,13 +89,12 @@ def draw_panel(layout, context):
     if not s.output_dir and not bpy.data.filepath:
         col.label(text="Unsaved .blend: bakes go to a temporary folder", icon="INFO")
     row = layout.row(align=True)
-    row.operator("vdbake.import_parts", text="Import Farm Parts...", icon="OUTLINER_COLLECTION")
-    row = layout.row(align=True)
     if ops.RUNNING:
         row.prop(s, "progress", text="Baking", slider=True)
         row.operator("vdbake.cancel", icon="CANCEL")
     else:
         row.operator("vdbake.bake", icon="RENDER_STILL")
+    layout.operator("vdbake.import_parts", text="Import Farm Parts...", icon="OUTLINER_COLLECTION")
     if s.status:
         layout.label(text=s.status)
     if s.last_error:
