@@ -97,6 +97,8 @@ def steps():
     ident = {e["key"]: i for i, e in params.PARAMS}["fields.turb.frequency"]
     s.live_resolution = 32
     s.live_preview = True
+    ob.select_set(False)  # the user looks at something else: a preview leaves the selection alone
+    bpy.context.view_layer.objects.active = None
     before = len(live.HISTORY)
     setattr(scene.vdbake_params, ident, (3.5, 3.5, 3.5))
     yield from wait_for(lambda: len(live.HISTORY) > before, 60, "the live preview of the first edit")
@@ -110,6 +112,7 @@ def steps():
     path1, voxels1 = loaded_density(ob)
     check(path1 == live_vdb, "Blender loaded the preview file (%s)" % path1)
     check(voxels1 != voxels0, "the loaded grids changed (%s -> %s)" % (voxels0[:2], voxels1[:2]))
+    check(not ob.select_get() and bpy.context.view_layer.objects.active is None, "the preview kept the selection")
     check(s.status.startswith("Live preview:") and s.last_error == "", "the panel reports the preview (%r)" % s.status)
 
     # A second edit: another preview, other voxels again.

@@ -35,10 +35,11 @@ def find_object(name):
     return None
 
 
-def import_bake(context, name, frames, loop, force_reload=True):
+def import_bake(context, name, frames, loop, force_reload=True, select=True):
     """frames: [(frame_number, vdb_path, active_voxels)] in frame order, from the bake's
     events; an unanimated recipe has one entry with frame number 0. `loop`: the frames are a
-    whole looping recipe (REPEAT). Returns the object."""
+    whole looping recipe (REPEAT). `select`: make the object the active, only selected one
+    (a live preview leaves the user's selection alone). Returns the object."""
     ob = find_object(name)
     if ob is None:
         vol = bpy.data.volumes.new(name)
@@ -55,7 +56,8 @@ def import_bake(context, name, frames, loop, force_reload=True):
     if force_reload or vol.filepath != new_path:
         reload_file(context, vol, new_path)
     heavy = max(f[2] for f in frames) > BOUNDS_DISPLAY_VOXELS
-    ob.display_type = "BOUNDS" if heavy else "TEXTURED"
+    if ob.display_type != ("BOUNDS" if heavy else "TEXTURED"):
+        ob.display_type = "BOUNDS" if heavy else "TEXTURED"
     grids = load_grids(context, ob)
     show_density(vol, grids)
     map_sequence(vol, [f[0] for f in frames] if animated else None, loop)
@@ -64,6 +66,8 @@ def import_bake(context, name, frames, loop, force_reload=True):
     # Without one the name stays Blender's default ("velocity", no such grid: no motion blur);
     # setting "" would report "Could not find grid with name" in the status bar on every import.
     ensure_material(ob, grids)
+    if not select:
+        return ob
     for other in context.view_layer.objects.selected:
         other.select_set(False)
     if ob.name in context.view_layer.objects:

@@ -146,7 +146,7 @@ def _swap_in(context, tracker):
     settings = context.scene.vdbake
     number, vdb, voxels = tracker.frames[-1]
     try:
-        importer.import_bake(context, tracker.name, [(number, vdb, voxels)], False)
+        importer.import_bake(context, tracker.name, [(number, vdb, voxels)], False, select=False)
     except RuntimeError as e:
         bake.record_error(settings, tracker.source, str(e))
         return
