@@ -63,8 +63,8 @@ def on_toggle(settings, context):
 
 
 def on_change(context, key):
-    if not context.scene.vdbake.live_preview:
-        return
+    if not context.scene.vdbake.live_preview or bpy.app.background:
+        return  # -b runs no timers: nothing would ever swap a preview in
     now = time.monotonic()
     isolated = STATE["last_edit"] is None or now - STATE["last_edit"] >= DEBOUNCE
     STATE["last_edit"] = now
