@@ -110,6 +110,15 @@ def driver():
         while time.monotonic() < settle and DRAWS and time.monotonic() - DRAWS[-1][1] < 0.3:
             yield 0.05
     if A.screenshot:
+        # Live previews leave the selection alone: make the volume active, so the Properties
+        # editor's Object Data tab is the volume's.
+        ob = bpy.data.objects["marble"]
+        ob.select_set(True)
+        bpy.context.view_layer.objects.active = ob
+        yield 0.5  # the Properties editor offers the Object Data tab once it saw the active volume
+        for area in bpy.context.window_manager.windows[0].screen.areas:
+            if area.type == "PROPERTIES":
+                area.spaces[0].context = "DATA"
         # The whole window: the viewport with the live volume and the Properties editor's
         # Object Data tab with the vdbake panel on top.
         # Blender 3.4 has no Python way to pick the sidebar's tab or move a panel above the
