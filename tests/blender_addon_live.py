@@ -138,7 +138,7 @@ def steps():
     # A newer edit cancels the preview bake still running: a slow one (320^3), then, once it
     # is evaluating, a fast one (24^3).
     yield from wait_for(lambda: live.STATE["tracker"] is None, 30, "the preview bake to exit")
-    s.live_resolution = 320
+    s.resolution = s.live_resolution = 320  # above the recipe's 160: the scene's resolution asks for it
     before = len(live.HISTORY)
     setattr(scene.vdbake_params, ident, (2.5, 2.5, 2.5))
     slow = live.STATE["tracker"]
@@ -146,7 +146,7 @@ def steps():
     yield from wait_for(lambda: slow.progress > 0 or slow.job.done.is_set(), 60,
                         "the slow preview bake to start evaluating")
     check(not slow.job.done.is_set(), "the slow preview bake is still running when the next edit comes")
-    s.live_resolution = 24
+    s.resolution, s.live_resolution = 0, 24
     setattr(scene.vdbake_params, ident, (4.5, 4.5, 4.5))
     yield from wait_for(lambda: slow.job.done.is_set(), 30, "the cancelled bake to exit")
     check(slow.job.cancelled and slow.job.returncode == 143, "the newer edit cancelled it (SIGTERM, exit %s)"
