@@ -37,14 +37,47 @@ if(VDBAKE_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Kernels and recipe code: no OpenVDB headers here, so they compile fast.
-add_library(vdbake_core STATIC
+# One static library per room of src/, linked along the arrows of src/layers.txt. Each room's
+# include path is a directory holding one link, ROOM -> src/ROOM, and it reaches a dependent
+# only through target_link_libraries: a room sees the include paths of the rooms it links
+# (transitively) and no others, so an upward #include "room/file.h" fails to compile.
+# scripts/check_layers (the `layers` test) checks the same table on the sources themselves.
+file(STRINGS ${CMAKE_SOURCE_DIR}/src/layers.txt VDBAKE_LAYER_LINES REGEX "^[a-z]")
+function(vdbake_room room)
+  add_library(vdbake_${room} STATIC ${ARGN})
+  set(dir ${CMAKE_BINARY_DIR}/rooms/${room})
+  file(MAKE_DIRECTORY ${dir})
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/${room} ${dir}/${room} SYMBOLIC)
+  target_include_directories(vdbake_${room} PUBLIC ${dir})
+  target_compile_options(vdbake_${room} PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
+  foreach(line IN LISTS VDBAKE_LAYER_LINES)
+    string(REGEX MATCHALL "[^ \t]+" words "${line}")
+    list(POP_FRONT words name)
+    list(POP_BACK words)
+    if(name STREQUAL room)
+      foreach(dep IN LISTS words)
+        if(NOT dep STREQUAL "-")
+          target_link_libraries(vdbake_${room} PUBLIC vdbake_${dep})
+        endif()
+      endforeach()
+    endif()
+  endforeach()
+endfunction()
+
+# Rooms without OpenVDB headers: they compile fast, and the fuzzer needs no more than these.
+vdbake_room(util
+  src/util/json.cpp
+  src/util/input_file.cpp
+  src/util/suggest.cpp
+  src/util/number_text.cpp
+  src/util/vdb_check.cpp
+)
+vdbake_room(noise
   src/noise/noise_simd.cpp
   src/noise/grid_simd.cpp
   src/noise/noise_reference.cpp
   src/noise/worley.cpp
   src/noise/worley_simd.cpp
-  src/field/nodes_cellular.cpp
   src/noise/noise_batch.cpp
   src/noise/precision.cpp
   src/noise/simplex_simd.cpp
@@ -53,6 +86,10 @@ add_library(vdbake_core STATIC
   src/noise/noise4_reference.cpp
   src/noise/gradient_simd.cpp
   src/noise/gradient_reference.cpp
+)
+target_link_libraries(vdbake_noise PRIVATE hwy::hwy)
+vdbake_room(field
+  src/field/nodes_cellular.cpp
   src/field/expr_lexer.cpp
   src/field/expr_parser.cpp
   src/field/expr_node.cpp
@@ -71,27 +108,20 @@ add_library(vdbake_core STATIC
   src/field/program.cpp
   src/field/color_ramp.cpp
   src/field/blackbody.cpp
+  src/field/param_json.cpp
+)
+vdbake_room(recipe
   src/recipe/toml_util.cpp
-  src/bake/culling.cpp
-  src/bake/cost_model.cpp
-  src/bake/probe_boxes.cpp
-  src/bake/region.cpp
-  src/bake/partition.cpp
   src/recipe/overrides.cpp
   src/recipe/recipe.cpp
-  src/recipe/suggest.cpp
+  src/recipe/grid_types.cpp
   src/recipe/string_location.cpp
   src/recipe/hash.cpp
-  src/util/json.cpp
-  src/util/input_file.cpp
   src/recipe/toml_depth.cpp
-  src/field/param_json.cpp
   src/recipe/recipe_json.cpp
   src/recipe/recipe_edit.cpp
 )
-target_include_directories(vdbake_core PUBLIC src)
-target_compile_options(vdbake_core PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
-target_link_libraries(vdbake_core PUBLIC hwy::hwy tomlplusplus::tomlplusplus TBB::tbb)
+target_link_libraries(vdbake_recipe PUBLIC tomlplusplus::tomlplusplus)
 
 if(VDBAKE_FUZZ)
   add_subdirectory(fuzz)
@@ -112,31 +142,9 @@ if(NOT VDBAKE_SANITIZE)
   pkg_check_modules(jemalloc REQUIRED IMPORTED_TARGET jemalloc)
 endif()
 
-# Everything that touches OpenVDB / OpenEXR.
-add_library(vdbake_vdb STATIC
-  src/bake/baker.cpp
-  src/bake/memory_estimate.cpp
-  src/bake/progress.cpp
-  src/io/atomic_file.cpp
-  src/io/checked_writer.cpp
-  src/io/checked_streambuf.cpp
-  src/io/fault_injection.cpp
-  src/io/output_set.cpp
-  src/io/temp_name.cpp
-  src/io/temp_registry.cpp
-  src/io/vdb_file.cpp
-  src/io/vdb_check.cpp
-  src/io/parallel_leaf_writer.cpp
-  src/io/slice.cpp
-  src/io/exr_writer.cpp
-  src/io/png_writer.cpp
-  src/io/bake_output.cpp
-  src/io/grid_compare.cpp
-  src/io/merge_parts.cpp
-  src/bake/tradeoff.cpp
-  src/io/plot_svg.cpp
-  src/bake/target_error.cpp
-  src/bake/probe_cache.cpp
+# The rooms that use OpenVDB (and OpenEXR, PNG for the files).
+set(VDBAKE_OPENVDB OpenVDB::openvdb TBB::tbb Imath::Imath)
+vdbake_room(scene
   src/scene/mesh_file.cpp
   src/scene/mesh_obj.cpp
   src/scene/mesh_ply.cpp
@@ -147,13 +155,44 @@ add_library(vdbake_vdb STATIC
   src/scene/nodes_mesh.cpp
   src/scene/scene_kinds.cpp
 )
-target_include_directories(vdbake_vdb PUBLIC src)
-target_compile_options(vdbake_vdb PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
-target_link_libraries(vdbake_vdb PUBLIC vdbake_core OpenVDB::openvdb TBB::tbb Imath::Imath
-  OpenEXR::OpenEXR OpenEXR::Iex PNG::PNG)
+target_link_libraries(vdbake_scene PUBLIC ${VDBAKE_OPENVDB})
+vdbake_room(bake
+  src/bake/culling.cpp
+  src/bake/cost_model.cpp
+  src/bake/probe_boxes.cpp
+  src/bake/region.cpp
+  src/bake/partition.cpp
+  src/bake/baker.cpp
+  src/bake/memory_estimate.cpp
+  src/bake/progress.cpp
+  src/bake/tradeoff.cpp
+  src/bake/target_error.cpp
+)
+target_link_libraries(vdbake_bake PUBLIC ${VDBAKE_OPENVDB})
+vdbake_room(io
+  src/io/atomic_file.cpp
+  src/io/checked_writer.cpp
+  src/io/checked_streambuf.cpp
+  src/io/fault_injection.cpp
+  src/io/output_set.cpp
+  src/io/temp_name.cpp
+  src/io/temp_registry.cpp
+  src/io/vdb_file.cpp
+  src/io/parallel_leaf_writer.cpp
+  src/io/slice.cpp
+  src/io/exr_writer.cpp
+  src/io/png_writer.cpp
+  src/io/bake_output.cpp
+  src/io/grid_compare.cpp
+  src/io/merge_parts.cpp
+  src/io/plot_svg.cpp
+  src/io/probe_cache.cpp
+)
+target_link_libraries(vdbake_io PUBLIC ${VDBAKE_OPENVDB} OpenEXR::OpenEXR OpenEXR::Iex PNG::PNG)
+target_compile_definitions(vdbake_io PRIVATE VDBAKE_VERSION_STRING="${PROJECT_VERSION}")
 
-add_executable(vdbake
-  src/cli/main.cpp
+# The subcommands (CLI11): only map arguments to the rooms below. main.cpp is the executable's.
+vdbake_room(cli
   src/cli/cmd_bake.cpp
   src/cli/bake_accuracy.cpp
   src/cli/cmd_list.cpp
@@ -173,15 +212,17 @@ add_executable(vdbake
   src/cli/recipe_input.cpp
   src/cli/bake_events.cpp
 )
+target_link_libraries(vdbake_cli PUBLIC CLI11::CLI11)
+target_compile_definitions(vdbake_cli PUBLIC VDBAKE_VERSION="${PROJECT_VERSION}")
+
+add_executable(vdbake src/cli/main.cpp)
 target_compile_options(vdbake PRIVATE ${VDBAKE_WARNINGS})
-target_compile_definitions(vdbake PRIVATE VDBAKE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vdbake PRIVATE vdbake_vdb CLI11::CLI11)
+target_link_libraries(vdbake PRIVATE vdbake_cli)
 if(NOT VDBAKE_SANITIZE)
   target_sources(vdbake PRIVATE src/cli/allocator.cpp)
   target_link_libraries(vdbake PRIVATE PkgConfig::jemalloc)
 endif()
 set_target_properties(vdbake PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_compile_definitions(vdbake_vdb PUBLIC VDBAKE_VERSION_STRING="${PROJECT_VERSION}")
 
 enable_testing()
 add_subdirectory(tests)

@@ -22,7 +22,7 @@ add_executable(core_tests
   hostile_input_test.cpp
 )
 target_compile_options(core_tests PRIVATE ${VDBAKE_WARNINGS})
-target_link_libraries(core_tests PRIVATE vdbake_core GTest::gtest_main)
+target_link_libraries(core_tests PRIVATE vdbake_recipe GTest::gtest_main)
 # Label unit-core: `-L unit` (a regex) still selects them, `-L core` selects them alone (CI's
 # sanitizer stage).
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit-core)
@@ -30,21 +30,21 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit-core
 # The expr language; its own binary because it counts allocations by replacing operator new.
 add_executable(expr_tests expr_test.cpp)
 target_compile_options(expr_tests PRIVATE ${VDBAKE_WARNINGS})
-target_link_libraries(expr_tests PRIVATE vdbake_core GTest::gtest_main)
+target_link_libraries(expr_tests PRIVATE vdbake_recipe GTest::gtest_main)
 gtest_discover_tests(expr_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit-core)
 
 # The bake, files and slices.
 add_executable(bake_tests bake_test.cpp extremes_test.cpp determinism_test.cpp write_layer_test.cpp limits_test.cpp
   partition_test.cpp parallel_leaf_writer_test.cpp)
 target_compile_options(bake_tests PRIVATE ${VDBAKE_WARNINGS})
-target_link_libraries(bake_tests PRIVATE vdbake_vdb GTest::gtest_main)
+target_link_libraries(bake_tests PRIVATE vdbake_io vdbake_scene GTest::gtest_main)
 target_compile_definitions(bake_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(bake_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # vdbake tradeoff: the measurement and plot, and the command end to end.
 add_executable(tradeoff_tests tradeoff_test.cpp)
 target_compile_options(tradeoff_tests PRIVATE ${VDBAKE_WARNINGS})
-target_link_libraries(tradeoff_tests PRIVATE vdbake_vdb GTest::gtest_main)
+target_link_libraries(tradeoff_tests PRIVATE vdbake_io vdbake_scene GTest::gtest_main)
 target_compile_definitions(tradeoff_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(tradeoff_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 add_test(NAME cli_tradeoff COMMAND ${CMAKE_SOURCE_DIR}/tests/tradeoff_cli.sh $<TARGET_FILE:vdbake>
@@ -76,6 +76,10 @@ add_test(NAME blender_render_marble COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_ma
   $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
 set_tests_properties(blender_render_marble PROPERTIES TIMEOUT 900 LABELS blender)
 
+# The rooms' includes follow src/layers.txt (scripts/check_layers): file:line of any that does not.
+add_test(NAME layers COMMAND ${CMAKE_SOURCE_DIR}/scripts/check_layers ${CMAKE_SOURCE_DIR}/src)
+set_tests_properties(layers PROPERTIES LABELS lint)
+
 # docs/nodes.md is generated from the registry; it must not go stale.
 add_test(NAME docs_nodes_current COMMAND sh -c
   "$<TARGET_FILE:vdbake> list --markdown | diff -u ${CMAKE_SOURCE_DIR}/docs/nodes.md -")
@@ -88,7 +92,7 @@ if(VDBAKE_BENCH)
   add_executable(bench_nodes bench/bench_nodes.cpp)
   target_compile_options(bench_nodes PRIVATE ${VDBAKE_WARNINGS})
   target_compile_definitions(bench_nodes PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  target_link_libraries(bench_nodes PRIVATE vdbake_vdb benchmark::benchmark)
+  target_link_libraries(bench_nodes PRIVATE vdbake_io vdbake_scene benchmark::benchmark)
 endif()
 
 # Fire through Blender: a two-frame flame sequence, blackbody emission, and a control.
@@ -105,7 +109,7 @@ set_tests_properties(golden_slices PROPERTIES TIMEOUT 120 LABELS cli)
 # The scene masks (level_set, mesh): readers, distance fields, bounds, errors, culled = dense.
 add_executable(scene_tests scene_test.cpp mesh_file_test.cpp)
 target_compile_options(scene_tests PRIVATE ${VDBAKE_WARNINGS})
-target_link_libraries(scene_tests PRIVATE vdbake_vdb GTest::gtest_main)
+target_link_libraries(scene_tests PRIVATE vdbake_io vdbake_scene GTest::gtest_main)
 target_compile_definitions(scene_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
@@ -135,7 +139,7 @@ set_tests_properties(blender_addon PROPERTIES TIMEOUT 600 LABELS blender)
 # bundled recipes at 64^3. Heavy: outside the sanitizer run.
 add_executable(target_error_tests target_error_test.cpp)
 target_compile_options(target_error_tests PRIVATE ${VDBAKE_WARNINGS})
-target_link_libraries(target_error_tests PRIVATE vdbake_vdb GTest::gtest_main)
+target_link_libraries(target_error_tests PRIVATE vdbake_io vdbake_scene GTest::gtest_main)
 target_compile_definitions(target_error_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(target_error_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS heavy TIMEOUT 900)
 add_test(NAME cli_target_error COMMAND ${CMAKE_SOURCE_DIR}/tests/target_error_cli.sh $<TARGET_FILE:vdbake>

@@ -516,5 +516,36 @@ field = "heat"
   EXPECT_EQ(std::count(mi.channels.begin(), mi.channels.end(), "Y"), 1);
 }
 
+// A bake of every grid of the grid-type table writes what the table says: value type, grid class
+// and vector type in OpenVDB's own names (so a misspelt name in the table, which OpenVDB would
+// read as "unknown", fails here), and slices with the type's channels.
+TEST_F(Bake, GridsAreWhatTheGridTypeTableSays) {
+  std::string text = "[domain]\nmin = [-1, -1, -1]\nmax = [1, 1, 1]\nresolution = 8\n[fields.c]\ntype = \"expr\"\n"
+                     "expr = \"0.5 + 0.25 * x\"\n";
+  for (const GridType& t : gridTypes()) {
+    text += "[grids." + t.name + "]\n";
+    text += t.kind == GridKind::kVector ? "fields = [\"c\", \"c\", \"c\"]\n" : "field = \"c\"\n";
+    if (t.kind == GridKind::kColor) text += "ramp = \"blackbody\"\n";
+  }
+  const Recipe r = parseRecipe(text, "all.toml", {});
+  const BakeResult res = bake(r, {});
+  ASSERT_EQ(res.grids.size(), gridTypes().size());
+  for (size_t i = 0; i < res.grids.size(); ++i) {
+    const openvdb::GridBase& g = *res.grids[i];
+    ASSERT_NE(findGridType(g.getName()), nullptr) << g.getName();
+    const GridType& t = *findGridType(g.getName());
+    SCOPED_TRACE(t.name);
+    EXPECT_EQ(g.valueType(), t.valueType);
+    EXPECT_EQ(openvdb::GridBase::gridClassToString(g.getGridClass()), t.gridClass.empty() ? "unknown" : t.gridClass);
+    EXPECT_EQ(openvdb::GridBase::vecTypeToString(g.getVectorType()), t.vectorType.empty() ? "invariant" : t.vectorType);
+    EXPECT_EQ(gridValueBytes(t.kind), t.valueType == "float" ? sizeof(float) : sizeof(openvdb::Vec3s));
+    const SliceImage img = sliceGrids({res.grids[i]}, domainIndexBox(r.domain), 2, 0.0);
+    std::vector<std::string> expected = t.previewChannels;
+    if (std::find(expected.begin(), expected.end(), "Y") == expected.end() && t.kind == GridKind::kScalar)
+      expected.push_back("Y");  // a float grid alone also shows as Y
+    EXPECT_EQ(img.channels, expected);
+  }
+}
+
 }  // namespace
 }  // namespace vdbake

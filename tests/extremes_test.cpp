@@ -19,6 +19,7 @@
 #include "field/registry.h"
 #include "noise/precision.h"
 #include "noise/worley.h"
+#include "util/limits.h"
 
 namespace vdbake {
 namespace {
@@ -396,11 +397,11 @@ TEST_F(Extremes, HugeWarpsAndLongTimesStayFiniteAndSharp) {
 }
 
 TEST_F(Extremes, TinyVoxelsAreSmoothAndMicronVoxelsAreRefused) {
-  // The smallest voxel OpenVDB's transform accepts (kMinVoxelSize), near the origin and near
+  // The smallest voxel OpenVDB's transform accepts (limits::kMinVoxelSize), near the origin and near
   // x = 1e4: 6e-5 lattice cells per voxel, many float ulps of the cell fraction, so neighbouring
   // voxels still differ.
   for (double x0 : {0.0, 1e4}) {
-    const double v = kMinVoxelSize, span = 32 * v;
+    const double v = limits::kMinVoxelSize, span = 32 * v;
     const std::string text = "[domain]\nmin = [" + number(x0) + ", 0.3, 0.6]\nmax = [" + number(x0 + span) + ", " +
                              number(0.3 + span) + ", " + number(0.6 + span) + "]\nvoxel_size = " + number(v) +
                              "\n[fields.n]\ntype = \"perlin\"\n[grids.density]\nfield = \"n\"\n";

@@ -1,7 +1,7 @@
 // Hostile input to the front end (issue #10): deep TOML, deep and long expressions, long field
 // chains, huge strings, special files and long names. Each ends in one located RecipeError (or
 // ExprError) with the limit in its message, or, within the limits, in a correct result, never in
-// a stack overflow or a giant allocation. The limits are in recipe/limits.h.
+// a stack overflow or a giant allocation. The limits are in util/limits.h.
 
 #include <gtest/gtest.h>
 
@@ -18,10 +18,10 @@
 
 #include "field/expr_node.h"
 #include "field/program.h"
-#include "recipe/limits.h"
 #include "recipe/recipe.h"
-#include "recipe/suggest.h"
 #include "recipe/toml_depth.h"
+#include "util/limits.h"
+#include "util/suggest.h"
 
 namespace {
 

@@ -4,12 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "recipe/recipe.h"
-#include "recipe/suggest.h"
+#include "util/suggest.h"
 
 namespace {
 
@@ -579,6 +580,35 @@ TEST(RecipeErrors, UnknownGridName) {
   // A vector grid takes three fields.
   expectErrorAt(kMinimalHead + "[fields.c]\ntype = \"constant\"\n[grids.velocity]\nfields = @@[\"c\", \"c\"]\n",
                 {"[grids.velocity] needs fields = ["});
+}
+
+// Every grid of the grid-type table parses with its kind, takes exactly its keys, and follows
+// its default mask: the parser decides nothing by a grid's name.
+TEST(GridTypes, TheParserFollowsTheTable) {
+  ASSERT_EQ(vdbake::gridNames().front(), vdbake::primaryGridName());
+  const std::string fields = "[fields.c]\ntype = \"constant\"\n";
+  for (const vdbake::GridType& t : vdbake::gridTypes()) {
+    SCOPED_TRACE(t.name);
+    const bool vector = t.kind == GridKind::kVector;
+    std::string body = vector ? "fields = [\"c\", \"c\", \"c\"]\n" : "field = \"c\"\n";
+    if (t.kind == GridKind::kColor) body += "ramp = \"blackbody\"\n";
+    const std::string density = "[grids.density]\nfield = \"c\"\n";
+    const std::string own = "[grids." + t.name + "]\n" + body;
+    const Recipe r = parseRecipe(kMinimalHead + fields + (t.name == "density" ? "" : density) + own, "r.toml", {});
+    auto named = [&](const std::string& name) {
+      return std::find_if(r.grids.begin(), r.grids.end(), [&](const vdbake::GridSpec& s) { return s.name == name; });
+    };
+    ASSERT_NE(named(t.name), r.grids.end());
+    const vdbake::GridSpec& g = *named(t.name);
+    EXPECT_EQ(g.kind, t.kind);
+    const int mask = t.defaultMask.empty() ? -1 : static_cast<int>(named(t.defaultMask) - r.grids.begin());
+    EXPECT_EQ(g.mask, mask) << "default mask " << t.defaultMask;
+    for (const char* key : {"field", "fields", "threshold", "ramp", "interpolation", "mask"}) {
+      const bool allowed = std::find(t.keys.begin(), t.keys.end(), key) != t.keys.end();
+      const std::string error = errorOf(kMinimalHead + fields + "[grids." + t.name + "]\n" + key + " = 1\n");
+      EXPECT_EQ(error.find("unknown key `" + std::string(key) + "`") == std::string::npos, allowed) << key << ": " << error;
+    }
+  }
 }
 
 TEST(RecipeErrors, BadMasks) {

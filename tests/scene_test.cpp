@@ -16,11 +16,11 @@
 #include "bake/baker.h"
 #include "recipe/hash.h"
 #include "recipe/recipe.h"
-#include "recipe/suggest.h"
 #include "scene/grid_range.h"
 #include "scene/mesh_sdf.h"
 #include "scene/scene_kinds.h"
 #include "scene/sdf_mask.h"
+#include "util/suggest.h"
 
 namespace vdbake::scene {
 namespace {

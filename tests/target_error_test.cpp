@@ -13,8 +13,8 @@
 #include "bake/baker.h"
 #include "bake/cost_model.h"
 #include "bake/probe_boxes.h"
-#include "bake/probe_cache.h"
 #include "bake/target_error.h"
+#include "io/probe_cache.h"
 
 namespace vdbake {
 namespace {

@@ -26,6 +26,19 @@ using LeafMask = FloatLeaf::NodeMaskType;
 using field::kBlockDim;
 using field::kBlockSize;
 
+// A block is a leaf: its buffer is written as it is (leaf order (i << 6) | (j << 3) | k, z
+// fastest), and culling's node sizes are the trees' (5, 4, 3) nodes, so tiles land on nodes.
+template <typename Tree>
+constexpr bool treeMatchesBlocks() {
+  using Leaf = typename Tree::LeafNodeType;
+  using Upper = typename Tree::RootNodeType::ChildNodeType;
+  using Middle = typename Upper::ChildNodeType;
+  return Tree::DEPTH == kCullLevels + 1 && Upper::DIM == kCullNodeVoxels[0] && Middle::DIM == kCullNodeVoxels[1] &&
+         Leaf::DIM == kCullNodeVoxels[2] && Leaf::DIM == kBlockDim && Leaf::SIZE == kBlockSize && Leaf::LOG2DIM == 3;
+}
+static_assert(treeMatchesBlocks<openvdb::FloatTree>(), "FloatTree's nodes must be the blocks and cull nodes of bake");
+static_assert(treeMatchesBlocks<openvdb::Vec3STree>(), "Vec3STree's nodes must be the blocks and cull nodes of bake");
+
 /// A leaf whose 512 values the caller then writes in full: OpenVDB's partial-create path
 /// allocates the buffer without first filling it (the fill was 2.5% of an fBm bake).
 template <typename Leaf>
@@ -296,7 +309,6 @@ class Baker {
         for (uint64_t i = 0; i < leaves; ++i)
           if (auto& leaf = slots.scalar[g * leaves + i]) tree.addLeaf(leaf.release());
         openvdb::tools::prune(tree);
-        fg->setGridClass(openvdb::GRID_FOG_VOLUME);
         fg->setSaveFloatAsHalf(options.half || mRecipe.half);
         grid = fg;
       } else {
@@ -308,10 +320,12 @@ class Baker {
           if (auto& leaf = slots.color[g * leaves + i]) tree.addLeaf(leaf.release());
         openvdb::tools::prune(tree);
         cg->setSaveFloatAsHalf(options.half || mRecipe.half);
-        // Velocities are displacements per second in world space: they move with the transform.
-        if (spec.kind == GridKind::kVector) cg->setVectorType(openvdb::VEC_CONTRAVARIANT_RELATIVE);
         grid = cg;
       }
+      // Class and vector type as the grid-type table says (recipe/grid_types.h); unset stays unset.
+      const GridType& type = *findGridType(spec.name);
+      if (!type.gridClass.empty()) grid->setGridClass(openvdb::GridBase::stringToGridClass(type.gridClass));
+      if (!type.vectorType.empty()) grid->setVectorType(openvdb::GridBase::stringToVecType(type.vectorType));
       grid->setName(spec.name);
       grid->setTransform(transform->copy());
       result.grids.push_back(grid);

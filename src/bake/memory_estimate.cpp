@@ -6,21 +6,27 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "field/block.h"
+
 namespace vdbake {
+
+double bakeBytesPerLeaf(const Recipe& recipe) {
+  double perLeaf = 0;
+  for (const auto& g : recipe.grids) {
+    const double valueBytes = static_cast<double>(gridValueBytes(g.kind));
+    // Values, the value mask, origin and buffer bookkeeping, and the assembly slot pointer.
+    perLeaf += static_cast<double>(field::kBlockSize) * valueBytes + 64.0 + 32.0 + 16.0;
+  }
+  return perLeaf;
+}
 
 uint64_t estimateBakeBytes(const Recipe& recipe) { return estimateBakeBytes(recipe, VoxelRange::whole(recipe.domain)); }
 
 uint64_t estimateBakeBytes(const Recipe& recipe, const VoxelRange& range) {
   double leaves = 1;  // leaves meeting the range (leaves are aligned to the domain's origin)
   for (int a = 0; a < 3; ++a)
-    leaves *= range.hi[a] < range.lo[a] ? 0.0 : static_cast<double>(range.hi[a] / 8 - range.lo[a] / 8 + 1);
-  double perLeaf = 0;
-  for (const auto& g : recipe.grids) {
-    const double valueBytes = g.kind == GridKind::kScalar ? 4.0 : 12.0;
-    // Values, the value mask, origin and buffer bookkeeping, and the assembly slot pointer.
-    perLeaf += 512.0 * valueBytes + 64.0 + 32.0 + 16.0;
-  }
-  const double bytes = leaves * perLeaf;
+    leaves *= range.hi[a] < range.lo[a] ? 0.0 : static_cast<double>(range.hi[a] / field::kBlockDim - range.lo[a] / field::kBlockDim + 1);
+  const double bytes = leaves * bakeBytesPerLeaf(recipe);
   return bytes >= 1.8e19 ? UINT64_MAX : static_cast<uint64_t>(bytes);
 }
 

@@ -15,6 +15,9 @@ uint64_t estimateBakeBytes(const Recipe& recipe);
 /// The same for the voxels of `range` only (a --region bake, a farm part).
 uint64_t estimateBakeBytes(const Recipe& recipe, const VoxelRange& range);
 
+/// Bytes of one leaf of every grid of `recipe` in the bake: values, masks, bookkeeping, slots.
+double bakeBytesPerLeaf(const Recipe& recipe);
+
 /// Default limit: 80% of physical memory.
 uint64_t defaultMemoryLimit();
 

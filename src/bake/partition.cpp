@@ -68,7 +68,7 @@ std::optional<Partition> partitionDomain(const Domain& d, int count, std::string
   }
   // Coarser alignment keeps VDB nodes (and the tiles culling makes of them) whole inside one
   // part; the 1.25 slack trades a little balance for that. Octree boxes (64..16) in between.
-  constexpr int64_t kAlignments[] = {4096, 128, 64, 32, 16, 8};
+  constexpr int64_t kAlignments[] = {kCullNodeVoxels[0], kCullNodeVoxels[1], 64, 32, 16, kCullNodeVoxels[2]};
   const double share = static_cast<double>(d.voxelCount()) / count;
   std::optional<Candidate> chosen;
   int64_t alignment = 8;

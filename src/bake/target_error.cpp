@@ -11,8 +11,7 @@
 
 #include "bake/baker.h"
 #include "bake/cost_model.h"
-#include "bake/probe_cache.h"
-#include "recipe/toml_util.h"
+#include "util/number_text.h"
 
 namespace vdbake {
 namespace {
@@ -146,8 +145,7 @@ std::vector<ErrorTarget> parseErrorTargets(const std::string& text) {
     if (const size_t eq = item.find('='); eq != std::string::npos) {
       t.grid = item.substr(0, eq);
       number = item.substr(eq + 1);
-      if (std::find(gridNames().begin(), gridNames().end(), t.grid) == gridNames().end())
-        throw std::invalid_argument("`" + t.grid + "` is not a grid name (density, color, temperature, flame, velocity, gradient)");
+      if (!findGridType(t.grid)) throw std::invalid_argument("`" + t.grid + "` is not a grid name (" + gridNameList() + ")");
     } else if (!out.empty() || end != text.size()) {
       throw std::invalid_argument("expected E or grid=E,grid=E,... (`" + item + "` names no grid)");
     }
@@ -275,25 +273,12 @@ TargetChoice chooseCandidate(const Recipe& recipe, const ProbeFigures& figures, 
                     reachable + ", probe estimate x safety margin " + fmt(kSafetyMargin));
 }
 
-TargetResolution resolveTargetError(const Recipe& recipe, const std::vector<int64_t>& frames,
-                                    const std::vector<ErrorTarget>& targets, const ResolveOptions& options) {
-  TargetResolution r;
-  r.targets = targets;
-  for (const auto& t : targets) {  // before probing: a misspelt grid should not cost a probe
+void checkTargetGrids(const Recipe& recipe, const std::vector<ErrorTarget>& targets) {
+  for (const auto& t : targets) {
     bool found = false;
     for (const auto& g : recipe.grids) found = found || g.name == t.grid;
     if (!found) throw RecipeError("--target-error " + formatTargets(targets) + ": " + recipe.path + " has no " + t.grid + " grid");
   }
-  const std::string key = probeCacheKey(recipe, probeFrames(frames), formatTargets(targets));
-  const std::string sidecar = options.cacheDir.empty() ? std::string() : probeCachePath(recipe, options.cacheDir);
-  if (!sidecar.empty() && readProbeCache(sidecar, key, recipe, &r.figures)) {
-    r.figures.fromCache = true;
-  } else {
-    r.figures = measureProbes(recipe, frames, options.threads);
-    if (!sidecar.empty() && options.writeCache) writeProbeCache(sidecar, key, r.figures);
-  }
-  r.choice = chooseCandidate(recipe, r.figures, targets);
-  return r;
 }
 
 std::string formatTargets(const std::vector<ErrorTarget>& targets) {

@@ -19,11 +19,11 @@ namespace vdbake {
 /// One grid's allowed RMSE over the whole domain against the reference, inactive voxels = 0
 /// (the convention of `vdbake tradeoff`); vector and color grids: their largest component RMSE.
 struct ErrorTarget {
-  std::string grid = "density";
+  std::string grid = primaryGridName();
   double rmse = 0;
 };
 
-/// "E" (the density grid) or "grid=E,grid=E,...". Throws std::invalid_argument with a one-line
+/// "E" (the primary grid, density) or "grid=E,grid=E,...". Throws std::invalid_argument with a one-line
 /// message (no flag name: the caller adds its own) on anything else or E <= 0.
 std::vector<ErrorTarget> parseErrorTargets(const std::string& text);
 
@@ -99,18 +99,10 @@ struct TargetResolution {
   TargetChoice choice;
 };
 
-struct ResolveOptions {
-  int threads = 0;
-  /// Where the sidecar of probe results lives (`NAME.probe` inside); empty: none.
-  std::string cacheDir;
-  bool writeCache = true;  ///< false: read the sidecar only (a dry run writes nothing)
-};
-
-/// Resolves `targets` for the frames `frames` of `recipe` to one Quality: reads the sidecar
-/// when it holds this recipe hash (overrides included), these frames and targets, else probes
-/// and writes it. Throws as chooseCandidate.
-TargetResolution resolveTargetError(const Recipe& recipe, const std::vector<int64_t>& frames,
-                                    const std::vector<ErrorTarget>& targets, const ResolveOptions& options);
+/// Throws RecipeError when a target names a grid the recipe does not have: checked before
+/// probing, so a misspelt grid does not cost a probe. (The resolution with its sidecar,
+/// resolveTargetError, is io/probe_cache.h: the sidecar is written through the io layer.)
+void checkTargetGrids(const Recipe& recipe, const std::vector<ErrorTarget>& targets);
 
 /// Text of the targets, for bake keys and messages: "density=0.001,temperature=0.01".
 std::string formatTargets(const std::vector<ErrorTarget>& targets);

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "cli/commands.h"
+#include "io/probe_cache.h"
 
 namespace vdbake::cli {
 
@@ -32,7 +33,7 @@ BakeAccuracy resolveBakeAccuracy(const Recipe& recipe, const std::vector<int64_t
                        " both choose the sampling; drop one (--target-error picks supersampling and band limit itself)");
   } else if (recipe.targetError > 0) {
     source = recipe.targetErrorLocation + ": [quality] target_error";
-    targets = {ErrorTarget{"density", recipe.targetError}};
+    targets = {ErrorTarget{primaryGridName(), recipe.targetError}};
   } else {
     return out;
   }

@@ -10,15 +10,15 @@
 
 #include "bake/baker.h"
 #include "bake/memory_estimate.h"
-#include "bake/memory_estimate.h"
 #include "bake/progress.h"
-#include "cli/bake_events.h"
-#include "cli/bake_accuracy.h"
 #include "bake/region.h"
+#include "cli/bake_accuracy.h"
+#include "cli/bake_events.h"
 #include "cli/bake_parts.h"
 #include "cli/commands.h"
 #include "cli/frames.h"
 #include "cli/recipe_input.h"
+#include "field/block.h"
 #include "io/atomic_file.h"
 #include "io/bake_output.h"
 #include "io/temp_name.h"
@@ -95,16 +95,16 @@ void printCullStats(std::FILE* out, const CullStats& c) {
 
 /// --dry-run: what the bounds alone say, counted without listing leaves (any domain size).
 void printDryRun(std::FILE* out, const Recipe& recipe, const VoxelRange& range, const LeafCount& count, bool half) {
-  const double leafVoxels = 512.0;
+  const double leafVoxels = static_cast<double>(field::kBlockSize);
   double rangeVoxels = 1;
   for (int a = 0; a < 3; ++a) rangeVoxels *= static_cast<double>(range.hi[a] - range.lo[a] + 1);
   const double activeBound = std::min(count.leavesKept * leafVoxels + count.tileVoxels, rangeVoxels);
-  double memory = 0, file = 0;
+  double file = 0;
   for (const auto& g : recipe.grids) {
-    const double bytes = g.kind == GridKind::kScalar ? 4.0 : 12.0;
-    memory += count.leavesKept * (leafVoxels * bytes + 112.0);
+    const double bytes = static_cast<double>(gridValueBytes(g.kind));
     file += activeBound * bytes * (half ? 0.5 : 1.0);
   }
+  const double memory = count.leavesKept * bakeBytesPerLeaf(recipe);
   std::fprintf(out, "dry run of %s: %lld x %lld x %lld voxels (%.4g); the bounds leave %s %.17g of %.17g leaves\n",
               recipe.name.c_str(), static_cast<long long>(range.hi[0] - range.lo[0] + 1),
               static_cast<long long>(range.hi[1] - range.lo[1] + 1), static_cast<long long>(range.hi[2] - range.lo[2] + 1),

@@ -15,6 +15,7 @@
 #include "io/vdb_file.h"
 #include "recipe/recipe.h"
 #include "scene/mesh_sdf.h"
+#include "util/limits.h"
 
 namespace vdbake::cli {
 namespace {
@@ -48,7 +49,7 @@ double numberOption(const char* flag, const std::string& text, double lo, double
 
 int runLevelSet(const LevelSetArgs& a) {
   scene::MeshSdfOptions o;
-  o.voxelSize = numberOption("--voxel-size", a.voxelSize, kMinVoxelSize, 1e15, " (OpenVDB transforms need it)");
+  o.voxelSize = numberOption("--voxel-size", a.voxelSize, limits::kMinVoxelSize, 1e15, " (OpenVDB transforms need it)");
   o.halfWidth = a.halfWidth;
   o.scale = numberOption("--scale", a.scale, 1e-12, 1e15, "");
   openvdb::FloatGrid::Ptr grid;

@@ -1,4 +1,5 @@
-// vdbake list: every node kind with its parameters, read from the registry.
+// vdbake list: every node kind with its parameters, read from the registry, and every grid a
+// recipe may bake, read from the grid-type table.
 
 #include <cstdio>
 #include <string>
@@ -6,7 +7,8 @@
 #include "cli/commands.h"
 #include "field/param_json.h"
 #include "field/registry.h"
-#include "recipe/toml_util.h"
+#include "recipe/grid_types.h"
+#include "util/number_text.h"
 
 namespace vdbake::cli {
 namespace {
@@ -44,7 +46,37 @@ std::string rangeText(const field::ParamSpec& p) {
   }
 }
 
-/// Every kind with its declarations, for programs (the Blender add-on's property types).
+std::string joined(const std::vector<std::string>& words, const char* separator) {
+  std::string s;
+  for (const auto& w : words) s += (s.empty() ? "" : separator) + w;
+  return s;
+}
+
+std::string orNone(const std::string& s) { return s.empty() ? "-" : s; }
+
+/// The grid-type table as Markdown (docs/nodes.md) or aligned text.
+void printGridTypes(bool markdown) {
+  if (markdown)
+    std::printf("## Grids\n\nEvery `[grids.NAME]` table, from the grid-type table (`src/recipe/grid_types.h`). Without a "
+                "threshold or mask of its own, a grid shares the active voxels of its default mask when the recipe has "
+                "that grid.\n\n| grid | value | class | vector type | keys | default mask | preview channels | meaning |\n"
+                "|---|---|---|---|---|---|---|---|\n");
+  else
+    std::printf("grids\n");
+  for (const GridType& t : gridTypes()) {
+    if (markdown)
+      std::printf("| `%s` | %s | %s | %s | %s | %s | %s | %s |\n", t.name.c_str(), t.valueType.c_str(),
+                  orNone(t.gridClass).c_str(), orNone(t.vectorType).c_str(), joined(t.keys, ", ").c_str(),
+                  orNone(t.defaultMask).c_str(), joined(t.previewChannels, " ").c_str(), t.doc.c_str());
+    else
+      std::printf("  %-12s %-6s %-11s keys %-45s mask %-8s preview %-12s %s\n", t.name.c_str(), t.valueType.c_str(),
+                  orNone(t.gridClass).c_str(), joined(t.keys, ", ").c_str(), orNone(t.defaultMask).c_str(),
+                  joined(t.previewChannels, " ").c_str(), t.doc.c_str());
+  }
+}
+
+/// Every kind with its declarations and every grid type, for programs (the Blender add-on's
+/// property types).
 std::string listJson() {
   json::Writer w;
   w.beginObject().key("kinds").beginArray();
@@ -58,6 +90,15 @@ std::string listJson() {
     }
     w.end().end();
   }
+  w.end().key("grids").beginArray();
+  for (const GridType& t : gridTypes()) {
+    w.beginObject().key("name").value(t.name).key("kind").value(gridKindName(t.kind)).key("value_type").value(t.valueType);
+    w.key("grid_class").value(t.gridClass).key("vector_type").value(t.vectorType).key("keys").beginArray();
+    for (const auto& k : t.keys) w.value(k);
+    w.end().key("default_mask").value(t.defaultMask).key("preview_channels").beginArray();
+    for (const auto& c : t.previewChannels) w.value(c);
+    w.end().key("doc").value(t.doc).end();
+  }
   w.end().end();
   return w.str();
 }
@@ -65,7 +106,7 @@ std::string listJson() {
 }  // namespace
 
 Command addListCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("list", "List every node kind with its parameters");
+  auto* cmd = app.add_subcommand("list", "List every node kind with its parameters, and every grid");
   auto markdown = std::make_shared<bool>(false);
   auto asJson = std::make_shared<bool>(false);
   cmd->add_flag("--markdown", *markdown, "Print the list as Markdown (the README's reference)");
@@ -94,6 +135,7 @@ Command addListCommand(CLI::App& app) {
         std::printf("\n");
       }
     }
+    printGridTypes(*markdown);
     return kExitOk;
   }};
 }

@@ -12,7 +12,7 @@
 #include "io/image_writers.h"
 #include "io/output_set.h"
 #include "io/slice.h"
-#include "recipe/suggest.h"
+#include "util/suggest.h"
 
 namespace vdbake::cli {
 namespace {

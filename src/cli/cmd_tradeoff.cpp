@@ -110,10 +110,10 @@ int runTradeoff(const TradeoffArgs& args) {
   const TradeoffReport report = measureTradeoff(recipe, settings, options);
   if (report.rows.empty()) throw UsageError(recipe.path + " has no float grid to measure");
 
-  // The plotted grid: density if there is one, else the first float grid.
+  // The plotted grid: the primary one (density) if there is one, else the first float grid.
   std::string plotGrid = report.rows.front().grid;
   for (const auto& r : report.rows)
-    if (r.grid == "density") plotGrid = "density";
+    if (r.grid == primaryGridName()) plotGrid = r.grid;
 
   std::printf("%llu voxels compared per grid (inactive = 0); peak for PSNR = max |reference|\n",
               static_cast<unsigned long long>(report.voxels));

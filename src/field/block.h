@@ -3,12 +3,14 @@
 
 #include <cstddef>
 
+#include "noise/block_size.h"
 #include "noise/precision.h"
 
 namespace vdbake::field {
 
-constexpr int kBlockDim = 8;
-constexpr size_t kBlockSize = 512;  // kBlockDim^3
+// One batch is one leaf (noise/block_size.h owns the numbers; bake checks them against OpenVDB).
+constexpr int kBlockDim = noise::kBlockDim;
+constexpr size_t kBlockSize = noise::kBlockSize;
 
 /// World positions of one block in VDB leaf order: index = (i << 6) | (j << 3) | k for the
 /// voxel at (i, j, k) inside the leaf, so z varies fastest. Positions stay double so textures

@@ -3,8 +3,8 @@
 #include <string>
 
 #include "field/expr_lexer.h"
-#include "recipe/limits.h"
-#include "recipe/suggest.h"
+#include "util/limits.h"
+#include "util/suggest.h"
 
 namespace vdbake::field {
 

@@ -11,7 +11,7 @@
 #include "field/param_groups.h"
 #include "field/program.h"
 #include "field/registry.h"
-#include "recipe/suggest.h"
+#include "util/suggest.h"
 
 namespace vdbake::field {
 namespace {

@@ -9,7 +9,7 @@
 #include "io/slice.h"
 #include "io/vdb_file.h"
 #include "recipe/hash.h"
-#include "recipe/toml_util.h"
+#include "util/number_text.h"
 
 namespace vdbake {
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "recipe/grid_types.h"
+
 namespace vdbake {
 namespace {
 
@@ -30,6 +32,16 @@ void sampleGrid(const GridT& grid, const openvdb::CoordBBox& box, int axis, int 
   }
 }
 
+/// The EXR channels of `grid`: its type's (recipe/grid_types.h); a grid the table lacks, or
+/// whose value type differs (a .vdb written elsewhere, `vdbake slice`), keeps its own name, or
+/// R G B when it holds vec3s.
+std::vector<std::string> channelsOf(const openvdb::GridBase& grid) {
+  const GridType* type = findGridType(grid.getName());
+  if (type && type->valueType == grid.valueType()) return type->previewChannels;
+  if (grid.isType<openvdb::Vec3SGrid>()) return {"R", "G", "B"};
+  return {grid.getName()};
+}
+
 uint8_t toSrgb8(float linear) {
   const float c = std::clamp(linear, 0.0f, 1.0f);
   const float s = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
@@ -52,12 +64,12 @@ SliceImage sliceGrids(const openvdb::GridPtrVec& grids, const openvdb::CoordBBox
   const size_t pixels = static_cast<size_t>(img.width) * static_cast<size_t>(img.height);
   for (const auto& base : grids) {
     if (auto fg = openvdb::gridConstPtrCast<openvdb::FloatGrid>(base)) {
-      img.channels.push_back(fg->getName() == "density" ? "Y" : fg->getName());
+      img.channels.push_back(channelsOf(*fg).front());
       img.data.emplace_back(pixels);
       auto& out = img.data.back();
       sampleGrid(*fg, box, axis, index, [&](size_t i, float v) { out[i] = v; });
     } else if (auto cg = openvdb::gridConstPtrCast<openvdb::Vec3SGrid>(base)) {
-      for (const char* ch : {"R", "G", "B"}) {
+      for (const std::string& ch : channelsOf(*cg)) {
         img.channels.push_back(ch);
         img.data.emplace_back(pixels);
       }
@@ -98,9 +110,11 @@ std::vector<uint8_t> tonemap(const SliceImage& image) {
     }
     return rgb;
   }
-  // Fire: emission through a black-red-yellow-white palette (v, v^2, v^4), so flame slices
-  // read as flames rather than as grey smoke.
-  if (const std::vector<float>* f = find("flame")) {
+  // Fire (the grid types whose look it is: flame): emission through a black-red-yellow-white
+  // palette (v, v^2, v^4), so flame slices read as flames rather than as grey smoke.
+  for (const GridType& type : gridTypes()) {
+    const std::vector<float>* f = type.look == PreviewLook::kFire ? find(type.previewChannels.front()) : nullptr;
+    if (!f) continue;
     for (size_t i = 0; i < pixels; ++i) {
       const float v = std::clamp((*f)[i], 0.0f, 1.0f);
       rgb[3 * i] = toSrgb8(v);

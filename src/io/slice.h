@@ -18,14 +18,14 @@ struct SliceImage {
 
 /// Samples `grids` on the voxel plane nearest to world coordinate `at` along `axis` (0, 1, 2),
 /// over the index box [lo, hi] (inclusive). Image right = the next axis after `axis` in x, y, z
-/// order except that z, when in the plane, always points up. density (and other float grids)
-/// become "Y" (or the grid's name), color becomes "R", "G", "B". Without density, the first
-/// other float grid (flame, temperature) is also written as "Y", so viewers that show only Y or
-/// RGB (Blender's Image Editor) show it.
+/// order except that z, when in the plane, always points up. Each grid becomes its type's preview
+/// channels (recipe/grid_types.h: density "Y", color "R" "G" "B", flame "flame", ...). Without
+/// a "Y", the first other float channel (flame, temperature) is also written as "Y", so viewers
+/// that show only Y or RGB (Blender's Image Editor) show it.
 SliceImage sliceGrids(const openvdb::GridPtrVec& grids, const openvdb::CoordBBox& box, int axis, double at);
 
-/// 8-bit sRGB look at a slice: the color grid where present, else the flame grid through a fire
-/// palette, else density normalised by its maximum.
+/// 8-bit sRGB look at a slice: R G B where present, else a grid whose type's look is fire
+/// (flame) through a fire palette, else Y (density) normalised by its maximum.
 std::vector<uint8_t> tonemap(const SliceImage& image);
 
 }  // namespace vdbake

@@ -5,8 +5,8 @@
 
 #include "io/atomic_file.h"
 #include "io/checked_streambuf.h"
-#include "io/vdb_check.h"
 #include "io/parallel_leaf_writer.h"
+#include "util/vdb_check.h"
 
 namespace vdbake {
 namespace {

@@ -5,12 +5,13 @@
 #include <algorithm>
 #include <cstddef>
 
+#include "noise/block_size.h"
 #include "noise/noise.h"
 
 namespace vdbake::noise::detail {
 
 /// Points per SIMD call: one 8x8x8 leaf. The stages keep their scratch on the stack.
-constexpr size_t kChunk = 512;
+constexpr size_t kChunk = kBlockSize;
 /// Widest float vector (AVX-512): every target's lane count divides it, so chunks padded to a
 /// multiple of it need no scalar remainder loop.
 constexpr size_t kPad = 16;

@@ -20,6 +20,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "noise/block_size.h"
+
 namespace vdbake::noise {
 
 enum class Basis : uint8_t {
@@ -131,7 +133,7 @@ void evaluate(Basis basis, const double* x, const double* y, const double* z, si
 /// 512 points in leaf order, index (i << 6) | (j << 3) | k at (axis[0][i], axis[1][j], axis[2][k]):
 /// how a bake samples the voxel centres of one 8x8x8 leaf.
 struct LeafGrid {
-  double axis[3][8];
+  double axis[3][kBlockDim];
 };
 
 /// True, filling *grid, when the 512 points (x[i], y[i], z[i]) form a leaf grid bit for bit.

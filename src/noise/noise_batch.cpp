@@ -12,6 +12,9 @@
 
 namespace vdbake::noise {
 
+// The leaf order (i << 6) | (j << 3) | k below and in grid_simd.cpp is written for 8^3 blocks.
+static_assert(kBlockDim == 8 && kBlockSize == 512, "leaf-grid code assumes 8x8x8 blocks");
+
 bool findLeafGrid(const double* x, const double* y, const double* z, LeafGrid* grid) {
   // Bit patterns compared by xor and or-reduced without early exit, so it vectorises (a chain
   // of bool == did not). -0.0 against 0.0 counts as different (the general path then runs,

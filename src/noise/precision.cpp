@@ -6,11 +6,13 @@
 
 #include <algorithm>
 
+#include "noise/block_size.h"
+
 namespace vdbake::noise {
 namespace {
 
 /// Points per float scratch chunk: one leaf, so a block is one kernel call as before.
-constexpr size_t kChunk = 512;
+constexpr size_t kChunk = kBlockSize;
 
 /// The float path of every entry point: kernel(i, m, raw) writes the float results of points
 /// [i, i + m) into raw[0..Outputs), which are widened into out[k] + i.

@@ -121,7 +121,7 @@ bool parseWorleyOutput(std::string_view name, WorleyOutput* output);
 namespace detail {
 
 /// Number of points the SIMD stage handles per call (one leaf).
-constexpr size_t kWorleyChunk = 512;
+constexpr size_t kWorleyChunk = kBlockSize;
 
 /// SIMD stage (worley_simd.cpp): evaluates n <= kWorleyChunk points (n a multiple of 16) with the
 /// 3x3x3 search for the euclidean, manhattan and chebyshev metrics, writing out[i], and sets

@@ -1,7 +1,7 @@
 #include "recipe/overrides.h"
 
 #include "recipe/recipe.h"
-#include "recipe/suggest.h"
+#include "util/suggest.h"
 
 namespace vdbake {
 namespace {

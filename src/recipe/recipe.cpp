@@ -15,13 +15,14 @@
 #include "field/param_builders.h"
 #include "field/registry.h"
 #include "recipe/hash.h"
-#include "recipe/limits.h"
 #include "recipe/overrides.h"
 #include "recipe/string_location.h"
-#include "recipe/suggest.h"
 #include "recipe/toml_depth.h"
 #include "recipe/toml_util.h"
 #include "util/input_file.h"
+#include "util/limits.h"
+#include "util/number_text.h"
+#include "util/suggest.h"
 
 namespace vdbake {
 namespace {
@@ -170,9 +171,9 @@ class RecipeBuilder {
       d.dims[a] = std::max<int64_t>(1, static_cast<int64_t>(whole));
       d.max[a] = d.min[a] + static_cast<double>(d.dims[a]) * d.voxelSize;
     }
-    if (d.voxelSize < kMinVoxelSize)
+    if (d.voxelSize < limits::kMinVoxelSize)
       mRead.fail(sizeNode, "the voxel size is " + formatNumber(d.voxelSize) + "; OpenVDB transforms need at least " +
-                               formatNumber(kMinVoxelSize) + " (a voxel volume of 3e-15): bake in larger units " +
+                               formatNumber(limits::kMinVoxelSize) + " (a voxel volume of 3e-15): bake in larger units " +
                                "(e.g. millimetres) and scale the volume where it is used");
   }
 
@@ -242,23 +243,14 @@ class RecipeBuilder {
   void readGrids(const toml::table& grids, const std::vector<std::string>& names) {
     for (const auto& [key, value] : grids) {
       const std::string name(key.str());
-      if (std::find(gridNames().begin(), gridNames().end(), name) == gridNames().end())
-        mRead.fail(key, "unknown grid `" + name + "`; grids are density, color, temperature, flame, velocity, gradient" +
-                            didYouMean(name, gridNames()));
+      const GridType* type = findGridType(name);
+      if (!type) mRead.fail(key, "unknown grid `" + name + "`; grids are " + gridNameList() + didYouMean(name, gridNames()));
       const auto& t = mRead.table(value, "grids." + name);
       GridSpec g;
       g.name = name;
-      g.kind = name == "color" ? GridKind::kColor
-               : name == "velocity" || name == "gradient" ? GridKind::kVector
-                                                         : GridKind::kScalar;
+      g.kind = type->kind;
       const std::string ctx = "[grids." + name + "]";
-      if (g.kind == GridKind::kColor) {
-        mRead.checkKeys(t, {"field", "ramp", "interpolation", "mask", "threshold"}, ctx);
-      } else if (g.kind == GridKind::kVector) {
-        mRead.checkKeys(t, {"fields", "mask"}, ctx);
-      } else {
-        mRead.checkKeys(t, {"field", "threshold", "mask"}, ctx);
-      }
+      mRead.checkKeys(t, type->keys, ctx);
       if (g.kind == GridKind::kVector) {
         const auto* f = t.get("fields");
         const auto* arr = f ? f->as_array() : nullptr;
@@ -283,8 +275,8 @@ class RecipeBuilder {
     resolveMasks();
   }
 
-  /// A grid's `mask` names a scalar grid whose active voxels it shares. Without one, non-density
-  /// grids without a threshold follow `density` when the recipe has it.
+  /// A grid's `mask` names a scalar grid whose active voxels it shares. Without one, a grid
+  /// without a threshold follows its type's default mask (density) when the recipe has it.
   void resolveMasks() {
     auto indexOf = [&](const std::string& n) {
       for (size_t i = 0; i < mRecipe.grids.size(); ++i)
@@ -300,8 +292,8 @@ class RecipeBuilder {
           mRead.fail(*m, "grids." + g.name + ".mask must name another scalar grid of this recipe");
         if (mMaskNodes[j]) mRead.fail(*m, "grids." + target + " has a mask itself; masks do not chain");
         g.mask = j;
-      } else if (g.name != "density" && !g.hasThreshold) {
-        const int j = indexOf("density");
+      } else if (const std::string& follows = findGridType(g.name)->defaultMask; !follows.empty() && !g.hasThreshold) {
+        const int j = indexOf(follows);
         if (j >= 0 && !mMaskNodes[j]) g.mask = j;
       }
     }
@@ -481,11 +473,6 @@ bool qualityPreset(const std::string& name, Quality* q) {
 
 const std::vector<std::string>& qualityPresetNames() {
   static const std::vector<std::string> names = {"draft", "preview", "final", "reference"};
-  return names;
-}
-
-const std::vector<std::string>& gridNames() {
-  static const std::vector<std::string> names = {"density", "color", "temperature", "flame", "velocity", "gradient"};
   return names;
 }
 

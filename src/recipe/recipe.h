@@ -10,6 +10,7 @@
 #include "field/color_ramp.h"
 #include "field/program.h"
 #include "noise/precision.h"
+#include "recipe/grid_types.h"
 
 namespace vdbake {
 
@@ -31,11 +32,9 @@ struct Domain {
   }
 };
 
-enum class GridKind { kScalar, kColor, kVector };
-
 struct GridSpec {
-  std::string name;  ///< density, color, temperature, flame (scalar/color); velocity, gradient (vector)
-  GridKind kind = GridKind::kScalar;
+  std::string name;  ///< one of gridTypes() (recipe/grid_types.h)
+  GridKind kind = GridKind::kScalar;  ///< its type's
   int field = -1;    ///< program index of the field it samples (vector grids: the x component)
   int vector[3] = {-1, -1, -1};  ///< vector grids: the fields of the x, y, z components
   bool hasThreshold = false;
@@ -62,12 +61,6 @@ struct Animation {
   double timeOf(int64_t frame) const { return static_cast<double>(frame) / fps; }
   double period() const { return static_cast<double>(last - first + 1) / fps; }
 };
-
-/// Smallest voxel size a recipe may ask for. OpenVDB's linear transforms refuse a voxel volume
-/// below 3e-15 (3 x its double tolerance, math/Maps.h), i.e. voxels under 1.4422e-5 world units,
-/// and would throw only when the grids are assembled, after the whole bake; refusing at the
-/// recipe boundary says so before anything is evaluated. 1.5e-5 leaves room for rounding.
-constexpr double kMinVoxelSize = 1.5e-5;
 
 /// The speed/accuracy levers of a bake, usually through a preset.
 struct Quality {
@@ -131,8 +124,5 @@ struct RecipeInput {
 std::string readRecipeText(const RecipeInput& input);
 /// Loads and parses the recipe of `input`.
 Recipe loadRecipe(const RecipeInput& input, const std::vector<std::string>& overrides);
-
-/// Grid names a recipe may ask for.
-const std::vector<std::string>& gridNames();
 
 }  // namespace vdbake

@@ -5,8 +5,8 @@
 #include <toml++/toml.h>
 
 #include "recipe/recipe.h"
-#include "recipe/suggest.h"
 #include "util/json.h"
+#include "util/suggest.h"
 
 namespace vdbake {
 namespace {

@@ -114,7 +114,7 @@ void writeGrids(json::Writer& w, const Recipe& recipe, const toml::table& root) 
   for (const auto& g : recipe.grids) {
     const auto& t = *grids.get(g.name)->as_table();
     w.beginObject().key("name").value(g.name);
-    w.key("kind").value(g.kind == GridKind::kScalar ? "scalar" : g.kind == GridKind::kColor ? "color" : "vector");
+    w.key("kind").value(gridKindName(g.kind));
     w.key("field").value(recipe.program->name(g.field));
     if (g.kind != GridKind::kVector) {
       w.key("threshold");

@@ -1,11 +1,11 @@
 #include "recipe/toml_util.h"
 
 #include <cmath>
-#include <cstdio>
 
-#include "recipe/limits.h"
 #include "recipe/recipe.h"
-#include "recipe/suggest.h"
+#include "util/limits.h"
+#include "util/number_text.h"
+#include "util/suggest.h"
 
 namespace vdbake {
 
@@ -39,12 +39,6 @@ std::string describeType(const toml::node& node) {
     case toml::node_type::boolean: return "a boolean";
     default: return "a date/time";
   }
-}
-
-std::string formatNumber(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
 }
 
 void TomlReader::fail(const toml::node& node, const std::string& message) const {

@@ -57,7 +57,5 @@ class TomlReader {
 
 /// Type name of a node as a user would say it ("a string", "an array").
 std::string describeType(const toml::node& node);
-/// Formats a double compactly for messages.
-std::string formatNumber(double v);
 
 }  // namespace vdbake

@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 #include <utility>
 
 #include <openvdb/tools/MeshToVolume.h>
 
-#include "recipe/recipe.h"
+#include "util/limits.h"
+#include "util/number_text.h"
 
 namespace vdbake::scene {
 namespace {
@@ -17,12 +17,6 @@ namespace {
 /// Positions beyond this (index units) are refused: OpenVDB coordinates are 32-bit and the band
 /// and its dilation must fit around them.
 constexpr double kMaxIndex = 1 << 30;
-
-std::string shortNumber(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
 
 }  // namespace
 
@@ -60,9 +54,9 @@ double bandVoxelBound(const std::vector<openvdb::Vec3d>& p, const std::vector<op
 }
 
 openvdb::FloatGrid::Ptr meshToSdf(const Mesh& mesh, const MeshSdfOptions& o) {
-  if (!(o.voxelSize >= kMinVoxelSize))
-    throw MeshError("the voxel size is " + shortNumber(o.voxelSize) + "; OpenVDB transforms need at least " +
-                    shortNumber(kMinVoxelSize));
+  if (!(o.voxelSize >= limits::kMinVoxelSize))
+    throw MeshError("the voxel size is " + formatNumber(o.voxelSize, 3) + "; OpenVDB transforms need at least " +
+                    formatNumber(limits::kMinVoxelSize, 3));
   auto xf = openvdb::math::Transform::createLinearTransform(o.voxelSize);
   xf->postTranslate(openvdb::Vec3d(o.origin[0], o.origin[1], o.origin[2]));
   // To index space here, in double: meshToVolume takes index-space points.
@@ -74,9 +68,9 @@ openvdb::FloatGrid::Ptr meshToSdf(const Mesh& mesh, const MeshSdfOptions& o) {
     points.push_back(xf->worldToIndex(w));
     for (int a = 0; a < 3; ++a)
       if (!(std::fabs(points.back()[a]) <= kMaxIndex))
-        throw MeshError("at voxel size " + shortNumber(o.voxelSize) + " a mesh position lies " +
-                        shortNumber(std::fabs(points.back()[a])) + " voxels from the origin along " + "xyz"[a] +
-                        "; at most " + shortNumber(kMaxIndex) + " fit a VDB index");
+        throw MeshError("at voxel size " + formatNumber(o.voxelSize, 3) + " a mesh position lies " +
+                        formatNumber(std::fabs(points.back()[a]), 3) + " voxels from the origin along " + "xyz"[a] +
+                        "; at most " + formatNumber(kMaxIndex, 3) + " fit a VDB index");
   }
   std::vector<openvdb::Vec4I> polygons;
   polygons.reserve(mesh.polygons.size());
@@ -84,14 +78,14 @@ openvdb::FloatGrid::Ptr meshToSdf(const Mesh& mesh, const MeshSdfOptions& o) {
     polygons.emplace_back(q[0], q[1], q[2], q[3] == kNoVertex ? openvdb::util::INVALID_IDX : q[3]);
   const double band = bandVoxelBound(points, polygons, o.halfWidth);
   if (!(band <= kMaxBandVoxels))
-    throw MeshError("at voxel size " + shortNumber(o.voxelSize) + " the mesh's narrow band may hold up to " +
-                    shortNumber(band) + " voxels, more than the limit of " + shortNumber(kMaxBandVoxels) +
+    throw MeshError("at voxel size " + formatNumber(o.voxelSize, 3) + " the mesh's narrow band may hold up to " +
+                    formatNumber(band, 3) + " voxels, more than the limit of " + formatNumber(kMaxBandVoxels, 3) +
                     "; use a larger voxel size (or a narrower band)");
   const openvdb::tools::QuadAndTriangleDataAdapter<openvdb::Vec3d, openvdb::Vec4I> adapter(points, polygons);
   const auto hw = static_cast<float>(o.halfWidth);
   openvdb::FloatGrid::Ptr grid = openvdb::tools::meshToVolume<openvdb::FloatGrid>(adapter, *xf, hw, hw);
   if (grid->activeVoxelCount() == 0)
-    throw MeshError("the mesh makes no surface at voxel size " + shortNumber(o.voxelSize) + " (all faces degenerate?)");
+    throw MeshError("the mesh makes no surface at voxel size " + formatNumber(o.voxelSize, 3) + " (all faces degenerate?)");
   grid->setGridClass(openvdb::GRID_LEVEL_SET);
   grid->setName("surface");
   return grid;

@@ -5,11 +5,11 @@
 
 #include <openvdb/openvdb.h>
 
-#include "io/vdb_check.h"
-#include "recipe/suggest.h"
 #include "scene/scene_kinds.h"
 #include "scene/sdf_mask.h"
 #include "util/input_file.h"
+#include "util/suggest.h"
+#include "util/vdb_check.h"
 
 namespace vdbake::scene {
 namespace {

@@ -3,10 +3,10 @@
 
 #include <cmath>
 
-#include "recipe/recipe.h"
 #include "scene/mesh_sdf.h"
 #include "scene/scene_kinds.h"
 #include "scene/sdf_mask.h"
+#include "util/limits.h"
 
 namespace vdbake::scene {
 
@@ -17,7 +17,7 @@ void registerMeshKind(std::vector<field::NodeKind>& kinds) {
           "field (OpenVDB mesh-to-volume), 1 inside, fading to 0 over `falloff` outside.";
   k.range = "[0, 1]";
   k.params = {field::requiredStringParam("file", "the .obj or .ply file, relative to the recipe's directory"),
-              field::optionalParam(field::floatParam("voxel_size", 0.0, kMinVoxelSize, 1e15,
+              field::optionalParam(field::floatParam("voxel_size", 0.0, limits::kMinVoxelSize, 1e15,
                                                      "voxel size (world) of the distance field (default: the domain's)")),
               field::floatParam("scale", 1.0, 1e-12, 1e15, "mesh units to world: scaled by this, then translated"),
               field::vec3Param("translate", {0, 0, 0}, -1e15, 1e15, "added to every (scaled) mesh position")};

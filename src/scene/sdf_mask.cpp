@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <openvdb/tools/Interpolation.h>
+
+#include "util/number_text.h"
 
 namespace vdbake::scene {
 namespace {
@@ -41,12 +42,6 @@ double sampleAt(const openvdb::FloatGrid::ConstAccessor& acc, const openvdb::Vec
   return openvdb::tools::BoxSampler::trilinearInterpolation(d, i - ijk.asVec3d());
 }
 
-std::string formatNumber(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 }  // namespace
 
 std::vector<field::ParamSpec> sdfMaskParamSpecs() {
@@ -67,12 +62,12 @@ void checkBandCovers(const openvdb::FloatGrid& grid, const SdfMaskParams& p) {
   const double b = grid.background();
   if (p.offset + p.falloff > b || p.offset >= b)
     throw field::ParamError(p.falloff > 0 ? "falloff" : "offset",
-                            "offset + falloff = " + formatNumber(p.offset + p.falloff) + " reaches past the narrow band of grid `" +
-                                grid.getName() + "`, which holds distances up to " + formatNumber(b) +
+                            "offset + falloff = " + formatNumber(p.offset + p.falloff, 6) + " reaches past the narrow band of grid `" +
+                                grid.getName() + "`, which holds distances up to " + formatNumber(b, 6) +
                                 " (beyond it, the background); use a smaller falloff or offset, or a level set with a wider band");
   if (-p.offset > b)
-    throw field::ParamError("offset", "offset = " + formatNumber(p.offset) + " erodes deeper than the narrow band of grid `" +
-                                          grid.getName() + "` reaches inside (" + formatNumber(-b) + ")");
+    throw field::ParamError("offset", "offset = " + formatNumber(p.offset, 6) + " erodes deeper than the narrow band of grid `" +
+                                          grid.getName() + "` reaches inside (" + formatNumber(-b, 6) + ")");
 }
 
 SdfMaskNode::SdfMaskNode(openvdb::FloatGrid::ConstPtr grid, const SdfMaskParams& p)

@@ -1,4 +1,4 @@
-#include "bake/probe_cache.h"
+#include "io/probe_cache.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -125,6 +125,23 @@ void writeProbeCache(const std::string& path, const std::string& key, const Prob
   } catch (const std::exception& e) {
     std::fprintf(stderr, "warning: probe results not cached (%s); the next bake probes again\n", e.what());
   }
+}
+
+TargetResolution resolveTargetError(const Recipe& recipe, const std::vector<int64_t>& frames,
+                                    const std::vector<ErrorTarget>& targets, const ResolveOptions& options) {
+  checkTargetGrids(recipe, targets);
+  TargetResolution r;
+  r.targets = targets;
+  const std::string key = probeCacheKey(recipe, probeFrames(frames), formatTargets(targets));
+  const std::string sidecar = options.cacheDir.empty() ? std::string() : probeCachePath(recipe, options.cacheDir);
+  if (!sidecar.empty() && readProbeCache(sidecar, key, recipe, &r.figures)) {
+    r.figures.fromCache = true;
+  } else {
+    r.figures = measureProbes(recipe, frames, options.threads);
+    if (!sidecar.empty() && options.writeCache) writeProbeCache(sidecar, key, r.figures);
+  }
+  r.choice = chooseCandidate(recipe, r.figures, targets);
+  return r;
 }
 
 }  // namespace vdbake

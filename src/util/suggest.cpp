@@ -1,8 +1,8 @@
-#include "recipe/suggest.h"
+#include "util/suggest.h"
 
 #include <algorithm>
 
-#include "recipe/limits.h"
+#include "util/limits.h"
 
 namespace vdbake {
 

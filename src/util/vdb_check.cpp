@@ -1,4 +1,4 @@
-#include "io/vdb_check.h"
+#include "util/vdb_check.h"
 
 #include <cstring>
 #include <fstream>

@@ -42,6 +42,12 @@ constexpr size_t kMaxExprNesting = 256;
 /// a host, pid and random part, within the 255-byte file-name limit of Linux filesystems.
 constexpr size_t kMaxNameLength = 128;
 
+/// Smallest voxel size a recipe, a mesh node or `vdbake levelset` may ask for. OpenVDB's linear transforms refuse a voxel volume
+/// below 3e-15 (3 x its double tolerance, math/Maps.h), i.e. voxels under 1.4422e-5 world units,
+/// and would throw only when the grids are assembled, after the whole bake; refusing at the
+/// recipe boundary says so before anything is evaluated. 1.5e-5 leaves room for rounding.
+constexpr double kMinVoxelSize = 1.5e-5;
+
 /// Did-you-mean compares words up to this length; longer ones are no typo of a schema name.
 constexpr size_t kMaxSuggestLength = 256;
 
