@@ -5,7 +5,7 @@ import os
 
 import bpy
 
-from . import bake, ops, params, runner
+from . import bake, live, ops, params, runner
 
 QUALITY_ITEMS = [
     ("draft", "Draft", "Band limited at twice the voxel spacing: fastest"),
@@ -56,7 +56,8 @@ class VDBAKE_PG_settings(bpy.types.PropertyGroup):
     frames: bpy.props.StringProperty(name="Frames", description="12 or 10-20; empty: every frame of the recipe")
     output_dir: bpy.props.StringProperty(name="Output", subtype="DIR_PATH",
                                          description="Bakes go to OUTPUT/NAME/; empty: //vdbake/ (a temporary folder for an unsaved .blend)")
-    live_preview: bpy.props.BoolProperty(name="Live Preview", description="Re-bake a draft on every parameter edit")
+    live_preview: bpy.props.BoolProperty(name="Live Preview", description="Re-bake a draft on every parameter edit",
+                                         update=lambda self, context: live.on_toggle(self, context))
     live_resolution: bpy.props.IntProperty(name="Live Resolution", default=bake.LIVE_RESOLUTION_CAP, min=8, max=512,
                                            description="Largest resolution of a live preview bake")
     overrides: bpy.props.CollectionProperty(type=ops.VDBAKE_PG_override)
@@ -65,6 +66,7 @@ class VDBAKE_PG_settings(bpy.types.PropertyGroup):
     last_error: bpy.props.StringProperty()
     last_error_line: bpy.props.StringProperty()
     last_output: bpy.props.StringProperty()
+    last_slices: bpy.props.StringProperty()  # the last bake's EXR slices, one path a line
     loaded_recipe: bpy.props.StringProperty()
 
 
@@ -92,6 +94,7 @@ def draw_panel(layout, context):
         row.operator("vdbake.cancel", icon="CANCEL")
     else:
         row.operator("vdbake.bake", icon="RENDER_STILL")
+    layout.operator("vdbake.import_parts", text="Import Farm Parts...", icon="OUTLINER_COLLECTION")
     if s.status:
         layout.label(text=s.status)
     if s.last_error:
@@ -106,14 +109,16 @@ def draw_panel(layout, context):
     row.prop(s, "live_preview", toggle=True, icon="PLAY")
     row.prop(s, "live_resolution", text="Max")
     draw_params(layout, context)
-    if s.last_output and os.path.isdir(s.last_output):
-        exrs = sorted(f for f in os.listdir(s.last_output) if f.endswith(".exr"))
-        if exrs:
-            box = layout.box()
-            box.label(text="Slices (open in the Image Editor)")
-            for f in exrs[:6]:
-                op = box.operator("image.open", text=f, icon="IMAGE_DATA")
-                op.filepath = os.path.join(s.last_output, f)
+    slices = bake.last_slices(s)
+    if slices:
+        box = layout.box()
+        row = box.row()
+        row.label(text="Slices (Blender images)")
+        row.operator("vdbake.open_slices", text="Open All", icon="IMAGE_DATA").filepath = ""
+        for path in slices[:6]:
+            box.operator("vdbake.open_slices", text=os.path.basename(path), icon="IMAGE_DATA").filepath = path
+        if len(slices) > 6:
+            box.label(text="... and %d more" % (len(slices) - 6))
 
 
 def draw_params(layout, context):
