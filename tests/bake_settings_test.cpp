@@ -94,13 +94,10 @@ TEST(MemoryEstimate, LeavesOfABoxFollowTheDomainsLeafGrid) {
 
 TEST(MemoryEstimate, AnyBoxCostsItsLeavesOfEveryGrid) {
   const Recipe r = twoGrids();
-  EXPECT_EQ(leafBytes(r.grids[0]) + leafBytes(r.grids[1]), leafBytes(r));
-  const GridSpec& scalar = r.grids[0].kind == GridKind::kScalar ? r.grids[0] : r.grids[1];
-  const GridSpec& color = r.grids[0].kind == GridKind::kScalar ? r.grids[1] : r.grids[0];
-  ASSERT_NE(scalar.kind, color.kind);
-  EXPECT_GT(leafBytes(color), 2.5 * leafBytes(scalar));  // three channels against one
+  // A float leaf and a three-float leaf, each with its mask, bookkeeping and assembly slot.
+  EXPECT_EQ(bakeBytesPerLeaf(r), 512.0 * (4 + 12) + 2 * (64 + 32 + 16));
   for (const VoxelRange& box : {VoxelRange::whole(r.domain), VoxelRange{{3, 3, 3}, {20, 9, 9}}, VoxelRange{{8, 8, 8}, {8, 8, 8}}})
-    EXPECT_EQ(estimateBakeBytes(r, box), static_cast<uint64_t>(rangeLeaves(box) * leafBytes(r)));
+    EXPECT_EQ(estimateBakeBytes(r, box), static_cast<uint64_t>(rangeLeaves(box) * bakeBytesPerLeaf(r)));
   EXPECT_EQ(estimateBakeBytes(r), estimateBakeBytes(r, VoxelRange::whole(r.domain)));
   EXPECT_EQ(estimateBakeBytes(r, VoxelRange{{5, 0, 0}, {4, 7, 7}}), 0u);
 }
@@ -113,7 +110,7 @@ TEST(MemoryEstimate, TheBoundsEstimateOfADryRun) {
   ASSERT_LT(count.leavesKept, count.leavesTotal);  // the ball leaves most of the box empty
   const BoundsEstimate e = estimateFromBounds(r, whole, count, false);
   EXPECT_EQ(e.activeVoxels, std::min(count.leavesKept * 512 + count.tileVoxels, 40.0 * 24 * 17));
-  EXPECT_EQ(e.memoryBytes, count.leavesKept * leafBytes(r));
+  EXPECT_EQ(e.memoryBytes, count.leavesKept * bakeBytesPerLeaf(r));
   EXPECT_EQ(e.fileBytes, e.activeVoxels * (4 + 12));
   EXPECT_EQ(estimateFromBounds(r, whole, count, true).fileBytes, e.fileBytes / 2);
   // Every leaf kept: the active voxels are the box's, not the leaves' (partial leaves at the edges).

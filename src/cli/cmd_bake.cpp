@@ -7,13 +7,13 @@
 #include <vector>
 
 #include "bake/baker.h"
-#include "bake/cull_report.h"
 #include "bake/bake_settings.h"
+#include "bake/cull_report.h"
 #include "bake/memory_estimate.h"
 #include "bake/progress.h"
-#include "cli/bake_events.h"
-#include "cli/bake_accuracy.h"
 #include "bake/region.h"
+#include "cli/bake_accuracy.h"
+#include "cli/bake_events.h"
 #include "cli/bake_parts.h"
 #include "cli/commands.h"
 #include "cli/frames.h"

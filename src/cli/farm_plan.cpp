@@ -97,7 +97,7 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
   // sparse frame too big for one node, so the merge asks for the bounds pass's bound instead:
   // the frame's leaves that can hold an active voxel, twice (output, and a part within it).
   const Quality& quality = settings.quality;
-  const auto bytesPerLeaf = static_cast<uint64_t>(leafBytes(recipe));
+  const auto bytesPerLeaf = static_cast<uint64_t>(bakeBytesPerLeaf(recipe));
   for (int64_t frame : plan.frames) {
     const LeafPlan bound = planLeaves(recipe, bakeTimeOf(recipe, frame, quality), !spec.noCull, VoxelRange::whole(recipe.domain));
     FarmTask merge;

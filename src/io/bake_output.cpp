@@ -8,7 +8,7 @@
 #include "io/output_set.h"
 #include "io/slice.h"
 #include "io/vdb_file.h"
-#include "recipe/toml_util.h"
+#include "util/number_text.h"
 
 namespace vdbake {
 
