@@ -136,6 +136,21 @@ TEST_F(Scene, CubeMeshDistancesAndSign) {
   EXPECT_GT(checked, 50000);
 }
 
+TEST_F(Scene, NanPositionsReadAsFarOutside) {
+  // NaN passes std::clamp and a NaN index cast to int is undefined: the mask reads it as far away,
+  // where it is its background (0 outside the shape, 1 when inverted).
+  const std::string obj = file("cube.obj", cubeObj(0.5));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::array<double, 3>> pts = {{nan, 0, 0}, {0, nan, 0}, {0, 0, nan}, {nan, nan, nan}, {0, 0, 0}};
+  const auto plain = evaluateAt(*makeNode("mesh", {{"file", obj}, {"falloff", 0.1}}, context(0.02)), pts);
+  const auto inverted = evaluateAt(*makeNode("mesh", {{"file", obj}, {"falloff", 0.1}, {"invert", true}}, context(0.02)), pts);
+  for (size_t i = 0; i + 1 < pts.size(); ++i) {
+    EXPECT_EQ(plain[i], 0.0) << i;
+    EXPECT_EQ(inverted[i], 1.0) << i;
+  }
+  EXPECT_EQ(plain.back(), 1.0);  // the centre is inside
+}
+
 TEST_F(Scene, TetrahedronPlyInsideIsNegativeOutsidePositive) {
   const std::string ply = file("tet.ply",
                                "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\nproperty double z\n"

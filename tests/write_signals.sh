@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# SIGTERM and SIGINT during a bake's write: exit 128 + signal, no temporary left, the earlier
+# SIGTERM, SIGINT and SIGHUP during a bake's write: exit 128 + signal, no temporary left, the earlier
 # files byte-identical. And the stale-temporary sweep at the start of a bake: it removes this
 # host's temporaries whose pid is gone and any older than a day, never a live writer's or a
 # recent one of another host.
@@ -49,6 +49,7 @@ kill_during_write() {
 }
 kill_during_write TERM 143
 kill_during_write INT 130
+kill_during_write HUP 129
 
 # The sweep. Names as the write layer makes them: .TARGET.tmp.HOST.PID.RANDOM16.
 HOST=$(hostname | sed 's/[^A-Za-z0-9-]/-/g')

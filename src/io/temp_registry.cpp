@@ -30,8 +30,9 @@ void writeText(const char* s) {
 
 extern "C" void removeTemporariesAndExit(int sig) {
   removeRegisteredTemporaries();
-  writeText(sig == SIGINT ? "error: interrupted (SIGINT); temporary files removed\n"
-                          : "error: terminated (SIGTERM); temporary files removed\n");
+  writeText(sig == SIGINT   ? "error: interrupted (SIGINT); temporary files removed\n"
+            : sig == SIGHUP ? "error: hung up (SIGHUP); temporary files removed\n"
+                            : "error: terminated (SIGTERM); temporary files removed\n");
   ::_exit(128 + sig);
 }
 
@@ -62,11 +63,11 @@ void removeTemporariesOnSignals() {
   struct sigaction sa {};
   sa.sa_handler = removeTemporariesAndExit;
   sigemptyset(&sa.sa_mask);
-  // Both signals blocked while the handler runs, so a second signal cannot cut the cleanup short.
-  sigaddset(&sa.sa_mask, SIGINT);
-  sigaddset(&sa.sa_mask, SIGTERM);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  // SIGHUP too: a closed terminal or a dropped ssh session ends a bake the same way. All three
+  // are blocked while the handler runs, so a second signal cannot cut the cleanup short.
+  const int signals[] = {SIGINT, SIGTERM, SIGHUP};
+  for (int sig : signals) sigaddset(&sa.sa_mask, sig);
+  for (int sig : signals) sigaction(sig, &sa, nullptr);
 }
 
 }  // namespace vdbake

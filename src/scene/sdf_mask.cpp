@@ -82,7 +82,12 @@ SdfMaskNode::SdfMaskNode(openvdb::FloatGrid::ConstPtr grid, const SdfMaskParams&
 openvdb::Vec3d SdfMaskNode::indexOf(double x, double y, double z) const {
   openvdb::Vec3d i;
   for (int a = 0; a < 3; ++a)  // row vector times matrix, OpenVDB's convention
-    i[a] = std::clamp(x * mToIndex[0][a] + y * mToIndex[1][a] + z * mToIndex[2][a] + mToIndex[3][a], -kFarIndex, kFarIndex);
+  {
+    const double v = x * mToIndex[0][a] + y * mToIndex[1][a] + z * mToIndex[2][a] + mToIndex[3][a];
+    // std::clamp lets NaN through (and NaN cast to int is undefined): a NaN position reads as
+    // far outside, where the mask is its background.
+    i[a] = std::isnan(v) ? kFarIndex : std::clamp(v, -kFarIndex, kFarIndex);
+  }
   return i;
 }
 
