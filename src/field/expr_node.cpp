@@ -226,7 +226,8 @@ Lanes lower(const Ast& root, ValueGraph& g) {
   return std::move(results.back());
 }
 
-// ---- Program: ops in dependency order over 512-lane buffers.
+// ---- ExprCode: ops in dependency order over 512-lane buffers (not field::Program, the graph
+// of field nodes a recipe builds).
 
 struct Operand {
   enum class Kind : uint8_t { kPosition, kField, kConstant, kRegister };
@@ -243,7 +244,7 @@ struct Instr {
   int dst = kOutput;  ///< register index or kOutput
 };
 
-struct Program {
+struct ExprCode {
   std::vector<Instr> instrs;
   std::vector<double> constants;  ///< kBlockSize copies of each constant operand
   int registerCount = 0;
@@ -251,7 +252,7 @@ struct Program {
 };
 
 /// Emits the values `root` needs; a register is reused once its value's last reader has run.
-Program buildProgram(const ValueGraph& g, int root) {
+ExprCode compileExprCode(const ValueGraph& g, int root) {
   std::vector<int> readers(root + 1, 0);
   std::vector<bool> needed(root + 1, false);
   needed[root] = true;
@@ -263,7 +264,7 @@ Program buildProgram(const ValueGraph& g, int root) {
     }
   }
 
-  Program program;
+  ExprCode program;
   std::vector<int> registerOf(root + 1, -1);
   std::vector<int> constantSlotOf(root + 1, -1);
   std::vector<int> freeRegisters;
@@ -327,7 +328,7 @@ Program buildProgram(const ValueGraph& g, int root) {
 }
 
 /// The program as the interval evaluator reads it: constants by value, time as an operand.
-ExprBoundsProgram boundsProgramOf(const Program& program) {
+ExprBoundsProgram boundsProgramOf(const ExprCode& program) {
   using BoundsKind = ExprBoundsOperand::Kind;
   auto operand = [&](const Operand& o) {
     ExprBoundsOperand b;
@@ -362,7 +363,7 @@ ExprBoundsProgram boundsProgramOf(const Program& program) {
 
 class ExprNode final : public FieldNode {
  public:
-  explicit ExprNode(Program program)
+  explicit ExprNode(ExprCode program)
       : mProgram(std::move(program)), mBoundsProgram(boundsProgramOf(mProgram)) {
     mDependencies = mProgram.fields;
   }
@@ -413,7 +414,7 @@ class ExprNode final : public FieldNode {
     return registers + operand.index * kBlockSize;
   }
 
-  Program mProgram;
+  ExprCode mProgram;
   ExprBoundsProgram mBoundsProgram;
 };
 
@@ -423,7 +424,7 @@ FieldNodePtr compileExpr(std::string_view source, const FieldLookup& lookup) {
   const AstPtr ast = parseExpr(source, lookup);
   ValueGraph graph;
   const Lanes root = lower(*ast, graph);
-  return std::make_unique<ExprNode>(buildProgram(graph, root[0]));
+  return std::make_unique<ExprNode>(compileExprCode(graph, root[0]));
 }
 
 size_t exprOpCount(const FieldNode& exprNode) {

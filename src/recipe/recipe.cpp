@@ -112,7 +112,7 @@ class RecipeBuilder {
     for (const auto& [k, v] : *fields) names.emplace_back(k.str());
     for (const auto& [k, v] : *fields) checkFieldName(k);
     readGrids(*grids, names);
-    buildProgram(*fields, names);
+    buildFieldProgram(*fields, names);
     if (const auto* p = root.get("preview")) readPreviews(*p);
   }
 
@@ -349,7 +349,7 @@ class RecipeBuilder {
     return 0.0;
   }
 
-  void buildProgram(const toml::table& fields, const std::vector<std::string>& names) {
+  void buildFieldProgram(const toml::table& fields, const std::vector<std::string>& names) {
     field::BuildContext ctx;
     ctx.recipeSeed = mRecipe.seed;
     ctx.baseDir = mBaseDir;

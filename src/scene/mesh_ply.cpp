@@ -118,14 +118,31 @@ int indexOf(const Element& e, std::initializer_list<const char*> names, bool lis
   return -1;
 }
 
-}  // namespace
+/// The header: its format and elements, in order. Leaves `in` at the first byte of the body.
+struct Header {
+  bool binary = false;
+  std::vector<Element> elements;
+};
 
-Mesh readPly(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MeshError(path + ": cannot read the mesh (" + std::strerror(errno) + ")");
-  in.seekg(0, std::ios::end);
-  const auto fileSize = static_cast<uint64_t>(in.tellg());
-  in.seekg(0);
+/// A `property` line after its keyword: `TYPE NAME` or `list COUNT_TYPE VALUE_TYPE NAME`.
+Property readProperty(std::istringstream& words, const std::string& where) {
+  Property p;
+  std::string type;
+  words >> type;
+  if (type == "list") {
+    std::string countType, valueType;
+    words >> countType >> valueType >> p.name;
+    p.list = true;
+    if (!scalarOf(countType, &p.count) || !scalarOf(valueType, &p.value) || p.name.empty())
+      throw MeshError(where + "`property list` needs a count type, a value type and a name");
+  } else {
+    words >> p.name;
+    if (!scalarOf(type, &p.value) || p.name.empty()) throw MeshError(where + "unknown property type `" + type + "`");
+  }
+  return p;
+}
+
+Header readHeader(std::istream& in, const std::string& path) {
   std::string line;
   size_t lineNo = 0;
   auto nextLine = [&]() {
@@ -135,8 +152,8 @@ Mesh readPly(const std::string& path) {
   };
   nextLine();
   if (line != "ply") throw MeshError(path + ":1: not a PLY file (the first line is not `ply`)");
-  bool binary = false, haveFormat = false;
-  std::vector<Element> elements;
+  Header h;
+  bool haveFormat = false;
   for (;;) {
     nextLine();
     const std::string where = path + ":" + std::to_string(lineNo) + ": ";
@@ -150,78 +167,84 @@ Mesh readPly(const std::string& path) {
       words >> format;
       if (format == "binary_big_endian") throw MeshError(where + "binary big-endian PLY is not supported (ASCII and binary little-endian are)");
       if (format != "ascii" && format != "binary_little_endian") throw MeshError(where + "unknown PLY format `" + format + "`");
-      binary = format == "binary_little_endian";
+      h.binary = format == "binary_little_endian";
       haveFormat = true;
     } else if (keyword == "element") {
       Element e;
       if (!(words >> e.name >> e.count)) throw MeshError(where + "`element` needs a name and a count");
-      elements.push_back(e);
+      h.elements.push_back(e);
     } else if (keyword == "property") {
-      if (elements.empty()) throw MeshError(where + "`property` before any `element`");
-      Property p;
-      std::string type;
-      words >> type;
-      if (type == "list") {
-        std::string countType, valueType;
-        words >> countType >> valueType >> p.name;
-        p.list = true;
-        if (!scalarOf(countType, &p.count) || !scalarOf(valueType, &p.value) || p.name.empty())
-          throw MeshError(where + "`property list` needs a count type, a value type and a name");
-      } else {
-        words >> p.name;
-        if (!scalarOf(type, &p.value) || p.name.empty()) throw MeshError(where + "unknown property type `" + type + "`");
-      }
-      elements.back().properties.push_back(p);
+      if (h.elements.empty()) throw MeshError(where + "`property` before any `element`");
+      h.elements.back().properties.push_back(readProperty(words, where));
     } else {
       throw MeshError(where + "unknown header line `" + keyword + "`");
     }
   }
   if (!haveFormat) throw MeshError(path + ": the header has no `format` line");
+  return h;
+}
+
+/// One element's records from the body: vertices become points, faces polygons; the values of
+/// any other element (or property) are read past.
+void readElement(const Element& e, Values& values, Mesh& mesh, const std::string& path) {
+  const int xyz[3] = {indexOf(e, {"x"}, false), indexOf(e, {"y"}, false), indexOf(e, {"z"}, false)};
+  const int faceList = indexOf(e, {"vertex_indices", "vertex_index"}, true);
+  std::vector<int64_t> corners;
+  for (uint64_t i = 0; i < e.count; ++i) {
+    const std::string what = e.name + " " + std::to_string(i);
+    std::array<double, 3> p = {0, 0, 0};
+    corners.clear();
+    for (size_t k = 0; k < e.properties.size(); ++k) {
+      const Property& prop = e.properties[k];
+      if (!prop.list) {
+        const double v = values.next(prop.value, what);
+        for (int a = 0; a < 3; ++a)
+          if (e.name == "vertex" && static_cast<int>(k) == xyz[a]) p[a] = v;
+        continue;
+      }
+      const double n = values.next(prop.count, what);
+      if (!(n >= 0 && n <= 1e6 && n == std::floor(n))) throw MeshError(path + ": " + what + ": bad list length");
+      for (int j = 0; j < static_cast<int>(n); ++j) {
+        const double v = values.next(prop.value, what);
+        if (e.name != "face" || static_cast<int>(k) != faceList) continue;
+        if (v != std::floor(v) || std::fabs(v) > 4e9) throw MeshError(path + ": " + what + ": vertex index " + std::to_string(v) + " is not an integer index");
+        corners.push_back(static_cast<int64_t>(v));
+      }
+    }
+    if (e.name == "vertex") mesh.points.push_back(p);
+    if (e.name == "face") addPolygon(mesh, corners, mesh.points.size(), path + ": " + what + ": ");
+  }
+}
+
+}  // namespace
+
+Mesh readPly(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw MeshError(path + ": cannot read the mesh (" + std::strerror(errno) + ")");
+  in.seekg(0, std::ios::end);
+  const auto fileSize = static_cast<uint64_t>(in.tellg());
+  in.seekg(0);
+  const Header header = readHeader(in, path);
   const uint64_t body = fileSize - static_cast<uint64_t>(in.tellg());
 
   Mesh mesh;
   bool haveVertices = false, haveFaces = false;
-  Values values(in, binary, path);
-  for (const Element& e : elements) {
+  Values values(in, header.binary, path);
+  for (const Element& e : header.elements) {
     // A count the rest of the file cannot hold is an error before anything is allocated.
     if (e.count > body) throw MeshError(path + ": the header promises " + std::to_string(e.count) + " " + e.name + " elements; the file is too short");
-    const int xyz[3] = {indexOf(e, {"x"}, false), indexOf(e, {"y"}, false), indexOf(e, {"z"}, false)};
-    const int faceList = indexOf(e, {"vertex_indices", "vertex_index"}, true);
     if (e.name == "vertex") {
-      if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) throw MeshError(path + ": element vertex has no x, y and z properties");
+      if (indexOf(e, {"x"}, false) < 0 || indexOf(e, {"y"}, false) < 0 || indexOf(e, {"z"}, false) < 0)
+        throw MeshError(path + ": element vertex has no x, y and z properties");
       mesh.points.reserve(e.count);
       haveVertices = true;
     }
     if (e.name == "face") {
-      if (faceList < 0) throw MeshError(path + ": element face has no list property vertex_indices");
+      if (indexOf(e, {"vertex_indices", "vertex_index"}, true) < 0) throw MeshError(path + ": element face has no list property vertex_indices");
       if (!haveVertices) throw MeshError(path + ": element face comes before element vertex");
       haveFaces = true;
     }
-    std::vector<int64_t> corners;
-    for (uint64_t i = 0; i < e.count; ++i) {
-      const std::string what = e.name + " " + std::to_string(i);
-      std::array<double, 3> p = {0, 0, 0};
-      corners.clear();
-      for (size_t k = 0; k < e.properties.size(); ++k) {
-        const Property& prop = e.properties[k];
-        if (!prop.list) {
-          const double v = values.next(prop.value, what);
-          for (int a = 0; a < 3; ++a)
-            if (e.name == "vertex" && static_cast<int>(k) == xyz[a]) p[a] = v;
-          continue;
-        }
-        const double n = values.next(prop.count, what);
-        if (!(n >= 0 && n <= 1e6 && n == std::floor(n))) throw MeshError(path + ": " + what + ": bad list length");
-        for (int j = 0; j < static_cast<int>(n); ++j) {
-          const double v = values.next(prop.value, what);
-          if (e.name != "face" || static_cast<int>(k) != faceList) continue;
-          if (v != std::floor(v) || std::fabs(v) > 4e9) throw MeshError(path + ": " + what + ": vertex index " + std::to_string(v) + " is not an integer index");
-          corners.push_back(static_cast<int64_t>(v));
-        }
-      }
-      if (e.name == "vertex") mesh.points.push_back(p);
-      if (e.name == "face") addPolygon(mesh, corners, mesh.points.size(), path + ": " + what + ": ");
-    }
+    readElement(e, values, mesh, path);
   }
   if (!haveVertices || !haveFaces || mesh.polygons.empty())
     throw MeshError(path + ": the mesh has no faces (a PLY mesh needs elements vertex and face)");
