@@ -208,6 +208,7 @@ vdbake_room(cli
   src/cli/cmd_levelset.cpp
   src/cli/bake_parts.cpp
   src/cli/frames.cpp
+  src/cli/memory_limit.cpp
   src/cli/farm_plan.cpp
   src/cli/cmd_farm.cpp
   src/cli/cmd_merge.cpp

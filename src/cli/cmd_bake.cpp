@@ -17,6 +17,7 @@
 #include "cli/bake_parts.h"
 #include "cli/commands.h"
 #include "cli/frames.h"
+#include "cli/memory_limit.h"
 #include "cli/recipe_input.h"
 #include "io/atomic_file.h"
 #include "io/bake_output.h"
@@ -55,9 +56,7 @@ struct BakeArgs {
 /// frames fit too (then a frame's write may overlap the next frame's bake).
 bool refuseIfTooLarge(const Recipe& recipe, const VoxelRange& range, const BakeArgs& args) {
   const uint64_t need = estimateBakeBytes(recipe, range);
-  uint64_t limit = defaultMemoryLimit();
-  if (!args.maxMemory.empty() && !parseByteSize(args.maxMemory, &limit))
-    throw UsageError("--max-memory " + args.maxMemory + ": expected a size like 512M, 20G or 2T");
+  const uint64_t limit = memoryLimitOption(args.maxMemory);
   if (need <= limit) return need <= limit / 2;
   std::string dims;
   for (int a = 0; a < 3; ++a) dims += (a ? " x " : "") + std::to_string(range.hi[a] - range.lo[a] + 1);

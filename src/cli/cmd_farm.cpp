@@ -19,6 +19,7 @@
 #include "cli/commands.h"
 #include "cli/farm_plan.h"
 #include "cli/frames.h"
+#include "cli/memory_limit.h"
 #include "io/atomic_file.h"
 #include "io/vdb_file.h"
 
@@ -284,9 +285,7 @@ int runFarm(const FarmArgs& args) {
   if (args.recipe.empty()) throw UsageError("farm needs a recipe (or: farm status OUTDIR)");
   if (!args.slurm && args.plan.empty()) throw UsageError("farm writes Slurm job sets: pass --slurm (or --plan json for the task graph)");
   FarmSpec spec = specOf(args);
-  uint64_t limit = 0;
-  if (!args.maxMemory.empty() && !parseByteSize(args.maxMemory, &limit))
-    throw UsageError("--max-memory " + args.maxMemory + ": expected a size like 512M, 20G or 2T");
+  memoryLimitOption(args.maxMemory);  // refused before anything is written; each task applies it
   const Recipe original = loadRecipe(args.recipe, args.sets);
   partitionFor(original, args.parts, false);  // refuses a count the domain cannot take before writing
   // A target error (flag or the recipe's) is resolved here, once, for every frame of the set:
