@@ -57,9 +57,10 @@ void tryRecipe(const std::string& text) {
   program.bounds(box);
   static BlockPositions positions;
   fillBlock(recipe.domain, positions);
-  positions.precision = recipe.quality.precision;
+  vdbake::field::EvalSettings settings;
+  settings.precision = recipe.quality.precision;
   vdbake::field::ProgramScratch scratch;
-  program.evaluate(positions, scratch);
+  program.evaluate(positions, settings, scratch);
 }
 
 void tryExpression(const std::string& text) {
@@ -88,7 +89,7 @@ void tryExpression(const std::string& text) {
   }
   const double* fields[2] = {fieldValues[0], fieldValues[1]};
   static double out[kBlockSize];
-  node->evaluate(vdbake::field::BlockContext(positions, fields), out);
+  node->evaluate(vdbake::field::BlockContext(positions, vdbake::field::EvalSettings{}, fields), out);
   const vdbake::field::Interval ranges[2] = {{-2, 2}, {0, 0.512}};
   vdbake::field::BoundsContext box{{-64, -3, 0}, {64, 3, 1}, 0, 0, ranges};
   node->bounds(box);

@@ -17,9 +17,8 @@ struct Box {
 };
 
 /// Points inside the box: its 8 corners, its centre, then uniform random ones.
-BlockPositions samplesIn(const Box& b, std::mt19937_64& rng, double time) {
+BlockPositions samplesIn(const Box& b, std::mt19937_64& rng) {
   BlockPositions p;
-  p.time = time;
   std::uniform_real_distribution<double> u(0, 1);
   for (size_t i = 0; i < kBlockSize; ++i) {
     double* c[3] = {p.x, p.y, p.z};
@@ -59,8 +58,10 @@ void expectBoundsHold(const FieldNode& node, const std::string& what, int boxes 
     }
     ctx.time = time;
     const Interval r = node.bounds(ctx);
-    const BlockPositions p = samplesIn(b, rng, time);
-    node.evaluate(BlockContext(p, nullptr), out.data());
+    const BlockPositions p = samplesIn(b, rng);
+    EvalSettings settings;
+    settings.time = time;
+    node.evaluate(BlockContext(p, settings, nullptr), out.data());
     for (size_t i = 0; i < kBlockSize; ++i) {
       const double v = std::isfinite(out[i]) ? out[i] : 0.0;  // the grid's NaN policy
       // Float kernels round; the baker culls with a 1e-5 margin, so that is the tolerance.

@@ -160,8 +160,9 @@ std::string checkSound(const std::string& source, const Box& box, std::mt19937_6
       pos.z[i] = sampleIn(rng, box.lo[2], box.hi[2]);
       for (int f = 0; f < 3; ++f) fields[f][i] = sampleIn(rng, box.fields[f].lo, box.fields[f].hi);
     }
-    pos.time = box.time;
-    node->evaluate(BlockContext(pos, pointers), out.data());
+    EvalSettings settings;
+    settings.time = box.time;
+    node->evaluate(BlockContext(pos, settings, pointers), out.data());
     for (size_t i = 0; i < kBlockSize; ++i) {
       if (b.contains(gridValue(out[i]))) continue;
       std::ostringstream s;

@@ -55,7 +55,7 @@ struct TestBlock {
       fields[1][n] = std::sin(0.07 * static_cast<double>(n));
       fields[2][n] = 0.25 * (i - j);
     }
-    positions.time = 1.25 + seed;
+    settings.time = 1.25 + seed;
   }
 
   double x(size_t n) const { return positions.x[n]; }
@@ -66,11 +66,12 @@ struct TestBlock {
   std::array<double, kBlockSize> run(const FieldNode& node) const {
     const double* const pointers[3] = {fields[0].data(), fields[1].data(), fields[2].data()};
     std::array<double, kBlockSize> out;
-    node.evaluate(BlockContext(positions, pointers), out.data());
+    node.evaluate(BlockContext(positions, settings, pointers), out.data());
     return out;
   }
 
   BlockPositions positions;
+  EvalSettings settings;
   std::array<std::array<double, kBlockSize>, 3> fields;
 };
 

@@ -187,7 +187,8 @@ TEST_F(Extremes, MinusZeroBehavesAsZeroInEveryParameter) {
     p.y[i] = u(rng);
     p.z[i] = 0.5 + 0.4 * u(rng);
   }
-  p.time = 0.5;
+  field::EvalSettings settings;
+  settings.time = 0.5;
   int checked = 0;
   for (const field::NodeKind& k : field::registry()) {
     for (const field::ParamSpec& target : k.params) {
@@ -210,7 +211,7 @@ TEST_F(Extremes, MinusZeroBehavesAsZeroInEveryParameter) {
           break;
         }
         out[sign].resize(kBlockSize);
-        node->evaluate(field::BlockContext(p, nullptr), out[sign].data());
+        node->evaluate(field::BlockContext(p, settings, nullptr), out[sign].data());
       }
       if (!built) continue;
       ++checked;
@@ -237,7 +238,7 @@ BlockPositions cloud(uint64_t seed, double spread = 2.0) {
 
 std::vector<double> run(FractalKind kind, const FractalSpec& s, const BlockPositions& p) {
   std::vector<double> out(kBlockSize);
-  field::evaluateFractal(kind, s, p, out.data());
+  field::evaluateFractal(kind, s, p, field::EvalSettings{}, out.data());
   return out;
 }
 
@@ -347,11 +348,13 @@ TEST_F(Extremes, OverflowingMultifractalsNeverReachAGridAndCullingAgrees) {
 
 // ---- warps, time, tiny voxels, one voxel -------------------------------------------------------
 
-std::vector<double> fieldAt(const Recipe& r, const std::string& name, const BlockPositions& p) {
+std::vector<double> fieldAt(const Recipe& r, const std::string& name, const BlockPositions& p,
+                            const field::EvalSettings& settings) {
   field::ProgramScratch scratch;
   std::vector<double> out(kBlockSize);
   for (size_t i = 0; i < r.program->fieldCount(); ++i)
-    if (r.program->name(static_cast<int>(i)) == name) r.program->evaluateField(static_cast<int>(i), p, scratch, out.data());
+    if (r.program->name(static_cast<int>(i)) == name)
+      r.program->evaluateField(static_cast<int>(i), p, settings, scratch, out.data());
   return out;
 }
 
@@ -371,12 +374,13 @@ TEST_F(Extremes, HugeWarpsAndLongTimesStayFiniteAndSharp) {
       p.y[i] = 0.4;
       p.z[i] = 0.6;
     }
-    p.time = t;
-    BlockPositions pd = p;
-    pd.precision = Precision::kDouble;
+    field::EvalSettings settings;
+    settings.time = t;
+    field::EvalSettings doubles = settings;
+    doubles.precision = Precision::kDouble;
     const field::Interval bound = field::Interval{-2.0, 2.0};  // fBm of 4 Perlin octaves, gain 0.5: < 1.94
     for (const char* f : {"n", "w3", "w7"}) {
-      const auto v = fieldAt(r, f, p), vd = fieldAt(r, f, pd);
+      const auto v = fieldAt(r, f, p, settings), vd = fieldAt(r, f, p, doubles);
       size_t distinct = 0;
       for (size_t i = 0; i < kBlockSize; ++i) {
         ASSERT_TRUE(std::isfinite(v[i])) << f << " t " << t;

@@ -30,13 +30,14 @@ BlockPositions randomBlock(double spread, uint64_t seed) {
 /// octave[o][i]: the shaped basis of octave o at point i.
 std::vector<std::vector<double>> octaves(const FractalSpec& s, const BlockPositions& p, int count) {
   std::vector<std::vector<double>> n(count, std::vector<double>(kBlockSize));
-  for (int o = 0; o < count; ++o) evaluateOctave(s, o, p, n[o].data());
+  for (int o = 0; o < count; ++o) evaluateOctave(s, o, p, EvalSettings{}, n[o].data());
   return n;
 }
 
-std::vector<double> run(FractalKind kind, const FractalSpec& s, const BlockPositions& p) {
+std::vector<double> run(FractalKind kind, const FractalSpec& s, const BlockPositions& p,
+                        const EvalSettings& settings = {}) {
   std::vector<double> out(kBlockSize);
-  evaluateFractal(kind, s, p, out.data());
+  evaluateFractal(kind, s, p, settings, out.data());
   return out;
 }
 
@@ -52,14 +53,14 @@ TEST(Fractal, BandLimitDropsOctavesAboveNyquist) {
   EXPECT_DOUBLE_EQ(bandLimitedOctaves(s, 1.0), 0.0);        // coarser than every octave
   EXPECT_NEAR(bandLimitedOctaves(s, 1.0 / 300), 6.2288, 1e-3);  // the fraction fades the last
   // Band limiting evaluates the sum with the limited octave count.
-  BlockPositions p = randomBlock(2, 30);
-  p.bandLimitSpacing = 1.0 / 256;
+  const BlockPositions p = randomBlock(2, 30);
+  EvalSettings bandLimited;
+  bandLimited.bandLimitSpacing = 1.0 / 256;
   FractalSpec six = s;
   six.octaves = 6;
   std::vector<double> limited(kBlockSize), direct(kBlockSize);
-  evaluateFractal(FractalKind::kFbm, s, p, limited.data());
-  p.bandLimitSpacing = 0;
-  evaluateFractal(FractalKind::kFbm, six, p, direct.data());
+  evaluateFractal(FractalKind::kFbm, s, p, bandLimited, limited.data());
+  evaluateFractal(FractalKind::kFbm, six, p, EvalSettings{}, direct.data());
   EXPECT_EQ(limited, direct);
 }
 
@@ -117,7 +118,7 @@ TEST(OctaveSchedule, GradientBoundHoldsWithFractionalOctavesAndSteepGain) {
   std::vector<double> out(kBlockSize);
   for (uint64_t seed = 0; seed < 8; ++seed) {
     const BlockPositions p = randomBlock(1, 100 + seed);
-    node->evaluate(BlockContext(p, nullptr), out.data());
+    node->evaluate(BlockContext(p, EvalSettings{}, nullptr), out.data());
     for (double g : out) {
       ASSERT_GE(g, r.lo);
       ASSERT_LE(g, r.hi);
@@ -233,9 +234,10 @@ TEST(Fractal, VelocityMovesThePatternWithTime) {
   FractalSpec s;
   s.velocity = {0, 0, 0.5};
   BlockPositions p = randomBlock(2, 5), later = p;
-  later.time = 2.0;
+  EvalSettings twoSeconds;
+  twoSeconds.time = 2.0;
   for (size_t i = 0; i < kBlockSize; ++i) later.z[i] = p.z[i] + 1.0;  // moved 0.5 * 2 upward
-  const auto a = run(FractalKind::kFbm, s, p), b = run(FractalKind::kFbm, s, later);
+  const auto a = run(FractalKind::kFbm, s, p), b = run(FractalKind::kFbm, s, later, twoSeconds);
   for (size_t i = 0; i < kBlockSize; ++i) ASSERT_NEAR(a[i], b[i], 1e-5);
 }
 
@@ -244,13 +246,14 @@ TEST(Fractal, VelocityMovesThePatternWithTime) {
 const std::string kHead = "[domain]\nmin = [0, 0, 0]\nmax = [1, 1, 1]\nresolution = 8\n";
 
 /// Evaluates field `name` of a recipe on a block.
-std::vector<double> fieldValues(const std::string& recipe, const std::string& name, const BlockPositions& p) {
+std::vector<double> fieldValues(const std::string& recipe, const std::string& name, const BlockPositions& p,
+                                const EvalSettings& settings = {}) {
   const Recipe r = parseRecipe(recipe, "w.toml", {});
   ProgramScratch scratch;
   std::vector<double> out(kBlockSize);
   for (size_t i = 0; i < r.program->fieldCount(); ++i)
     if (r.program->name(static_cast<int>(i)) == name) {
-      r.program->evaluateField(static_cast<int>(i), p, scratch, out.data());
+      r.program->evaluateField(static_cast<int>(i), p, settings, scratch, out.data());
       return out;
     }
   ADD_FAILURE() << "no field " << name;
@@ -360,8 +363,9 @@ TEST(Flame, InUnitRangeEmptyOutsideItsHeightAndAnimated) {
     lit += a[i] > 0;
   }
   EXPECT_GT(lit, 20u);
-  p.time = 0.5;
-  const auto b = fieldValues(recipe, "f", p);
+  EvalSettings later;
+  later.time = 0.5;
+  const auto b = fieldValues(recipe, "f", p, later);
   EXPECT_NE(a, b);
 }
 
@@ -394,10 +398,12 @@ struct RecipeField {
     for (size_t i = 0; i < recipe.program->fieldCount(); ++i)
       if (recipe.program->name(static_cast<int>(i)) == name) index = static_cast<int>(i);
   }
-  std::vector<double> at(const BlockPositions& p) const {
+  std::vector<double> at(const BlockPositions& p, double time = 0) const {
     ProgramScratch scratch;
     std::vector<double> out(kBlockSize);
-    recipe.program->evaluateField(index, p, scratch, out.data());
+    EvalSettings settings;
+    settings.time = time;
+    recipe.program->evaluateField(index, p, settings, scratch, out.data());
     return out;
   }
 };
@@ -487,11 +493,7 @@ TEST(PeriodicNoise, RefusedWhereItCannotTile) {
 TEST(EvolvingNoise, ChangesInPlaceContinuously) {
   const RecipeField f(kHead + "[fields.n]\ntype = \"fbm\"\nbasis = \"simplex\"\nevolve = 1.5\n[grids.density]\nfield = \"n\"\n", "n");
   BlockPositions p = randomBlock(1, 24);
-  const auto a = f.at(p);
-  p.time = 1e-4;
-  const auto b = f.at(p);
-  p.time = 2.0;
-  const auto c = f.at(p);
+  const auto a = f.at(p), b = f.at(p, 1e-4), c = f.at(p, 2.0);
   double small = 0, big = 0;
   for (size_t i = 0; i < kBlockSize; ++i) {
     small = std::max(small, std::fabs(a[i] - b[i]));

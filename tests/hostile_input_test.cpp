@@ -146,7 +146,7 @@ FieldLookup noFields() { return {}; }
 std::vector<double> evaluateBlock(const vdbake::field::FieldNode& node, const BlockPositions& p,
                                   const double* const* fields = nullptr) {
   std::vector<double> out(kBlockSize);
-  node.evaluate(BlockContext(p, fields), out.data());
+  node.evaluate(BlockContext(p, vdbake::field::EvalSettings{}, fields), out.data());
   return out;
 }
 
@@ -222,7 +222,7 @@ TEST(HostileFields, ATenThousandFieldChainOrdersBoundsAndEvaluates) {
   const vdbake::field::Program program(names, chain(n, false, &names), {static_cast<int>(n - 1)});
   vdbake::field::ProgramScratch scratch;
   const BlockPositions p = rampPositions();
-  const double* const* out = program.evaluate(p, scratch);
+  const double* const* out = program.evaluate(p, vdbake::field::EvalSettings{}, scratch);
   EXPECT_DOUBLE_EQ(out[n - 1][100], p.x[100] + static_cast<double>(n - 1));
   vdbake::field::BoundsContext box{{0, 0, 0}, {1, 1, 1}, 0, 0, nullptr};
   const auto ranges = program.bounds(box);

@@ -38,7 +38,7 @@ BlockPositions randomBlock(double center, double spread, uint64_t seed) {
 
 std::vector<double> run(const FieldNode& node, const BlockPositions& p) {
   std::vector<double> out(kBlockSize);
-  node.evaluate(BlockContext(p, nullptr), out.data());
+  node.evaluate(BlockContext(p, EvalSettings{}, nullptr), out.data());
   return out;
 }
 

@@ -141,7 +141,7 @@ TEST(PrecisionNames, RoundTrip) {
 
 const std::string kHead = "[domain]\nmin = [0, 0, 0]\nmax = [1, 1, 1]\nresolution = 8\n";
 
-field::BlockPositions block(double spread, uint64_t seed, Precision precision) {
+field::BlockPositions block(double spread, uint64_t seed) {
   field::BlockPositions p;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-spread, spread);
@@ -150,17 +150,19 @@ field::BlockPositions block(double spread, uint64_t seed, Precision precision) {
     p.y[i] = u(rng);
     p.z[i] = 0.6 + 0.5 * u(rng) / spread;  // inside the flame's height too
   }
-  p.time = 0.37;
-  p.precision = precision;
   return p;
 }
 
-std::vector<double> fieldValues(const Recipe& r, const std::string& name, const field::BlockPositions& p) {
+/// The settings the blocks above are evaluated with: a moment inside the animation, `precision`.
+field::EvalSettings at(Precision precision) { return {0.37, 0.0, precision}; }
+
+std::vector<double> fieldValues(const Recipe& r, const std::string& name, const field::BlockPositions& p,
+                                const field::EvalSettings& settings) {
   field::ProgramScratch scratch;
   std::vector<double> out(field::kBlockSize);
   for (size_t i = 0; i < r.program->fieldCount(); ++i)
     if (r.program->name(static_cast<int>(i)) == name) {
-      r.program->evaluateField(static_cast<int>(i), p, scratch, out.data());
+      r.program->evaluateField(static_cast<int>(i), p, settings, scratch, out.data());
       return out;
     }
   ADD_FAILURE() << "no field " << name;
@@ -217,11 +219,11 @@ type = "flame"
 field = "fbm"
 )";
   const Recipe r = parseRecipe(recipe, "p.toml", {});
-  const auto pf = block(1.0, 4, Precision::kFloat), pd = block(1.0, 4, Precision::kDouble);
+  const auto p = block(1.0, 4);
   for (const char* name : {"perlin", "simplex", "cubic", "fbm", "evolving", "turbulence", "multifractal",
                            "hetero_terrain", "hybrid", "ridged", "cellular_fbm", "marble", "wood", "worley",
                            "worley_fractal", "gradient", "curl", "warp", "flame"}) {
-    const auto f = fieldValues(r, name, pf), d = fieldValues(r, name, pd);
+    const auto f = fieldValues(r, name, p, at(Precision::kFloat)), d = fieldValues(r, name, p, at(Precision::kDouble));
     double peak = 0;
     for (double v : d) peak = std::max(peak, std::fabs(v));
     const double diff = maxDiff(f, d);
@@ -238,13 +240,14 @@ TEST(PrecisionNodes, DoubleFbmIsTheSumOfReferenceOctavesExactly) {
   s.octaves = 4.5;
   s.gain = 0.6;
   s.seed = 21;
-  const auto p = block(2.0, 8, Precision::kDouble);
+  const auto p = block(2.0, 8);
+  const field::EvalSettings e = at(Precision::kDouble);
   std::vector<double> out(field::kBlockSize);
-  field::evaluateFractal(field::FractalKind::kFbm, s, p, out.data());
+  field::evaluateFractal(field::FractalKind::kFbm, s, p, e, out.data());
   for (size_t i = 0; i < field::kBlockSize; ++i) {
     double sum = 0;
     for (int o = 0; o < 5; ++o) {
-      const double n = noise::evaluateReference(s.basis, p.x[i], p.y[i], p.z[i], field::octaveTransform(s, o, p.time));
+      const double n = noise::evaluateReference(s.basis, p.x[i], p.y[i], p.z[i], field::octaveTransform(s, o, e.time));
       sum += std::pow(s.gain, o) * (o == 4 ? 0.5 : 1.0) * n;
     }
     ASSERT_EQ(out[i], sum) << i;
@@ -274,10 +277,10 @@ vector_z = "zero"
 field = "w"
 )";
   const Recipe r = parseRecipe(recipe, "w.toml", {});
-  auto p = block(1.0, 6, Precision::kDouble), moved = p, movedFloat = p;
-  movedFloat.precision = Precision::kFloat;
-  for (size_t i = 0; i < field::kBlockSize; ++i) moved.x[i] = movedFloat.x[i] = p.x[i] + 0.1;
-  const auto w = fieldValues(r, "w", p), n = fieldValues(r, "n", moved), nf = fieldValues(r, "n", movedFloat);
+  auto p = block(1.0, 6), moved = p;
+  for (size_t i = 0; i < field::kBlockSize; ++i) moved.x[i] = p.x[i] + 0.1;
+  const auto w = fieldValues(r, "w", p, at(Precision::kDouble)), n = fieldValues(r, "n", moved, at(Precision::kDouble)),
+             nf = fieldValues(r, "n", moved, at(Precision::kFloat));
   EXPECT_EQ(w, n);
   EXPECT_NE(w, nf);
 }

@@ -99,7 +99,7 @@ std::vector<double> evaluateAt(const field::FieldNode& node, const std::vector<s
     p.z[i] = q[2];
   }
   std::vector<double> out(field::kBlockSize);
-  node.evaluate(field::BlockContext(p, nullptr), out.data());
+  node.evaluate(field::BlockContext(p, field::EvalSettings{}, nullptr), out.data());
   out.resize(pts.size());
   return out;
 }

@@ -553,7 +553,7 @@ field::FieldNodePtr makeNode(const std::string& kind, const std::vector<std::pai
 
 std::vector<double> run(const field::FieldNode& node, const field::BlockPositions& p) {
   std::vector<double> out(field::kBlockSize);
-  node.evaluate(field::BlockContext(p, nullptr), out.data());
+  node.evaluate(field::BlockContext(p, field::EvalSettings{}, nullptr), out.data());
   return out;
 }
 

@@ -87,10 +87,11 @@ class Baker {
     mRange = options.region ? *options.region : VoxelRange::whole(mDomain);
     mQuality = options.quality ? *options.quality : mRecipe.quality;
     const BakeTime when = bakeTimeOf(mRecipe, mFrame, mQuality);
-    mTime = when.time;
     mLoopPeriod = when.loopPeriod;
-    mBandLimitSpacing = when.bandLimitSpacing;
-    if (mLoopPeriod > 0) mLoopFade = (mTime - mRecipe.animation.timeOf(mRecipe.animation.first)) / mLoopPeriod;
+    mNow = {when.time, when.bandLimitSpacing, mQuality.precision};
+    mEarlier = mNow;
+    mEarlier.time = when.time - mLoopPeriod;
+    if (mLoopPeriod > 0) mLoopFade = (when.time - mRecipe.animation.timeOf(mRecipe.animation.first)) / mLoopPeriod;
     const LeafPlan plan = planLeaves(mRecipe, when, options.cull, mRange);
     const auto planned = std::chrono::steady_clock::now();
     const uint64_t leaves = plan.leaves.size();
@@ -136,16 +137,13 @@ class Baker {
  private:
   /// The field buffers each grid samples (vector grids: three), cross-faded over the loop
   /// period for seamless loops. Channel c of grid g is at scratch.values[mChannelStart[g] + c].
-  void sampleChannels(field::BlockPositions& pos, LeafScratch& scratch) const {
+  void sampleChannels(const field::BlockPositions& pos, LeafScratch& scratch) const {
     const int k = mQuality.supersample;
-    pos.bandLimitSpacing = mBandLimitSpacing;
-    pos.precision = scratch.subPositions.precision = mQuality.precision;
     if (k <= 1) return sampleAt(pos, scratch);
     // k^3 stratified samples at the centres of the voxel's sub-cells, averaged per channel.
     const size_t channels = mChannelField.size();
     scratch.average.assign(channels * kBlockSize, 0.0);
     field::BlockPositions& sub = scratch.subPositions;
-    sub.bandLimitSpacing = pos.bandLimitSpacing;
     const double weight = 1.0 / (k * k * k);
     for (int sz = 0; sz < k; ++sz)
       for (int sy = 0; sy < k; ++sy)
@@ -165,15 +163,13 @@ class Baker {
   }
 
   /// One sample per voxel at `pos` (cross-faded over the loop for seamless loops).
-  void sampleAt(field::BlockPositions& pos, LeafScratch& scratch) const {
+  void sampleAt(const field::BlockPositions& pos, LeafScratch& scratch) const {
     std::vector<const double*>& values = scratch.values;
     values.resize(mChannelField.size());
-    pos.time = mTime;
-    const double* const* now = mRecipe.program->evaluate(pos, scratch.now);
+    const double* const* now = mRecipe.program->evaluate(pos, mNow, scratch.now);
     for (size_t c = 0; c < mChannelField.size(); ++c) values[c] = now[mChannelField[c]];
     if (mLoopPeriod <= 0) return;
-    pos.time = mTime - mLoopPeriod;
-    const double* const* earlier = mRecipe.program->evaluate(pos, scratch.earlier);
+    const double* const* earlier = mRecipe.program->evaluate(pos, mEarlier, scratch.earlier);
     scratch.blended.resize(mChannelField.size() * kBlockSize);
     for (size_t c = 0; c < mChannelField.size(); ++c) {
       const int f = mChannelField[c];
@@ -357,10 +353,11 @@ class Baker {
   std::vector<int> mGridOrder;
   std::vector<int> mChannelField;     ///< field of each grid channel (vector grids have three)
   std::vector<size_t> mChannelStart;  ///< first channel of each grid
-  double mTime = 0;        ///< seconds
+  /// What every block of this frame is evaluated with: its time, band limit and precision, and
+  /// for seamless loops the same one loop period earlier.
+  field::EvalSettings mNow, mEarlier;
   double mLoopPeriod = 0;  ///< > 0 for seamless loops
   double mLoopFade = 0;    ///< weight of the earlier period, (t - t_first) / period
-  double mBandLimitSpacing = 0;  ///< world spacing the fractals band-limit to (0: every octave)
 };
 
 }  // namespace

@@ -382,7 +382,7 @@ class ExprNode final : public FieldNode {
       double* dst = instr.dst == Instr::kOutput ? out : registers.data() + instr.dst * kBlockSize;
       switch (instr.kind) {
         case Instr::Kind::kFillTime:
-          std::fill_n(dst, kBlockSize, ctx.positions().time);
+          std::fill_n(dst, kBlockSize, ctx.settings().time);
           break;
         case Instr::Kind::kCopy:
           std::copy_n(resolve(instr.args[0], ctx, registers.data()), kBlockSize, dst);

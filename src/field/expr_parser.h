@@ -31,7 +31,7 @@ struct Ast {
   enum class Kind {
     kConstant,   ///< `value`
     kPosition,   ///< world position component `index` (0 = x)
-    kTime,       ///< BlockPositions::time
+    kTime,       ///< EvalSettings::time
     kField,      ///< field with program index `index`
     kApply,      ///< `op` on args, per component when the type is a vector
     kMakeVector, ///< vec3 of three number args

@@ -54,26 +54,27 @@ noise::Basis4 evolvingBasis(noise::Basis b) {
 namespace {
 
 /// evaluateOctave() with the schedule built once per block, not once per octave.
-void shapedOctave(const FractalSpec& s, const OctaveSchedule& octaves, int o, const BlockPositions& p, double* n) {
+void shapedOctave(const FractalSpec& s, const OctaveSchedule& octaves, int o, const BlockPositions& p,
+                  const EvalSettings& e, double* n) {
   // The kernels write n itself; the shape is applied in place (every shape reads raw[i] only
   // to write n[i]).
   double* raw = n;
   if (s.cellular != CellularBasis::kNone) {
     noise::WorleyParams w;
     w.squared = s.cellular == CellularBasis::kF1Squared;
-    const noise::NoiseTransform xf = octaves.transform(o, p.time);
+    const noise::NoiseTransform xf = octaves.transform(o, e.time);
     for (int a = 0; a < 3; ++a) w.period[a] = xf.period[a];
     noise::NoiseTransform plain = xf;
     for (uint32_t& per : plain.period) per = 0;
-    noise::evaluateWorley(p.precision, w, p.x, p.y, p.z, kBlockSize, plain, raw);
+    noise::evaluateWorley(e.precision, w, p.x, p.y, p.z, kBlockSize, plain, raw);
   } else if (usesEvolve(s)) {
     double w;
-    const noise::NoiseTransform4 xf = octaves.transform4(o, p.time, &w);
+    const noise::NoiseTransform4 xf = octaves.transform4(o, e.time, &w);
     alignas(64) double ws[kBlockSize];
     std::fill(ws, ws + kBlockSize, w);
-    noise::evaluate4(p.precision, evolvingBasis(s.basis), p.x, p.y, p.z, ws, kBlockSize, xf, raw);
+    noise::evaluate4(e.precision, evolvingBasis(s.basis), p.x, p.y, p.z, ws, kBlockSize, xf, raw);
   } else {
-    noise::evaluate(p.precision, s.basis, p.x, p.y, p.z, kBlockSize, octaves.transform(o, p.time), raw);
+    noise::evaluate(e.precision, s.basis, p.x, p.y, p.z, kBlockSize, octaves.transform(o, e.time), raw);
   }
   shapeSamples(s.shape, raw, n, nullptr);
 }
@@ -82,13 +83,15 @@ void shapedOctave(const FractalSpec& s, const OctaveSchedule& octaves, int o, co
 /// once: the search costs about a quarter of a Perlin octave, and every octave samples the same
 /// points. Only Perlin has a grid path.
 struct OctavePoints {
-  OctavePoints(const FractalSpec& s, const BlockPositions& positions) : spec(s), octaves(s), p(positions) {
-    grid = p.precision == noise::Precision::kFloat && s.basis == noise::Basis::kPerlin &&
+  OctavePoints(const FractalSpec& s, const BlockPositions& positions, const EvalSettings& settings)
+      : spec(s), octaves(s), p(positions), e(settings) {
+    grid = e.precision == noise::Precision::kFloat && s.basis == noise::Basis::kPerlin &&
            s.cellular == CellularBasis::kNone && !usesEvolve(s) && noise::findLeafGrid(p.x, p.y, p.z, &leaf);
   }
   const FractalSpec& spec;
   const OctaveSchedule octaves;
   const BlockPositions& p;
+  const EvalSettings& e;
   bool grid = false;
   noise::LeafGrid leaf;
 };
@@ -96,9 +99,9 @@ struct OctavePoints {
 /// Octave o's shaped basis at `points`, bit for bit, through the leaf-grid path where there is one.
 void sampleOctave(const OctavePoints& points, int o, double* n) {
   const FractalSpec& s = points.spec;
-  if (!points.grid) return shapedOctave(s, points.octaves, o, points.p, n);
+  if (!points.grid) return shapedOctave(s, points.octaves, o, points.p, points.e, n);
   alignas(64) float raw[kBlockSize];
-  noise::evaluate(s.basis, points.leaf, points.octaves.transform(o, points.p.time), raw);
+  noise::evaluate(s.basis, points.leaf, points.octaves.transform(o, points.e.time), raw);
   std::copy(raw, raw + kBlockSize, n);
   shapeSamples(s.shape, n, n, nullptr);
 }
@@ -197,26 +200,27 @@ void ridged(const OctavePoints& p, double* out) {
 
 }  // namespace
 
-void evaluateOctave(const FractalSpec& s, int o, const BlockPositions& p, double* n) {
-  shapedOctave(s, OctaveSchedule(s), o, p, n);
+void evaluateOctave(const FractalSpec& s, int o, const BlockPositions& p, const EvalSettings& e, double* n) {
+  shapedOctave(s, OctaveSchedule(s), o, p, e, n);
 }
 
-void evaluateFbmGradient(const FractalSpec& s, const BlockPositions& p, double* value, double* const d[3]) {
+void evaluateFbmGradient(const FractalSpec& s, const BlockPositions& p, const EvalSettings& e, double* value,
+                         double* const d[3]) {
   const OctaveSchedule octaves(s);
   for (size_t i = 0; i < kBlockSize; ++i) value[i] = d[0][i] = d[1][i] = d[2][i] = 0.0;
   alignas(64) double raw[kBlockSize], g[3][kBlockSize], n[kBlockSize], slope[kBlockSize];
   double* const grad[3] = {g[0], g[1], g[2]};
   for (int o = 0; o < octaves.count(); ++o) {
-    noise::NoiseTransform xf = octaves.transform(o, p.time);
+    noise::NoiseTransform xf = octaves.transform(o, e.time);
     if (usesEvolve(s)) {
       double w;
-      const noise::NoiseTransform4 xf4 = octaves.transform4(o, p.time, &w);
+      const noise::NoiseTransform4 xf4 = octaves.transform4(o, e.time, &w);
       alignas(64) double ws[kBlockSize], dw[kBlockSize];
       std::fill(ws, ws + kBlockSize, w);
       double* const grad4[4] = {g[0], g[1], g[2], dw};
-      noise::evaluate4Gradient(p.precision, evolvingBasis(s.basis), p.x, p.y, p.z, ws, kBlockSize, xf4, raw, grad4);
+      noise::evaluate4Gradient(e.precision, evolvingBasis(s.basis), p.x, p.y, p.z, ws, kBlockSize, xf4, raw, grad4);
     } else {
-      noise::evaluateGradient(p.precision, s.basis, p.x, p.y, p.z, kBlockSize, xf, raw, grad);
+      noise::evaluateGradient(e.precision, s.basis, p.x, p.y, p.z, kBlockSize, xf, raw, grad);
     }
     shapeSamples(s.shape, raw, n, slope);
     const double w = octaves.fbmWeight(o);
@@ -265,9 +269,10 @@ double fractalSampleCost(FractalKind kind, const FractalSpec& spec, double spaci
   return std::max(1.0, octaves) * basisCost(spec) * (spec.evolve != 0 ? 2.0 : 1.0);  // 4D: 16 corners, not 8
 }
 
-void evaluateFractal(FractalKind kind, const FractalSpec& specIn, const BlockPositions& p, double* out) {
-  const FractalSpec spec = bandLimitedSpec(kind, specIn, p.bandLimitSpacing);
-  const OctavePoints points(spec, p);
+void evaluateFractal(FractalKind kind, const FractalSpec& specIn, const BlockPositions& p, const EvalSettings& e,
+                     double* out) {
+  const FractalSpec spec = bandLimitedSpec(kind, specIn, e.bandLimitSpacing);
+  const OctavePoints points(spec, p, e);
   switch (kind) {
     case FractalKind::kFbm: return fbm(points, out);
     case FractalKind::kMultifractal: return multifractal(points, out);

@@ -21,8 +21,9 @@ namespace vdbake::field {
 double bandLimitedOctaves(const FractalSpec& spec, double spacing);
 
 /// Evaluates the fractal on one block into out[kBlockSize], band limited when
-/// p.bandLimitSpacing is set.
-void evaluateFractal(FractalKind kind, const FractalSpec& spec, const BlockPositions& p, double* out);
+/// settings.bandLimitSpacing is set.
+void evaluateFractal(FractalKind kind, const FractalSpec& spec, const BlockPositions& p, const EvalSettings& settings,
+                     double* out);
 
 /// The spec evaluateFractal() really sums for samples `spacing` apart (band limiting; spacing 0:
 /// `spec` itself). Bounds use it too, so they describe the octaves that are evaluated.
@@ -46,13 +47,14 @@ Interval fbmRangeInBox(const FractalSpec& spec, const double lo[3], const double
 
 /// The shaped basis of octave `o` (its frequency, shift and seed) at every point of the block;
 /// the building block of every kind above, exposed for tests.
-void evaluateOctave(const FractalSpec& spec, int o, const BlockPositions& p, double* n);
+void evaluateOctave(const FractalSpec& spec, int o, const BlockPositions& p, const EvalSettings& settings, double* n);
 
 /// Octave o's map into noise space at time t (OctaveSchedule::transform, for tests).
 noise::NoiseTransform octaveTransform(const FractalSpec& spec, int o, double time);
 
 /// fBm (gain or H weights, any shape) and its analytic world-space gradient d[0..2] on a block.
-void evaluateFbmGradient(const FractalSpec& spec, const BlockPositions& p, double* value, double* const d[3]);
+void evaluateFbmGradient(const FractalSpec& spec, const BlockPositions& p, const EvalSettings& settings, double* value,
+                         double* const d[3]);
 
 /// True when `spec` samples 4D noise (evolve set on a lattice basis).
 bool usesEvolve(const FractalSpec& spec);

@@ -16,7 +16,7 @@ struct BoundsContext {
   double lo[3];
   double hi[3];
   double time = 0;
-  double bandLimitSpacing = 0;  ///< as BlockPositions::bandLimitSpacing for the samples in the box
+  double bandLimitSpacing = 0;  ///< as EvalSettings::bandLimitSpacing for the samples in the box
   /// Intervals of the fields this node depends on over the same box, by program index.
   const Interval* fields = nullptr;
 };

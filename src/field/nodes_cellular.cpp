@@ -28,7 +28,7 @@ class WorleyNode final : public FieldNode {
   }
   void evaluate(const BlockContext& ctx, double* out) const override {
     const BlockPositions& p = ctx.positions();
-    noise::evaluateWorley(p.precision, mParams, p.x, p.y, p.z, kBlockSize, mTransform, out);
+    noise::evaluateWorley(ctx.settings().precision, mParams, p.x, p.y, p.z, kBlockSize, mTransform, out);
   }
   Interval bounds(const BoundsContext&) const override {
     const noise::WorleyRange r = noise::worleyOutputRange(mParams);
@@ -57,11 +57,12 @@ class WorleyFractalNode final : public FieldNode {
   }
   void evaluate(const BlockContext& ctx, double* out) const override {
     const BlockPositions& p = ctx.positions();
+    const EvalSettings& e = ctx.settings();
     const OctaveSchedule schedule(mOctaveSpec);
     alignas(64) double octave[kBlockSize];
     for (size_t i = 0; i < kBlockSize; ++i) out[i] = 0.0;
     for (int o = 0; o < schedule.count(); ++o) {
-      noise::evaluateWorley(p.precision, mParams, p.x, p.y, p.z, kBlockSize, schedule.transform(o, p.time), octave);
+      noise::evaluateWorley(e.precision, mParams, p.x, p.y, p.z, kBlockSize, schedule.transform(o, e.time), octave);
       const double weight = mScale * schedule.fbmWeight(o);
       for (size_t i = 0; i < kBlockSize; ++i) out[i] += weight * octave[i];
     }

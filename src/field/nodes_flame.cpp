@@ -43,16 +43,16 @@ class FlameNode final : public FieldNode {
   void evaluate(const BlockContext& ctx, double* out) const override {
     const BlockPositions& p = ctx.positions();
     alignas(64) double dx[kBlockSize], dy[kBlockSize];
-    evaluateFractal(FractalKind::kFbm, mDistortX, p, dx);
-    evaluateFractal(FractalKind::kFbm, mDistortY, p, dy);
+    const EvalSettings& settings = ctx.settings();
+    evaluateFractal(FractalKind::kFbm, mDistortX, p, settings, dx);
+    evaluateFractal(FractalKind::kFbm, mDistortY, p, settings, dy);
     BlockPositions& q = scratchPositions();
     for (size_t i = 0; i < kBlockSize; ++i) {
       q.x[i] = p.x[i] + mF.distortion * dx[i];
       q.y[i] = p.y[i] + mF.distortion * dy[i];
       q.z[i] = p.z[i];
     }
-    q.copySettingsFrom(p);  // time, band limit and precision reach the source
-    evaluateFractal(FractalKind::kFbm, mNoise, q, out);
+    evaluateFractal(FractalKind::kFbm, mNoise, q, settings, out);
     // With 0 octaves the noise and its range are 0: no noise, rather than 0 * (1 / 0) = NaN.
     const double noiseHi = fractalRange(FractalKind::kFbm, mNoise).hi;
     const double noiseScale = noiseHi > 0 ? 1.0 / noiseHi : 0.0;

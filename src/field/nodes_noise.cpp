@@ -23,7 +23,7 @@ class FractalNode final : public FieldNode {
   FractalNode(FractalKind kind, FractalSpec spec, double scale = 1.0, double bias = 0.0)
       : mKind(kind), mSpec(spec), mScale(scale), mBias(bias) {}
   void evaluate(const BlockContext& ctx, double* out) const override {
-    evaluateFractal(mKind, mSpec, ctx.positions(), out);
+    evaluateFractal(mKind, mSpec, ctx.positions(), ctx.settings(), out);
     if (mScale != 1.0 || mBias != 0.0)
       for (size_t i = 0; i < kBlockSize; ++i) out[i] = out[i] * mScale + mBias;
   }
@@ -47,7 +47,7 @@ class MarbleNode final : public FieldNode {
       : mSpec(turbulence), mAxis(axis), mK1(k1), mInvW(1.0 / w) {}
   void evaluate(const BlockContext& ctx, double* out) const override {
     const BlockPositions& p = ctx.positions();
-    evaluateFractal(FractalKind::kFbm, mSpec, p, out);
+    evaluateFractal(FractalKind::kFbm, mSpec, p, ctx.settings(), out);
     const double* c = mAxis == 0 ? p.x : mAxis == 1 ? p.y : p.z;
     for (size_t i = 0; i < kBlockSize; ++i) out[i] = 0.5 * (1.0 + std::sin(mK1 * c[i] + out[i] * mInvW));
   }
@@ -72,7 +72,7 @@ class WoodNode final : public FieldNode {
       : mSpec(fbm), mAxis(axis), mCenter(center), mRing(ringFrequency), mAmplitude(amplitude) {}
   void evaluate(const BlockContext& ctx, double* out) const override {
     const BlockPositions& p = ctx.positions();
-    evaluateFractal(FractalKind::kFbm, mSpec, p, out);
+    evaluateFractal(FractalKind::kFbm, mSpec, p, ctx.settings(), out);
     const double* axes[3] = {p.x, p.y, p.z};
     const int a = (mAxis + 1) % 3, b = (mAxis + 2) % 3;
     for (size_t i = 0; i < kBlockSize; ++i) {

@@ -37,7 +37,7 @@ class GradientNode final : public FieldNode {
   void evaluate(const BlockContext& ctx, double* out) const override {
     alignas(64) double value[kBlockSize], d[3][kBlockSize];
     double* const grads[3] = {d[0], d[1], d[2]};
-    evaluateFbmGradient(mSpec, ctx.positions(), value, grads);
+    evaluateFbmGradient(mSpec, ctx.positions(), ctx.settings(), value, grads);
     for (size_t i = 0; i < kBlockSize; ++i) out[i] = mAmplitude * d[mAxis][i];
   }
   double cost(double spacing) const override { return kGradientCost * fractalSampleCost(FractalKind::kFbm, mSpec, spacing); }
@@ -70,8 +70,8 @@ class CurlNode final : public FieldNode {
     alignas(64) double value[kBlockSize], dp[3][kBlockSize], dm[3][kBlockSize];
     double* const gp[3] = {dp[0], dp[1], dp[2]};
     double* const gm[3] = {dm[0], dm[1], dm[2]};
-    evaluateFbmGradient(mPlus, ctx.positions(), value, gp);
-    evaluateFbmGradient(mMinus, ctx.positions(), value, gm);
+    evaluateFbmGradient(mPlus, ctx.positions(), ctx.settings(), value, gp);
+    evaluateFbmGradient(mMinus, ctx.positions(), ctx.settings(), value, gm);
     for (size_t i = 0; i < kBlockSize; ++i) out[i] = mAmplitude * (dp[mAxisA][i] - dm[mAxisB][i]);
   }
   double cost(double spacing) const override {  // two fBm gradients

@@ -73,12 +73,11 @@ class WarpNode final : public FieldNode {
     alignas(64) double d[kBlockSize];
     for (int a = 0; a < 3; ++a) {
       const double* da = d;
-      if (mVector.empty()) evaluateFractal(FractalKind::kFbm, mDisplacement[a], p, d);
+      if (mVector.empty()) evaluateFractal(FractalKind::kFbm, mDisplacement[a], p, ctx.settings(), d);
       else da = ctx.field(mVector[a]);
       for (size_t i = 0; i < kBlockSize; ++i) to[a][i] = from[a][i] + mAmplitude * da[i];
     }
-    q.copySettingsFrom(p);  // time, band limit and precision reach the source
-    mProgram->evaluateField(mSource, q, depth.level().scratch, out);
+    mProgram->evaluateField(mSource, q, ctx.settings(), depth.level().scratch, out);
   }
 
   /// The source's interval over the box grown by the largest displacement.

@@ -119,9 +119,10 @@ Program::Program(std::vector<std::string> names, std::vector<FieldNodePtr> nodes
 
 std::vector<int> Program::rootOrder(int root) const { return Orderer(mNodes).order({root}); }
 
-const double* const* Program::evaluate(const BlockPositions& positions, ProgramScratch& scratch) const {
+const double* const* Program::evaluate(const BlockPositions& positions, const EvalSettings& settings,
+                                       ProgramScratch& scratch) const {
   prepare(scratch, mNodes.size());
-  const BlockContext ctx(positions, scratch.pointers.data());
+  const BlockContext ctx(positions, settings, scratch.pointers.data());
   for (int i : mOrder) {
     double* out = &scratch.buffers[i * kBlockSize];
     mNodes[i]->evaluate(ctx, out);
@@ -130,10 +131,10 @@ const double* const* Program::evaluate(const BlockPositions& positions, ProgramS
   return scratch.pointers.data();
 }
 
-void Program::evaluateField(int root, const BlockPositions& positions, ProgramScratch& scratch,
-                            double* out) const {
+void Program::evaluateField(int root, const BlockPositions& positions, const EvalSettings& settings,
+                            ProgramScratch& scratch, double* out) const {
   prepare(scratch, mNodes.size());
-  const BlockContext ctx(positions, scratch.pointers.data());
+  const BlockContext ctx(positions, settings, scratch.pointers.data());
   const std::vector<int> computed = mRootOrder[root].empty() ? rootOrder(root) : std::vector<int>();
   for (int i : mRootOrder[root].empty() ? computed : mRootOrder[root]) {
     double* buffer = i == root ? out : &scratch.buffers[i * kBlockSize];

@@ -33,12 +33,14 @@ class Program {
   /// valid until the next call with the same scratch. Policy: a NaN or infinite value a node
   /// produces becomes 0 before any other node reads it (and is counted), so the bounds, which
   /// promise 0 for such values, hold for every reader, not only for grids.
-  const double* const* evaluate(const BlockPositions& positions, ProgramScratch& scratch) const;
+  const double* const* evaluate(const BlockPositions& positions, const EvalSettings& settings,
+                                ProgramScratch& scratch) const;
 
-  /// Evaluates field `root` and what it reads at `positions` into out[kBlockSize], using
-  /// `scratch` for the intermediate fields. For nodes that sample another field elsewhere (their
+  /// Evaluates field `root` and what it reads at `positions` with `settings` (a resampling node
+  /// passes on its own block's) into out[kBlockSize], using `scratch` for the intermediate fields. For nodes that sample another field elsewhere (their
   /// remoteDependencies() have their order ready; for other roots it is found on each call).
-  void evaluateField(int root, const BlockPositions& positions, ProgramScratch& scratch, double* out) const;
+  void evaluateField(int root, const BlockPositions& positions, const EvalSettings& settings,
+                     ProgramScratch& scratch, double* out) const;
 
   /// Conservative intervals of every needed field over a world box at `time`, by field index
   /// (fields not needed stay everything()).

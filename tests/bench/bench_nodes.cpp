@@ -86,7 +86,8 @@ void nodeBenchmark(benchmark::State& state, const field::NodeKind* kind, int64_t
     return;
   }
   const BlockPositions pos = benchBlock();
-  const field::BlockContext ctx(pos, nullptr);
+  const field::EvalSettings settings;
+  const field::BlockContext ctx(pos, settings, nullptr);
   alignas(64) double out[kBlockSize];
   for (auto _ : state) {
     node->evaluate(ctx, out);
@@ -111,11 +112,12 @@ void octaveBenchmark(benchmark::State& state, double octaves, double gain, noise
   field::FractalSpec spec;
   spec.octaves = octaves;
   spec.gain = gain;
-  BlockPositions pos = benchBlock();
-  pos.precision = precision;
+  const BlockPositions pos = benchBlock();
+  field::EvalSettings settings;
+  settings.precision = precision;
   alignas(64) double out[kBlockSize];
   for (auto _ : state) {
-    field::evaluateFractal(field::FractalKind::kFbm, spec, pos, out);
+    field::evaluateFractal(field::FractalKind::kFbm, spec, pos, settings, out);
     benchmark::DoNotOptimize(out);
     benchmark::ClobberMemory();
   }
