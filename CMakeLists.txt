@@ -217,6 +217,8 @@ vdbake_room(cli
   src/cli/cmd_set.cpp
   src/cli/recipe_input.cpp
   src/cli/bake_events.cpp
+  src/cli/json_bake_events.cpp
+  src/cli/text_bake_events.cpp
 )
 target_link_libraries(vdbake_cli PUBLIC CLI11::CLI11)
 target_compile_definitions(vdbake_cli PUBLIC VDBAKE_VERSION="${PROJECT_VERSION}")

@@ -1,11 +1,10 @@
-// `bake --progress json`: the bake as events, one JSON object a line on stdout (README,
-// "Machine-readable output"): start, progress (leaves evaluated after culling, per frame),
-// frame (each written frame), summary, error. Human text then goes to stderr.
+// A bake as events: start, progress (leaves evaluated after culling, per frame), frame (each
+// written frame, or one found up to date), summary, error. One interface, consumed by the text
+// printer (cli/text_bake_events.h) and the JSON printer (`--progress json`,
+// cli/json_bake_events.h); `bake` only says what happened and never prints itself.
 #pragma once
 
 #include <cstdint>
-#include <cstdio>
-#include <mutex>
 #include <string>
 #include <vector>
 
@@ -16,30 +15,47 @@
 
 namespace vdbake::cli {
 
-class JsonBakeEvents : public ProgressSink {
- public:
-  explicit JsonBakeEvents(std::FILE* out = stdout) : mOut(out) {}
+/// What a bake is about to do, once its settings are resolved and before the first frame.
+struct BakeStart {
+  const Recipe& recipe;
+  const std::vector<int64_t>& frames;
+  const Quality& quality;
+  const std::string& outDir;
+  std::string expectedError;  ///< the accuracy the settings promise (bake_accuracy.h)
+};
 
-  void start(const Recipe& recipe, const std::vector<int64_t>& frames, const Quality& quality,
-             const std::string& outDir);
+/// One consumer of a bake's events. Progress comes through ProgressSink (on the reporter
+/// thread); the others come from the bake's thread, in order: start, then per frame
+/// beginFrame and frame (or upToDate alone), then summary; error instead of what is left.
+class BakeEvents : public ProgressSink {
+ public:
+  virtual void start(const BakeStart& start) = 0;
   /// The frame the following progress events belong to.
+  virtual void beginFrame(int64_t frame) = 0;
+  virtual void frame(int64_t frame, const OutputPaths& paths, const BakeResult& result, const WriteStats& written) = 0;
+  virtual void upToDate(int64_t frame, const OutputPaths& paths) = 0;
+  virtual void summary(uint64_t baked, uint64_t upToDate, double seconds) = 0;
+  virtual void error(const std::string& message) = 0;
+  /// Whether this consumer shows progress (only one of a list does: the first that does).
+  virtual bool showsProgress() const = 0;
+};
+
+/// Hands every event to each consumer in turn (JSON on stdout and text on stderr), and names
+/// the one that shows progress.
+class BakeEventList {
+ public:
+  explicit BakeEventList(std::vector<BakeEvents*> consumers) : mConsumers(std::move(consumers)) {}
+  void start(const BakeStart& start);
   void beginFrame(int64_t frame);
   void frame(int64_t frame, const OutputPaths& paths, const BakeResult& result, const WriteStats& written);
   void upToDate(int64_t frame, const OutputPaths& paths);
   void summary(uint64_t baked, uint64_t upToDate, double seconds);
   void error(const std::string& message);
-
-  // ProgressSink: an event every 100 ms from the start (programs want the bar to move).
-  std::chrono::milliseconds firstDelay() const override { return std::chrono::milliseconds(100); }
-  std::chrono::milliseconds period() const override { return std::chrono::milliseconds(100); }
-  bool reportsFinalAlways() const override { return true; }
-  void report(const ProgressEvent& event) override;
+  /// The first consumer that shows progress, or null (nothing shown).
+  ProgressSink* progressSink() const;
 
  private:
-  void line(const std::string& json);
-  std::FILE* mOut;
-  std::mutex mMutex;
-  int64_t mFrame = 0;
+  std::vector<BakeEvents*> mConsumers;
 };
 
 }  // namespace vdbake::cli

@@ -8,22 +8,22 @@
 
 #include "bake/baker.h"
 #include "bake/bake_settings.h"
-#include "bake/cull_report.h"
 #include "bake/memory_estimate.h"
 #include "bake/progress.h"
 #include "bake/region.h"
 #include "cli/bake_accuracy.h"
 #include "cli/bake_events.h"
+#include "cli/json_bake_events.h"
 #include "cli/bake_parts.h"
 #include "cli/commands.h"
 #include "cli/frames.h"
 #include "cli/memory_limit.h"
 #include "cli/recipe_input.h"
+#include "cli/text_bake_events.h"
 #include "io/atomic_file.h"
 #include "io/bake_output.h"
 #include "io/frame_sequence_writer.h"
 #include "io/temp_name.h"
-#include "noise/noise.h"
 
 namespace vdbake::cli {
 namespace {
@@ -82,30 +82,6 @@ void printDryRun(std::FILE* out, const Recipe& recipe, const VoxelRange& range, 
               count.exact ? "" : " (the budget ran out: undecided boxes count whole, an upper bound)");
 }
 
-void printSummary(std::FILE* out, const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
-                  const WriteStats& written, bool stats, const std::string& expectedError) {
-  const BakeStats& s = result.stats;
-  std::fprintf(out, "baked %s: %lld x %lld x %lld voxels (voxel size %g) in %.3f s, %.1f Mvox/s\n",
-              recipe.name.c_str(), static_cast<long long>(recipe.domain.dims[0]),
-              static_cast<long long>(recipe.domain.dims[1]), static_cast<long long>(recipe.domain.dims[2]),
-              recipe.domain.voxelSize, s.seconds,
-              s.seconds > 0 ? static_cast<double>(s.domainVoxels) / s.seconds * 1e-6 : 0.0);
-  std::fprintf(out, "  time: %.3f s bounding, %.3f s evaluating leaves, %.3f s assembling trees (SIMD %s)\n",
-              s.planSeconds, s.evaluateSeconds, s.assembleSeconds, noise::activeTarget());
-  if (stats) std::fputs(describeCullStats(s.cull).c_str(), out);
-  for (const auto& g : result.grids)
-    std::fprintf(out, "  grid %-12s %-6s %12llu active voxels  %10s in memory\n", g->getName().c_str(),
-                g->valueType().c_str(), static_cast<unsigned long long>(g->activeVoxelCount()),
-                formatBytes(static_cast<double>(g->memUsage())).c_str());
-  std::fprintf(out, "  wrote %s (%s) and %zu previews in %.3f s\n", paths.vdb.c_str(),
-              formatBytes(static_cast<double>(written.vdbBytes)).c_str(), paths.previews.size() / 2,
-              written.seconds);
-  std::fprintf(out, "  expected error: %s\n", expectedError.c_str());
-  if (s.nonFinite)
-    std::fprintf(stderr, "warning: %llu field values were NaN or infinite and were set to 0\n",
-                 static_cast<unsigned long long>(s.nonFinite));
-}
-
 /// --region x0,y0,z0,x1,y1,z1 as the voxels whose centres it holds; the whole domain without it.
 VoxelRange regionOf(const Recipe& recipe, const BakeArgs& args) {
   if (args.region.empty()) return VoxelRange::whole(recipe.domain);
@@ -115,9 +91,8 @@ VoxelRange regionOf(const Recipe& recipe, const BakeArgs& args) {
   return r;
 }
 
-int runBake(const BakeArgs& args, JsonBakeEvents* events) {
-  // Human text goes to stderr when stdout carries the JSON events.
-  std::FILE* out = events ? stderr : stdout;
+/// Bakes, telling `events` what happens; `out` takes the dry run's text.
+int runBake(const BakeArgs& args, BakeEventList& events, std::FILE* out) {
   const auto started = std::chrono::steady_clock::now();
   Recipe recipe = loadRecipe(args.input, args.sets);
   if (args.noPreviews) recipe.previews.clear();
@@ -160,10 +135,8 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
   openvdb::MetaMap extraMeta = part ? partMetadata(*part, wholeKey) : openvdb::MetaMap();
   for (const auto& [name, value] : accuracy.metadata()) extraMeta.insertMeta(name, openvdb::StringMetadata(value));
   const auto leaves = static_cast<uint64_t>(rangeLeaves(range));  // the progress total: a bake's range fits memory
-  if (events) events->start(recipe, frames, quality, args.outDir);
+  events.start({recipe, frames, quality, args.outDir, accuracy.expectedError()});
   uint64_t baked = 0, upToDate = 0;
-  TextProgressSink textSink("baking " + recipe.name);
-  ProgressSink* sink = events ? static_cast<ProgressSink*>(events) : args.progress == "text" ? &textSink : nullptr;
   // A sequence writes each frame while the next one bakes, when two frames fit (io/frame_sequence_writer.h).
   FrameSequenceWriter writer(
       twoFramesFit,
@@ -171,16 +144,14 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
         return writeBakeOutputs(recipe, result, paths, key, half, frame, quality, extraMeta);
       },
       [&](const BakeResult& result, const OutputPaths& paths, int64_t frame, const WriteStats& written) {
-        printSummary(out, recipe, result, paths, written, args.stats, accuracy.expectedError());
-        if (events) events->frame(frame, paths, result, written);
+        events.frame(frame, paths, result, written);
         ++baked;
       });
   for (int64_t frame : frames) {
     OutputPaths paths = outputPaths(recipe, args.outDir, frame, stemSuffix);
     if (part) paths.previews.clear();
     if (!args.force && outputsUpToDate(paths, key)) {
-      std::fprintf(out, "%s is up to date (same recipe, settings and version); --force bakes it again\n", paths.vdb.c_str());
-      if (events) events->upToDate(frame, paths);
+      events.upToDate(frame, paths);
       ++upToDate;
       continue;
     }
@@ -192,8 +163,8 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
     options.cull = !args.noCull;
     options.region = range;
     options.quality = quality;
-    if (events) events->beginFrame(frame);
-    Progress progress(sink, leaves);
+    events.beginFrame(frame);
+    Progress progress(events.progressSink(), leaves);
     options.progress = &progress;
     BakeResult result;
     try {
@@ -212,17 +183,20 @@ int runBake(const BakeArgs& args, JsonBakeEvents* events) {
     writer.write(std::move(result), std::move(paths), frame);
   }
   writer.finish();
-  if (events)
-    events->summary(baked, upToDate, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  events.summary(baked, upToDate, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   return kExitOk;
 }
 
-/// In JSON mode every failure is an error event too (main still prints it on stderr).
+/// The text printer, and in JSON mode the JSON printer after it (human text then goes to stderr,
+/// and progress to JSON only). Every failure is an error event too (main still prints it).
 int runBakeReporting(const BakeArgs& args) {
-  if (args.progress != "json") return runBake(args, nullptr);
-  JsonBakeEvents events;
+  const bool json = args.progress == "json";
+  std::FILE* text = json ? stderr : stdout;
+  TextBakeEvents textEvents(text, args.progress == "text", args.stats);
+  JsonBakeEvents jsonEvents;
+  BakeEventList events(json ? std::vector<BakeEvents*>{&textEvents, &jsonEvents} : std::vector<BakeEvents*>{&textEvents});
   try {
-    return runBake(args, &events);
+    return runBake(args, events, text);
   } catch (const std::exception& e) {
     events.error(e.what());
     throw;
