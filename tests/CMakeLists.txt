@@ -141,6 +141,11 @@ add_test(NAME cli_addon_commands COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_addon.sh 
   ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli_addon_commands PROPERTIES TIMEOUT 120 LABELS cli)
 
+# info FILE --json: grids, bboxes, typed metadata, the bake's key, recipe name and quality.
+add_test(NAME cli_info_json COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_info_json.sh $<TARGET_FILE:vdbake>
+  ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_info_json PROPERTIES TIMEOUT 120 LABELS cli)
+
 # The add-on in headless Blender 3.4: install the zip, bake, import, material, sequence, render,
 # parameter edits, errors, cancel (tests/blender_addon.py).
 add_test(NAME blender_addon COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_addon.sh

@@ -492,6 +492,20 @@ Recipe parseRecipe(const std::string& text, const std::string& path,
   return parseRecipe(text, path, overrides, directoryOf(path));
 }
 
+std::string recipeNameOf(const std::string& text, const std::string& path, const std::vector<std::string>& overrides) {
+  if (text.size() > limits::kMaxRecipeBytes || findTomlNestingBeyond(text, limits::kMaxTomlDepth).line != 0)
+    return stemOf(path);
+  try {
+    toml::table root = toml::parse(text, path);
+    SourceMap sources(path);
+    applyOverrides(root, overrides, sources);
+    if (const auto name = root["name"].value<std::string>()) return *name;
+  } catch (const toml::parse_error&) {
+  } catch (const RecipeError&) {
+  }
+  return stemOf(path);
+}
+
 Recipe parseRecipe(const std::string& text, const std::string& path, const std::vector<std::string>& overrides,
                    const std::string& baseDir) {
   Recipe recipe;

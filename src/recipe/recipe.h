@@ -119,6 +119,11 @@ Recipe parseRecipe(const std::string& text, const std::string& path, const std::
 /// Reads `path` then parses it. A missing or unreadable file is a RecipeError too.
 Recipe loadRecipe(const std::string& path, const std::vector<std::string>& overrides);
 
+/// The output stem a recipe's text gives, as parseRecipe names it (`name`, else the stem of
+/// `path`), without building the recipe: `info` reads it from a bake's stored recipe, whose
+/// assets may be gone. A text or override that does not parse gives the path's stem.
+std::string recipeNameOf(const std::string& text, const std::string& path, const std::vector<std::string>& overrides);
+
 /// Where a command's recipe comes from: a file, or "-" for standard input, named `stdinName`
 /// in messages (NAME:line:col) with relative asset paths resolved against `stdinBaseDir`.
 struct RecipeInput {
