@@ -41,10 +41,28 @@ class FractalNode final : public FieldNode {
 };
 
 /// Marble: (1 + sin(k1 * x + turbulence(k2 * p) / w)) / 2.
-class MarbleNode final : public FieldNode {
+/// Marble and wood: (1 + sin(phase(p) + scale * fBm(p))) / 2 about an axis. They share the fBm,
+/// its cost, and the bound of the sine from the phase's interval and the fBm's range.
+class FbmSineNode : public FieldNode {
+ public:
+  FbmSineNode(FractalSpec fbm, int axis) : mSpec(fbm), mAxis(axis) {}
+  double cost(double spacing) const override { return fractalSampleCost(FractalKind::kFbm, mSpec, spacing); }
+
+ protected:
+  /// The values' interval where the phase lies in `phase` and fBm is scaled by `fbmScale`.
+  Interval sineBounds(Interval phase, double fbmScale) const {
+    const Interval s = sinInterval(phase + fractalRange(FractalKind::kFbm, mSpec) * fbmScale);
+    return {0.5 * (1 + s.lo), 0.5 * (1 + s.hi)};
+  }
+
+  FractalSpec mSpec;
+  int mAxis;
+};
+
+class MarbleNode final : public FbmSineNode {
  public:
   MarbleNode(FractalSpec turbulence, int axis, double k1, double w)
-      : mSpec(turbulence), mAxis(axis), mK1(k1), mInvW(1.0 / w) {}
+      : FbmSineNode(turbulence, axis), mK1(k1), mInvW(1.0 / w) {}
   void evaluate(const BlockContext& ctx, double* out) const override {
     const BlockPositions& p = ctx.positions();
     evaluateFractal(FractalKind::kFbm, mSpec, p, ctx.settings(), out);
@@ -52,24 +70,19 @@ class MarbleNode final : public FieldNode {
     for (size_t i = 0; i < kBlockSize; ++i) out[i] = 0.5 * (1.0 + std::sin(mK1 * c[i] + out[i] * mInvW));
   }
   Interval bounds(const BoundsContext& box) const override {
-    const Interval arg = Interval{box.lo[mAxis], box.hi[mAxis]} * mK1 + fractalRange(FractalKind::kFbm, mSpec) * mInvW;
-    const Interval s = sinInterval(arg);
-    return {0.5 * (1 + s.lo), 0.5 * (1 + s.hi)};
+    return sineBounds(Interval{box.lo[mAxis], box.hi[mAxis]} * mK1, mInvW);
   }
-  double cost(double spacing) const override { return fractalSampleCost(FractalKind::kFbm, mSpec, spacing); }
 
  private:
-  FractalSpec mSpec;
-  int mAxis;
   double mK1, mInvW;
 };
 
 /// Wood: (1 + sin(k * sqrt(u^2 + v^2) + amplitude * fBm(p))) / 2, rings around `axis` through
 /// `center` (u, v the two other axes).
-class WoodNode final : public FieldNode {
+class WoodNode final : public FbmSineNode {
  public:
   WoodNode(FractalSpec fbm, int axis, Vec3 center, double ringFrequency, double amplitude)
-      : mSpec(fbm), mAxis(axis), mCenter(center), mRing(ringFrequency), mAmplitude(amplitude) {}
+      : FbmSineNode(fbm, axis), mCenter(center), mRing(ringFrequency), mAmplitude(amplitude) {}
   void evaluate(const BlockContext& ctx, double* out) const override {
     const BlockPositions& p = ctx.positions();
     evaluateFractal(FractalKind::kFbm, mSpec, p, ctx.settings(), out);
@@ -91,16 +104,10 @@ class WoodNode final : public FieldNode {
       near2 += n * n;
       far2 += f * f;
     }
-    const Interval arg = Interval{std::sqrt(near2), std::sqrt(far2)} * mRing +
-                         fractalRange(FractalKind::kFbm, mSpec) * mAmplitude;
-    const Interval s = sinInterval(arg);
-    return {0.5 * (1 + s.lo), 0.5 * (1 + s.hi)};
+    return sineBounds(Interval{std::sqrt(near2), std::sqrt(far2)} * mRing, mAmplitude);
   }
-  double cost(double spacing) const override { return fractalSampleCost(FractalKind::kFbm, mSpec, spacing); }
 
  private:
-  FractalSpec mSpec;
-  int mAxis;
   Vec3 mCenter;
   double mRing, mAmplitude;
 };

@@ -17,7 +17,6 @@
 #include "recipe/hash.h"
 #include "recipe/overrides.h"
 #include "recipe/string_location.h"
-#include "recipe/toml_depth.h"
 #include "recipe/toml_util.h"
 #include "util/input_file.h"
 #include "util/limits.h"
@@ -493,14 +492,11 @@ Recipe parseRecipe(const std::string& text, const std::string& path,
 }
 
 std::string recipeNameOf(const std::string& text, const std::string& path, const std::vector<std::string>& overrides) {
-  if (text.size() > limits::kMaxRecipeBytes || findTomlNestingBeyond(text, limits::kMaxTomlDepth).line != 0)
-    return stemOf(path);
   try {
-    toml::table root = toml::parse(text, path);
+    toml::table root = parseRecipeToml(text, path);
     SourceMap sources(path);
     applyOverrides(root, overrides, sources);
     if (const auto name = root["name"].value<std::string>()) return *name;
-  } catch (const toml::parse_error&) {
   } catch (const RecipeError&) {
   }
   return stemOf(path);
@@ -516,21 +512,7 @@ Recipe parseRecipe(const std::string& text, const std::string& path, const std::
   for (const auto& o : overrides) h = fnv1a64(o, fnv1a64(std::string_view("\0", 1), h));
   recipe.hash = toHex(h);
 
-  if (text.size() > limits::kMaxRecipeBytes)
-    throw RecipeError(path + ": the recipe is " + std::to_string(text.size()) + " bytes; at most " +
-                      std::to_string(limits::kMaxRecipeBytes) + " are read");
-  // Before toml++: it recurses once per segment of a dotted key or table header.
-  const TextPosition deep = findTomlNestingBeyond(text, limits::kMaxTomlDepth);
-  if (deep.line != 0)
-    throw RecipeError(path + ":" + std::to_string(deep.line) + ":" + std::to_string(deep.column) +
-                      ": tables and keys nest deeper than " + std::to_string(limits::kMaxTomlDepth) + " levels");
-  toml::table root;
-  try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    throw RecipeError(path + ":" + std::to_string(e.source().begin.line) + ":" +
-                      std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
-  }
+  toml::table root = parseRecipeToml(text, path);
   SourceMap sources(path);
   applyOverrides(root, overrides, sources);
   const TomlReader reader(sources);

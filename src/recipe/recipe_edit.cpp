@@ -5,6 +5,7 @@
 #include <toml++/toml.h>
 
 #include "recipe/recipe.h"
+#include "recipe/toml_util.h"
 #include "util/json.h"
 #include "util/suggest.h"
 
@@ -55,13 +56,7 @@ std::string applyOne(const std::string& text, const std::string& path, const std
   if (eq == std::string::npos || eq == 0) throw RecipeError(where + ": expected key=value, e.g. fields.turb.octaves=4");
   const std::vector<std::string> keys = splitKey(arg.substr(0, eq));
   const std::string value = valueText(arg.substr(eq + 1));
-  toml::table root;
-  try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    throw RecipeError(path + ":" + std::to_string(e.source().begin.line) + ":" +
-                      std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
-  }
+  const toml::table root = parseRecipeToml(text, path);
   const toml::table* table = &root;
   for (size_t i = 0; i + 1 < keys.size(); ++i) {
     const toml::node* next = table->get(keys[i]);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "recipe/recipe.h"
+#include "recipe/toml_depth.h"
 #include "util/limits.h"
 #include "util/number_text.h"
 #include "util/suggest.h"
@@ -138,6 +139,22 @@ std::array<double, 3> TomlReader::vec3(const toml::node& node, const std::string
   std::array<double, 3> v;
   for (size_t i = 0; i < 3; ++i) v[i] = number(*arr->get(i), what + "[" + std::to_string(i) + "]", min, max);
   return v;
+}
+
+toml::table parseRecipeToml(const std::string& text, const std::string& path) {
+  if (text.size() > limits::kMaxRecipeBytes)
+    throw RecipeError(path + ": the recipe is " + std::to_string(text.size()) + " bytes; at most " +
+                      std::to_string(limits::kMaxRecipeBytes) + " are read");
+  const TextPosition deep = findTomlNestingBeyond(text, limits::kMaxTomlDepth);
+  if (deep.line != 0)
+    throw RecipeError(path + ":" + std::to_string(deep.line) + ":" + std::to_string(deep.column) +
+                      ": tables and keys nest deeper than " + std::to_string(limits::kMaxTomlDepth) + " levels");
+  try {
+    return toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    throw RecipeError(path + ":" + std::to_string(e.source().begin.line) + ":" +
+                      std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
+  }
 }
 
 }  // namespace vdbake

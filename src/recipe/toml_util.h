@@ -58,4 +58,10 @@ class TomlReader {
 /// Type name of a node as a user would say it ("a string", "an array").
 std::string describeType(const toml::node& node);
 
+/// A recipe's text as a TOML tree, for everything that reads recipes (parse, `set`, a stored
+/// recipe's name). RecipeError, located in `path`, for a text beyond limits::kMaxRecipeBytes,
+/// tables nested deeper than limits::kMaxTomlDepth (checked first: toml++ recurses on them) or
+/// bad TOML.
+toml::table parseRecipeToml(const std::string& text, const std::string& path);
+
 }  // namespace vdbake
