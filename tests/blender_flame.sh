@@ -8,19 +8,8 @@
 # flame_000N.vdb, and turns flame and temperature into blackbody emission.
 set -euo pipefail
 
-if [[ $# -ne 2 ]]; then
-  echo "usage: $0 VDBAKE_BINARY SOURCE_DIR" >&2
-  exit 2
-fi
-vdbake=$1
-src=$2
-
 source "$(dirname "$0")/ensure_blender.sh"
-ensure_blender blender_flame
-
-work=$(mktemp -d)
-# Keep the bake and the pictures when the test fails: the PNGs are the first thing to look at.
-trap 'rc=$?; if [[ $rc -eq 0 ]]; then rm -rf "$work"; else echo "blender_flame: files kept in $work" >&2; fi' EXIT
+blender_test_start blender_flame "$@"  # $vdbake, $src, and $work kept when the test fails
 
 # Coarse voxels (40 x 40 x 54) keep bake and render to seconds; the check needs no detail.
 "$vdbake" bake "$src/recipes/flame.toml" -o "$work" --set domain.voxel_size=0.03 --frames 1-2

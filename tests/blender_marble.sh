@@ -6,19 +6,8 @@
 # transform Blender expects, which the C++ tests cannot.
 set -euo pipefail
 
-if [[ $# -ne 2 ]]; then
-  echo "usage: $0 VDBAKE_BINARY SOURCE_DIR" >&2
-  exit 2
-fi
-vdbake=$1
-src=$2
-
 source "$(dirname "$0")/ensure_blender.sh"
-ensure_blender blender_marble
-
-work=$(mktemp -d)
-# Keep the bake and the picture when the test fails: the PNG is the first thing to look at.
-trap 'rc=$?; if [[ $rc -eq 0 ]]; then rm -rf "$work"; else echo "blender_marble: files kept in $work" >&2; fi' EXIT
+blender_test_start blender_marble "$@"  # $vdbake, $src, and $work kept when the test fails
 
 # Coarse voxels (80^3) keep bake and render to seconds; the check does not need detail.
 "$vdbake" bake "$src/recipes/marble.toml" -o "$work" --set domain.voxel_size=0.025

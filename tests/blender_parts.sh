@@ -10,19 +10,8 @@
 # No overlap margin: the parts are the bake's, leaf aligned and disjoint.
 set -euo pipefail
 
-if [[ $# -ne 2 ]]; then
-  echo "usage: $0 VDBAKE_BINARY SOURCE_DIR" >&2
-  exit 2
-fi
-vdbake=$1
-src=$2
-
 source "$(dirname "$0")/ensure_blender.sh"
-ensure_blender blender_parts
-
-work=$(mktemp -d)
-# Keep the bakes and the pictures when the test fails: the PNGs are the first thing to look at.
-trap 'rc=$?; if [[ $rc -eq 0 ]]; then rm -rf "$work"; else echo "blender_parts: files kept in $work" >&2; fi' EXIT
+blender_test_start blender_parts "$@"  # $vdbake, $src, and $work kept when the test fails
 
 # Coarse voxels (80^3), as tests/blender_marble.sh: seconds to bake and render.
 voxel=0.025
