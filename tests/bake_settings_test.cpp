@@ -83,6 +83,35 @@ TEST(BakeSettings, KeysOfScopesAreBuiltFromTheSettings) {
   EXPECT_EQ(q.wholeKey(r), s.wholeKey(r));
 }
 
+TEST(BakeSettings, RequestedSettingsResolveTheLeversOrRefuseThemTogether) {
+  const Recipe r = twoGrids();
+  const BakeSettings plain = requestedSettings(r, true, {"final", "double", "", ""});
+  EXPECT_TRUE(plain.half);
+  EXPECT_EQ(plain.quality.preset, "custom");  // final's sampling with other kernels is no preset
+  EXPECT_EQ(plain.quality.supersample, requestedSettings(r, true, {"final", "", "", ""}).quality.supersample);
+  EXPECT_EQ(plain.quality.precision, noise::Precision::kDouble);
+  EXPECT_EQ(plain.asked.quality, "final");
+  // --sampling is a target's choice: exactly the candidate's quality.
+  const Quality ss2band = requestedSettings(r, false, {"", "", "ss2-band", ""}).quality;
+  EXPECT_EQ(ss2band.supersample, 2);
+  EXPECT_TRUE(ss2band.bandLimit);
+  EXPECT_EQ(ss2band.supersample, samplingQuality(r, "ss2-band").supersample);
+  // Bad input is the library's SettingsError, naming what clashed (the CLI exits 2 on it).
+  const auto refusal = [&](const SamplingRequest& asked) {
+    try {
+      requestedSettings(r, false, asked);
+    } catch (const SettingsError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(refusal({"", "", "ss2", "0.01"}), "--sampling ss2 and --target-error 0.01 both choose the sampling; use one");
+  EXPECT_EQ(refusal({"final", "", "ss2", ""}), "--sampling ss2 and --quality final both choose the sampling; use one");
+  EXPECT_EQ(refusal({"best", "", "", ""}), "--quality best: presets are draft, preview, final, reference");
+  EXPECT_EQ(refusal({"", "triple", "", ""}), "--precision triple: expected float or double");
+  EXPECT_NE(refusal({"", "", "ss9", ""}).find("--sampling ss9: expected one of ss1"), std::string::npos);
+}
+
 TEST(MemoryEstimate, LeavesOfABoxFollowTheDomainsLeafGrid) {
   EXPECT_EQ(rangeLeaves(VoxelRange{{0, 0, 0}, {7, 7, 7}}), 1.0);
   EXPECT_EQ(rangeLeaves(VoxelRange{{7, 0, 0}, {8, 7, 7}}), 2.0);  // two voxels, two leaves

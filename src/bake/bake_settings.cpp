@@ -1,6 +1,7 @@
 #include "bake/bake_settings.h"
 
 #include "bake/region.h"
+#include "bake/target_error.h"
 #include "recipe/hash.h"
 
 namespace vdbake {
@@ -24,6 +25,38 @@ std::string BakeSettings::partKey(const Recipe& recipe, const std::string& partS
 std::string bakeKey(const Recipe& recipe, bool half, const std::string& scope) {
   const std::string s = recipe.hash + (half ? " half " : " full ") + "region " + scope + " " + VDBAKE_VERSION_STRING;
   return toHex(fnv1a64(s));
+}
+
+Quality samplingQuality(const Recipe& recipe, const std::string& name) {
+  std::string names;
+  for (const TargetCandidate& c : targetCandidates(recipe)) {
+    if (c.name == name) return c.quality;
+    names += (names.empty() ? "" : ", ") + c.name;
+  }
+  throw SettingsError("--sampling " + name + ": expected one of " + names + " (what --target-error chooses from)");
+}
+
+BakeSettings requestedSettings(const Recipe& recipe, bool half, const SamplingRequest& asked) {
+  BakeSettings out;
+  out.half = half;
+  out.asked = asked;
+  out.quality = recipe.quality;
+  if (!overrideQuality(asked.quality, asked.precision, &out.quality)) {
+    Quality unused;
+    if (!asked.quality.empty() && !qualityPreset(asked.quality, &unused))
+      throw SettingsError("--quality " + asked.quality + ": presets are draft, preview, final, reference");
+    throw SettingsError("--precision " + asked.precision + ": expected float or double");
+  }
+  if (!asked.sampling.empty()) {
+    const std::string flag = "--sampling " + asked.sampling;
+    if (!asked.targetError.empty())
+      throw SettingsError(flag + " and --target-error " + asked.targetError + " both choose the sampling; use one");
+    if (!asked.quality.empty()) throw SettingsError(flag + " and --quality " + asked.quality + " both choose the sampling; use one");
+    if (!asked.precision.empty())
+      throw SettingsError(flag + " and --precision " + asked.precision + " both choose the sampling; use one");
+    out.quality = samplingQuality(recipe, asked.sampling);
+  }
+  return out;
 }
 
 }  // namespace vdbake

@@ -4,6 +4,7 @@
 // this one object, so two spellings of one key cannot drift.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 
 #include "bake/culling.h"
@@ -35,6 +36,22 @@ struct BakeSettings {
   /// The key of a farm part, its own (parts of one bake differ in it); `partSuffix`: ".part03of04".
   std::string partKey(const Recipe& recipe, const std::string& partSuffix) const;
 };
+
+/// Sampling levers that cannot go together or do not exist (bad input: the CLI exits 2).
+struct SettingsError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// The quality of --target-error's candidate `name` (ss1, ss1-band, ss2, ... ss4-band: float
+/// kernels, k^3 samples, band limit or not), exactly as a resolution would choose it. Throws
+/// SettingsError naming the candidates for another name.
+Quality samplingQuality(const Recipe& recipe, const std::string& name);
+
+/// The settings `asked` for (bake's or a farm spec's levers): the recipe's quality under the
+/// --quality preset and --precision, or, with --sampling, the candidate's quality (refusing
+/// --target-error, --quality and --precision beside it: SettingsError naming both). A target
+/// error is resolved after (cli/bake_accuracy.h, resolveBakeAccuracy).
+BakeSettings requestedSettings(const Recipe& recipe, bool half, const SamplingRequest& asked);
 
 /// Identifies what a bake produces: recipe, overrides, options (half, the scope of the domain
 /// and the settings' key text) and program version. Two bakes with the same key produce the same file.

@@ -12,38 +12,6 @@ std::string BakeAccuracy::expectedError() const { return expectedErrorText(resol
 
 std::vector<std::pair<std::string, std::string>> BakeAccuracy::metadata() const { return resolutionMetadata(resolution ? &*resolution : nullptr); }
 
-Quality samplingQuality(const Recipe& recipe, const std::string& name) {
-  std::string names;
-  for (const TargetCandidate& c : targetCandidates(recipe)) {
-    if (c.name == name) return c.quality;
-    names += (names.empty() ? "" : ", ") + c.name;
-  }
-  throw UsageError("--sampling " + name + ": expected one of " + names + " (what --target-error chooses from)");
-}
-
-BakeSettings requestedSettings(const Recipe& recipe, bool half, const SamplingRequest& asked) {
-  BakeSettings out;
-  out.half = half;
-  out.asked = asked;
-  out.quality = recipe.quality;
-  if (!overrideQuality(asked.quality, asked.precision, &out.quality)) {
-    Quality unused;
-    if (!asked.quality.empty() && !qualityPreset(asked.quality, &unused))
-      throw UsageError("--quality " + asked.quality + ": presets are draft, preview, final, reference");
-    throw UsageError("--precision " + asked.precision + ": expected float or double");
-  }
-  if (!asked.sampling.empty()) {
-    const std::string flag = "--sampling " + asked.sampling;
-    if (!asked.targetError.empty())
-      throw UsageError(flag + " and --target-error " + asked.targetError + " both choose the sampling; use one");
-    if (!asked.quality.empty()) throw UsageError(flag + " and --quality " + asked.quality + " both choose the sampling; use one");
-    if (!asked.precision.empty())
-      throw UsageError(flag + " and --precision " + asked.precision + " both choose the sampling; use one");
-    out.quality = samplingQuality(recipe, asked.sampling);
-  }
-  return out;
-}
-
 BakeAccuracy resolveBakeAccuracy(const Recipe& recipe, const std::vector<int64_t>& frames, const AccuracyRequest& request,
                                  BakeSettings* settings) {
   BakeAccuracy out;

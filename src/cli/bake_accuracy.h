@@ -27,17 +27,6 @@ struct BakeAccuracy {
   std::vector<std::pair<std::string, std::string>> metadata() const;  ///< for the .vdb: the probe figures
 };
 
-/// The quality of --target-error's candidate `name` (ss1, ss1-band, ss2, ... ss4-band: float
-/// kernels, k^3 samples, band limit or not), exactly as a resolution would choose it. Throws
-/// UsageError naming the candidates for another name.
-Quality samplingQuality(const Recipe& recipe, const std::string& name);
-
-/// The settings `asked` for (bake's or a farm spec's levers): the recipe's quality under the
-/// --quality preset and --precision, or, with --sampling, the candidate's quality (refusing
-/// --target-error, --quality and --precision beside it: UsageError naming both). A target error
-/// is resolved after, by resolveBakeAccuracy.
-BakeSettings requestedSettings(const Recipe& recipe, bool half, const SamplingRequest& asked);
-
 /// With a target error (settings->asked.targetError, else the recipe's [quality] target_error;
 /// none after --sampling, which is its resolution), refuses explicit sampling levers beside it
 /// (UsageError / RecipeError naming both), resolves the target for `frames`, prints the choice and

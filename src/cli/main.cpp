@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bake/bake_settings.h"
 #include "cli/commands.h"
 #include "io/temp_registry.h"
 #include "noise/noise.h"
@@ -81,6 +82,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "error: %s\n", e.what());
       return kExitBadInput;
     } catch (const UsageError& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return kExitBadInput;
+    } catch (const vdbake::SettingsError& e) {  // the library's bad input, as UsageError is the CLI's
       std::fprintf(stderr, "error: %s\n", e.what());
       return kExitBadInput;
     } catch (const std::bad_alloc&) {
