@@ -5,7 +5,7 @@
 //
 //   fastnoise2_leaf_fill --case fbm|simplex_fbm|worley --simd SSE41|AVX2|AVX512
 //                        --threads N --resolution RES --frequency F
-//                        [--octaves N --lacunarity L --gain G] [--jitter J]
+//                        [--octaves N --lacunarity L --gain G] [--jitter J] [--fresh-leaves 1]
 //
 // Prints one line: `fastnoise2 case=.. simd=<the level it runs> threads=N leaves=N seconds=S
 // mvox_per_s=R checksum=C min=.. max=..`. Exit 2 on bad arguments or an unsupported SIMD level.
@@ -16,9 +16,11 @@
 // - One leaf is one GenUniformGrid3D call of 8x8x8 samples. FastNoise2 stores x fastest and an
 //   OpenVDB leaf stores z fastest, so the call gets the axes swapped (its x is our z): the buffer
 //   then holds the leaf in OpenVDB order. It takes a start position and a step, not indices.
-// - Compute only: each thread reuses one 512-float buffer (vdbake's evaluate phase writes into
-//   freshly allocated leaves, so this favours the peer slightly). Threads take leaves from a
-//   shared counter in runs of 16, as a work-stealing pool would.
+// - Compute only: each thread reuses one 512-float buffer. vdbake's evaluate phase writes into
+//   freshly allocated leaves, and first-touching 64 MiB of new pages is a third of its time here
+//   (perf: clear_page_erms + memset); `--fresh-leaves 1` makes the peer pay the same, one new
+//   2 KiB buffer per leaf, all kept until the end as a grid keeps its leaves. Threads take leaves
+//   from a shared counter in runs of 16, as a work-stealing pool would.
 
 #include <FastNoise/FastNoise.h>
 
@@ -29,6 +31,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
@@ -45,6 +48,7 @@ struct Options {
   float lacunarity = 2.0f;
   float gain = 0.5f;
   float jitter = 1.0f;
+  bool freshLeaves = false;
 };
 
 [[noreturn]] void usage(const std::string& why) {
@@ -74,6 +78,7 @@ Options parse(int argc, char** argv) {
     else if (flag == "--lacunarity") o.lacunarity = static_cast<float>(number(argv[i - 1], v));
     else if (flag == "--gain") o.gain = static_cast<float>(number(argv[i - 1], v));
     else if (flag == "--jitter") o.jitter = static_cast<float>(number(argv[i - 1], v));
+    else if (flag == "--fresh-leaves") o.freshLeaves = number(argv[i - 1], v) != 0;
     else usage("unknown flag " + flag);
   }
   if (o.threads < 1 || o.threads > 256) usage("--threads must be 1 to 256");
@@ -157,12 +162,18 @@ int main(int argc, char** argv) {
   constexpr int kRun = 16;  // leaves taken per grab of the shared counter
   std::atomic<int> next{0};
   std::vector<Partial> partials(static_cast<size_t>(o.threads));
+  std::vector<std::unique_ptr<float[]>> grid(o.freshLeaves ? static_cast<size_t>(leaves) : 0);
 
   auto work = [&](int t) {
-    alignas(64) float buffer[512];
+    alignas(64) float reused[512];
     Partial p;
     for (int first; (first = next.fetch_add(kRun)) < leaves;) {
       for (int leaf = first; leaf < first + kRun && leaf < leaves; ++leaf) {
+        float* buffer = reused;
+        if (o.freshLeaves) {
+          grid[static_cast<size_t>(leaf)].reset(new float[512]);  // uninitialised, as the fill writes it all
+          buffer = grid[static_cast<size_t>(leaf)].get();
+        }
         // Leaf order as vdbake's leaf list: x outermost, z innermost.
         const int lx = leaf / (perAxis * perAxis), ly = (leaf / perAxis) % perAxis, lz = leaf % perAxis;
         const float x0 = (static_cast<float>(lx * 8) + 0.5f) * h;
@@ -192,8 +203,8 @@ int main(int argc, char** argv) {
     total.hi = std::max(total.hi, p.hi);
   }
   const double voxels = static_cast<double>(leaves) * 512.0;
-  std::printf("fastnoise2 case=%s simd=%s threads=%d leaves=%d seconds=%.6f mvox_per_s=%.3f checksum=%.6g min=%.4g max=%.4g\n",
-              o.kind.c_str(), featureSetName(gen->GetActiveFeatureSet()), o.threads, leaves, seconds,
+  std::printf("fastnoise2 case=%s simd=%s threads=%d fresh_leaves=%d leaves=%d seconds=%.6f mvox_per_s=%.3f checksum=%.6g min=%.4g max=%.4g\n",
+              o.kind.c_str(), featureSetName(gen->GetActiveFeatureSet()), o.threads, o.freshLeaves ? 1 : 0, leaves, seconds,
               voxels / seconds * 1e-6, total.sum, static_cast<double>(total.lo), static_cast<double>(total.hi));
   return 0;
 }
