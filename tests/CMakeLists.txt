@@ -94,6 +94,10 @@ if(VDBAKE_BENCH)
   target_compile_options(bench_nodes PRIVATE ${VDBAKE_WARNINGS})
   target_compile_definitions(bench_nodes PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_link_libraries(bench_nodes PRIVATE vdbake_io vdbake_scene benchmark::benchmark)
+  # scripts/bench_simd and scripts/bench_peer's parsing of what they report (tiny sizes, no peer).
+  add_test(NAME bench_scripts COMMAND ${CMAKE_SOURCE_DIR}/tests/bench_scripts.sh $<TARGET_FILE:vdbake>
+    $<TARGET_FILE:bench_nodes>)
+  set_tests_properties(bench_scripts PROPERTIES LABELS cli)
 endif()
 
 # Fire through Blender: a two-frame flame sequence, blackbody emission, and a control.
