@@ -6,12 +6,7 @@
 # running the planned commands (no Slurm needed) and comparing with a single --target-error bake.
 #   tests/cli_farm_settings.sh VDBAKE RECIPES_DIR
 set -euo pipefail
-vdbake="$1"
-recipes="$2"
-t="$(mktemp -d)"
-trap 'rm -rf "$t"' EXIT
-failed=0
-fail() { echo "FAIL $*"; failed=1; }
+source "$(dirname "$0")/cli_checks.sh" "$@"  # $vdbake, $recipes, scratch $t, fail, refuse
 
 small=(--set domain.resolution=32)
 target=1e-2
@@ -108,14 +103,6 @@ grep -q -- "--quality	final" "$t/commands4" || fail "farm --quality final does n
 echo "ok   farm without a target: --quality final passed, no --sampling"
 
 # --- refusals: one line, exit 2 ---
-refuse() {  # refuse WHAT EXPECTED-TEXT COMMAND...
-  local what="$1" text="$2"; shift 2
-  local err status=0
-  err="$("$@" 2>&1 >/dev/null)" || status=$?
-  if [[ $status -ne 2 ]]; then fail "$what: exit $status, expected 2 ($err)"; return; fi
-  if [[ "$(printf '%s\n' "$err" | wc -l)" -ne 1 || "$err" != *"$text"* ]]; then fail "$what: message '$err'"; return; fi
-  echo "ok   refuses $what: $err"
-}
 m="$recipes/marble.toml"
 refuse "farm --max-memory junk" "expected a size" "$vdbake" farm "$m" --plan json --parts 2 -o "$t/x" --max-memory lots
 refuse "farm --target-error with --quality" "both choose the sampling" \

@@ -4,12 +4,7 @@
 # into a file identical, tile for tile, to the single bake, with its bake key (so `bake` finds
 # it up to date); and merge refuses every bad set of parts with one message and exit 2.
 set -euo pipefail
-vdbake="$1"
-recipes="$2"
-t="$(mktemp -d)"
-trap 'rm -rf "$t"' EXIT
-failed=0
-fail() { echo "FAIL $*"; failed=1; }
+source "$(dirname "$0")/cli_checks.sh" "$@"  # $vdbake, $recipes, scratch $t, fail, refuse
 
 # case NAME RECIPE PARTS ARGS...: single bake, parts, merge, compare.
 case_() {
@@ -48,14 +43,6 @@ case_ curl "$recipes/curl.toml" 4 "${small[@]}"
 case_ bust "$recipes/marble_bust.toml" 4
 
 # --- refusals: one line on stderr, exit 2, nothing written ---
-refuse() {  # refuse WHAT EXPECTED-TEXT COMMAND...
-  local what="$1" text="$2"; shift 2
-  local err status=0
-  err="$("$@" 2>&1 >/dev/null)" || status=$?
-  if [[ $status -ne 2 ]]; then fail "$what: exit $status, expected 2 ($err)"; return; fi
-  if [[ "$(printf '%s\n' "$err" | wc -l)" -ne 1 || "$err" != *"$text"* ]]; then fail "$what: message '$err'"; return; fi
-  echo "ok   refuses $what: $err"
-}
 p="$t/refuse"
 mkdir -p "$p"
 f="$recipes/flame.toml"
