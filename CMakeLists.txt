@@ -71,6 +71,7 @@ vdbake_room(util
   src/util/suggest.cpp
   src/util/number_text.cpp
   src/util/vdb_check.cpp
+  src/util/command_line.cpp
 )
 vdbake_room(noise
   src/noise/noise_simd.cpp
@@ -217,6 +218,7 @@ vdbake_room(cli
   src/cli/cmd_set.cpp
   src/cli/recipe_input.cpp
   src/cli/bake_events.cpp
+  src/cli/standby.cpp
 )
 target_link_libraries(vdbake_cli PUBLIC CLI11::CLI11)
 target_compile_definitions(vdbake_cli PUBLIC VDBAKE_VERSION="${PROJECT_VERSION}")

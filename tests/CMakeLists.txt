@@ -20,6 +20,7 @@ add_executable(core_tests
   precision_test.cpp
   json_test.cpp
   hostile_input_test.cpp
+  command_line_test.cpp
 )
 target_compile_options(core_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(core_tests PRIVATE vdbake_recipe GTest::gtest_main)

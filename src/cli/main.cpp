@@ -8,14 +8,18 @@
 #include <cstdlib>
 #include <exception>
 #include <new>
+#include <optional>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/standby.h"
 #include "io/temp_registry.h"
 #include "noise/noise.h"
 #include "recipe/recipe.h"
 #include "scene/scene_kinds.h"
+#include "util/command_line.h"
 
 namespace {
 
@@ -56,8 +60,18 @@ int main(int argc, char** argv) {
   for (auto add : {addBakeCommand, addListCommand, addInfoCommand, addSliceCommand, addTradeoffCommand,
                     addLevelSetCommand, addMergeCommand, addCompareCommand, addFarmCommand, addRecipeCommand,
                     addSetCommand}) commands.push_back(add(app));
+  app.footer(kStandbyHelp);
   try {
-    app.parse(argc, argv);
+    if (isStandby(argc, argv)) {
+      openvdb::initialize();  // what every command needs, done before the command arrives
+      const std::optional<std::vector<std::string>> args = readStandbyCommand();
+      if (!args) return kExitOk;  // closed unused
+      app.name(argv[0]);
+      std::vector<std::string> reversed(args->rbegin(), args->rend());  // CLI11 takes them last first
+      app.parse(reversed);
+    } else {
+      app.parse(argc, argv);
+    }
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
@@ -67,6 +81,15 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "error: %s\nRun with --help for more information.\n", e.what());
     return kExitBadInput;
+  } catch (const vdbake::CommandLineError& e) {
+    std::fprintf(stderr, "error: --standby: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::system_error& e) {
+    std::fprintf(stderr, "error: --standby: %s\n", e.what());
+    return kExitRuntime;
   }
   if (const char* simd = std::getenv("VDBAKE_SIMD"); simd && *simd && !vdbake::noise::capTarget(simd)) {
     std::fprintf(stderr, "error: VDBAKE_SIMD=%s: not a SIMD target this CPU and build support (e.g. AVX3, AVX2, SSE4, SCALAR)\n", simd);

@@ -48,6 +48,10 @@ constexpr size_t kMaxNameLength = 128;
 /// recipe boundary says so before anything is evaluated. 1.5e-5 leaves room for rounding.
 constexpr double kMinVoxelSize = 1.5e-5;
 
+/// Longest command line `vdbake --standby` reads from stdin (a JSON array of strings). Linux
+/// itself takes at most 128 KiB per argument and 2 MiB of argv in all (with the default stack).
+constexpr size_t kMaxCommandLineBytes = size_t{1} << 20;
+
 /// Did-you-mean compares words up to this length; longer ones are no typo of a schema name.
 constexpr size_t kMaxSuggestLength = 256;
 
