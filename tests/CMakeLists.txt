@@ -142,6 +142,12 @@ add_test(NAME cli_addon_commands COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_addon.sh 
   ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli_addon_commands PROPERTIES TIMEOUT 120 LABELS cli)
 
+# vdbake --standby (the add-on's warm process for live previews): a handed-over command runs as
+# the same arguments would, bad framing, stdin ending first, SIGTERM idle and mid-write.
+add_test(NAME cli_standby COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_standby.sh $<TARGET_FILE:vdbake>
+  ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_standby PROPERTIES TIMEOUT 120 LABELS cli)
+
 # The add-on in headless Blender 3.4: install the zip, bake, import, material, sequence, render,
 # parameter edits, errors, cancel (tests/blender_addon.py).
 add_test(NAME blender_addon COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_addon.sh
