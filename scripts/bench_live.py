@@ -2,11 +2,12 @@
 not run). scripts/bench_live starts it under Xvfb:
 
     blender --factory-startup -noaudio --python scripts/bench_live.py -- \
-        --zip build/vdbake_blender.zip --vdbake build/vdbake --out DIR [--edits 12] [--screenshot PNG]
+        --zip build/vdbake_blender.zip --vdbake build/vdbake --out DIR [--edits 12] [--no-standby] [--screenshot PNG]
 
 Turns Live Preview on for the bundled marble at 128^3, then edits a parameter (turbulence
 frequency) --edits times, each after the previous preview reached the viewport, and prints per
-edit (ms): launch (edit -> vdbake started), vdbake's own bake and write seconds, the rest of the
+edit (ms): launch (edit -> vdbake started, or the command handed to the waiting standby
+vdbake), vdbake's own bake and write seconds, the rest of the
 process until it reported the frame written (start-up, recipe, tree assembly), the wait until
 Blender's main loop took the event (timers run only between redraws), Blender's reload, then
 the wait for the next viewport draw and that draw itself (PRE_VIEW -> POST_VIEW, the first
@@ -39,6 +40,8 @@ def parse():
     p.add_argument("--out", required=True)
     p.add_argument("--edits", type=int, default=12)
     p.add_argument("--screenshot")
+    p.add_argument("--no-standby", action="store_true",
+                   help="every preview bake starts its own vdbake process (VDBAKE_STANDBY=0), as before standbys")
     p.add_argument("--viewport-aa", help="set Preferences > Viewport > Anti-Aliasing (OFF, FXAA, 5, 8, 11, 16, 32)")
     return p.parse_args(argv)
 
@@ -52,6 +55,8 @@ def on_draw_end():
 
 
 def setup():
+    if A.no_standby:
+        os.environ["VDBAKE_STANDBY"] = "0"
     bpy.ops.preferences.addon_install(filepath=os.path.abspath(A.zip), overwrite=True)
     bpy.ops.preferences.addon_enable(module="vdbake")
     bpy.context.preferences.addons["vdbake"].preferences.executable = os.path.abspath(A.vdbake)
@@ -148,13 +153,15 @@ def report():
                          to_draw=h["draw_began"] - h["reloaded"], draw=h["drawn"] - h["draw_began"],
                          reloaded=h["reloaded"] - h["changed"], drawn=h["drawn"] - h["changed"], voxels=h["voxels"],
                          draws_before=h["draws_before"], draws_before_seconds=h["draws_before_seconds"],
-                         draws_before_first=h["draws_before_first"]))
+                         draws_before_first=h["draws_before_first"], standby=h["standby"]))
     keys = ["launch", "vdbake", "bake", "write", "process", "to_main", "reload", "to_draw", "draw", "reloaded", "drawn"]
     print("bench_live: %d edits of marble at 128^3 (live preview, draft, no previews), %d active voxels"
           % (len(rows), rows[0]["voxels"] if rows else 0))
     print("bench_live: load average %s at the start, %s at the end; GL %s; viewport_aa %s"
           % (LOAD[0], " ".join("%.2f" % x for x in os.getloadavg()), gpu.platform.renderer_get(),
              bpy.context.preferences.system.viewport_aa))
+    print("bench_live: %d of %d preview bakes ran in a standby vdbake (--no-standby: none)"
+          % (sum(r["standby"] for r in rows), len(rows)))
     print("  %-9s %8s %8s %8s" % ("ms", "median", "min", "max"))
     for k in keys:
         v = [1000 * r[k] for r in rows]

@@ -8,7 +8,9 @@ Checks: the Bake button's modal operator bakes and imports into OUTPUT/marble/; 
 Preview on, a parameter edit re-bakes into OUTPUT/marble_live/ (the final bake's file stays byte
 for byte), swaps the new file into the same object, and the grids Blender loaded hold other
 voxels; a newer edit cancels a preview bake still running, which leaves no file or temporary
-behind and never reaches the viewport."""
+behind and never reaches the viewport. Preview bakes run in the standby vdbake started ahead
+(when Live Preview is switched on, and again after each preview bake exits); switching Live
+Preview off, changing the executable preference and disabling the add-on close it (exit 0)."""
 
 import argparse
 import hashlib
@@ -67,8 +69,15 @@ def wait_for(cond, seconds, what):
         yield 0.02
 
 
+def standby_proc(exe):
+    from vdbake import runner
+    standby = runner._standby.get(exe)
+    return standby.proc if standby is not None and standby.proc.poll() is None else None
+
+
 def steps():
-    from vdbake import live, ops, params
+    from vdbake import live, ops, params, runner
+    exe = os.path.abspath(A.vdbake)
     scene = bpy.context.scene
     s = scene.vdbake
     out = os.path.join(os.path.abspath(A.work), "out")
@@ -97,6 +106,8 @@ def steps():
     ident = {e["key"]: i for i, e in params.PARAMS}["fields.turb.frequency"]
     s.live_resolution = 32
     s.live_preview = True
+    waiting = standby_proc(exe)
+    check(waiting is not None, "switching Live Preview on starts a standby vdbake")
     ob.select_set(False)  # the user looks at something else: a preview leaves the selection alone
     bpy.context.view_layer.objects.active = None
     before = len(live.HISTORY)
@@ -105,6 +116,7 @@ def steps():
     h = live.HISTORY[-1]
     live_vdb = os.path.join(out, "marble_live", "marble.vdb")
     check(h["vdb"] == live_vdb and os.path.isfile(live_vdb), "the preview went to marble_live/ (%s)" % h["vdb"])
+    check(h["standby"], "the standby ran the first edit's bake")
     check(digest(final) == final_digest and os.stat(final).st_mtime_ns == final_mtime,
           "the final bake's file is untouched")
     check(bpy.data.objects.get("marble") == ob and len([o for o in bpy.data.objects if o.type == "VOLUME"]) == 1,
@@ -115,12 +127,16 @@ def steps():
     check(not ob.select_get() and bpy.context.view_layer.objects.active is None, "the preview kept the selection")
     check(s.status.startswith("Live preview:") and s.last_error == "", "the panel reports the preview (%r)" % s.status)
 
-    # A second edit: another preview, other voxels again.
+    # A second edit: another preview, other voxels again, in the standby started once the first
+    # edit's bake had exited.
+    yield from wait_for(lambda: live.STATE["tracker"] is None, 30, "the first preview bake to exit")
+    check(standby_proc(exe) not in (None, waiting), "a new standby waits once the preview bake exited")
     before = len(live.HISTORY)
     setattr(scene.vdbake_params, ident, (1.5, 1.5, 1.5))
     yield from wait_for(lambda: len(live.HISTORY) > before, 60, "the live preview of the second edit")
     path2, voxels2 = loaded_density(ob)
     check(path2 == live_vdb and voxels2 not in (voxels0, voxels1), "a second edit shows other voxels")
+    check(live.HISTORY[-1]["standby"], "the second edit's bake ran in the new standby")
 
     # A burst of edits (a slider drag): the first bakes at once, the rest wait for 50 ms of
     # quiet, and the preview that stays is the last edit's.
@@ -146,6 +162,7 @@ def steps():
     yield from wait_for(lambda: slow.progress > 0 or slow.job.done.is_set(), 60,
                         "the slow preview bake to start evaluating")
     check(not slow.job.done.is_set(), "the slow preview bake is still running when the next edit comes")
+    check(slow.job.via_standby, "the slow preview bake runs in a standby")
     s.resolution, s.live_resolution = 0, 24
     setattr(scene.vdbake_params, ident, (4.5, 4.5, 4.5))
     yield from wait_for(lambda: slow.job.done.is_set(), 30, "the cancelled bake to exit")
@@ -161,6 +178,24 @@ def steps():
     check(path3 == live_vdb and voxels3[1] == (23, 23, 23), "the viewport shows the newer 24^3 preview (%s)"
           % (voxels3[1],))
     check(digest(final) == final_digest, "the final bake's file is still untouched")
+
+    # Closing the standby: Live Preview off, a changed executable preference, the add-on
+    # disabled; each time the waiting process exits 0 (its stdin closed before a command).
+    prefs = bpy.context.preferences.addons["vdbake"].preferences
+    for what, close in (
+            ("switching Live Preview off", lambda: setattr(s, "live_preview", False)),
+            ("changing the executable preference",
+             lambda: setattr(prefs, "executable", os.path.join(os.path.dirname(exe), ".", os.path.basename(exe)))),
+            ("disabling the add-on", lambda: bpy.ops.preferences.addon_disable(module="vdbake"))):
+        if standby_proc(exe) is None:
+            s.live_preview = True  # switching it on starts one
+        waiting = standby_proc(exe)
+        check(waiting is not None, "a standby waits before %s" % what)
+        if waiting is None:
+            continue
+        close()
+        yield from wait_for(lambda: waiting.poll() is not None, 10, "the standby to exit after %s" % what)
+        check(waiting.returncode == 0, "%s closes the standby (exit %s)" % (what, waiting.returncode))
 
 
 def main():

@@ -25,7 +25,7 @@ STATE = {"pending": None, "tracker": None, "last_edit": None}
 # One record per preview bake that reached the viewport (the benchmark and the tests read
 # these): changed (the edit), started (vdbake launched), frame_received (the reader thread read
 # vdbake's "frame" event), seen (the main thread took it), reloaded (Blender has the new
-# grids), the .vdb, bake/write seconds as vdbake measured them.
+# grids), the .vdb, bake/write seconds as vdbake measured them, whether a standby ran it.
 HISTORY = []
 _recipe_info = {}  # recipe identity -> `vdbake recipe --json`
 
@@ -55,9 +55,13 @@ def recipe_info(exe, source):
 def on_toggle(settings, context):
     """Live Preview switched on: read the recipe now, so the first edit does not wait for it."""
     if not settings.live_preview:
+        runner.close_standbys()
         return
     try:
-        recipe_info(bake.executable(), bake.recipe_source(settings))
+        exe = bake.executable()
+        recipe_info(exe, bake.recipe_source(settings))
+        if not bpy.app.background:
+            runner.prepare_standby(exe)
     except runner.VdbakeError as e:
         bake.record_error(settings, None, str(e))
 
@@ -94,7 +98,7 @@ def _start(context):
         frames = str(min(max(context.scene.frame_current, anim["first"]), anim["last"]))
     out = bake.output_dir(settings, info["name"], live=True)
     args = bake.bake_args(source, out, "draft", frames, resolution, [o.name for o in settings.overrides], live=True)
-    job = runner.BakeJob(exe, args + ["--force"], source.stdin_text).start()
+    job = runner.BakeJob(exe, args + ["--force"], source.stdin_text).start(runner.take_standby(exe))
     return bake.Tracker(job, source, info["name"], started=job.started_at)
 
 
@@ -133,6 +137,13 @@ def _tick():
             if message and message != "cancelled":
                 bake.record_error(context.scene.vdbake, tracker.source, message)
     if STATE["tracker"] is None and STATE["pending"] is None:
+        # No preview bake running or due: the next edit's standby starts now, when its start-up
+        # takes no CPU from a bake.
+        if context.scene.vdbake.live_preview:
+            try:
+                runner.prepare_standby(bake.executable())
+            except runner.VdbakeError:
+                pass  # the next edit's bake says what is wrong
         return None
     if STATE["pending"] is None:
         return POLL
@@ -154,7 +165,7 @@ def _swap_in(context, tracker):
     frame = tracker.frame_events[-1]
     HISTORY.append(dict(changed=tracker.changed_at, started=tracker.started, frame_received=frame["received"],
                         seen=seen, reloaded=reloaded, vdb=vdb, bake_seconds=frame.get("bake_seconds", 0.0),
-                        write_seconds=frame.get("write_seconds", 0.0), voxels=voxels))
+                        write_seconds=frame.get("write_seconds", 0.0), voxels=voxels, standby=tracker.job.via_standby))
     settings.last_error = settings.last_error_line = ""
     settings.status = "Live preview: %.0f ms from the edit" % (1000 * (reloaded - tracker.changed_at))
     for window in context.window_manager.windows:
@@ -174,5 +185,6 @@ def unregister():
         bpy.app.timers.unregister(_tick)
     if STATE["tracker"] is not None:
         STATE["tracker"].job.cancel()
+    runner.close_standbys()
     STATE.update(pending=None, tracker=None, last_edit=None)
     _recipe_info.clear()

@@ -105,23 +105,21 @@ class BakeJob:
         self.started_at = None
         self.exited_at = None
 
-    def start(self):
+    def start(self, standby=None):
+        """Runs the bake in `standby` (a Standby of the same executable, see below) when given,
+        else in a process started now."""
         self.started_at = time.monotonic()
-        self.proc = subprocess.Popen(self.cmd, stdin=subprocess.PIPE if self.stdin_text is not None else subprocess.DEVNULL,
-                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, bufsize=1)
+        self.proc = standby.hand_over(self.cmd[1:], self.stdin_text) if standby is not None else None
+        self.via_standby = self.proc is not None
+        if self.proc is None:
+            self.proc = subprocess.Popen(self.cmd, stdin=subprocess.PIPE if self.stdin_text is not None else subprocess.DEVNULL,
+                                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, bufsize=1)
+            if self.stdin_text is not None:
+                threading.Thread(target=_write_and_close, args=(self.proc, self.stdin_text), daemon=True).start()
         self._stderr_thread = threading.Thread(target=self._read_stderr, daemon=True)
         self._stderr_thread.start()
         threading.Thread(target=self._read_stdout, daemon=True).start()
-        if self.stdin_text is not None:
-            threading.Thread(target=self._write_stdin, daemon=True).start()
         return self
-
-    def _write_stdin(self):
-        try:
-            self.proc.stdin.write(self.stdin_text)
-            self.proc.stdin.close()
-        except (BrokenPipeError, OSError):
-            pass  # vdbake exited early (a usage error); its stderr says why
 
     def _read_stderr(self):
         self.stderr = self.proc.stderr.read()
@@ -166,3 +164,115 @@ class BakeJob:
             return "cancelled"
         msg = first_error(self.stderr)
         return msg or "vdbake exited with status %s" % self.returncode
+
+
+def _write_and_close(proc, text):
+    try:
+        proc.stdin.write(text)
+        proc.stdin.close()
+    except (BrokenPipeError, OSError):
+        pass  # vdbake exited early (a usage error); its stderr says why
+
+
+def _exe_key(exe):
+    try:
+        st = os.stat(exe)
+        return (exe, st.st_mtime_ns, st.st_ino)
+    except OSError:
+        return None
+
+
+class Standby:
+    """One `vdbake --standby` started ahead of need: its libraries loaded and its static
+    initialisation done (about 80 ms of CPU, most of it the dynamic loader binding Debian's
+    libopenvdb), it waits for one command line on stdin. A live preview hands its bake to it
+    (hand_over) instead of starting a process then, which takes vdbake's start-up and the
+    process spawn from Blender's large address space off the path from the edit to the volume.
+    Closing its stdin unused makes it exit 0."""
+
+    def __init__(self, exe):
+        self.exe = exe
+        self.key = _exe_key(exe)
+        self.proc = subprocess.Popen([exe, "--standby"], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                     stderr=subprocess.PIPE, text=True, bufsize=1)
+
+    def fits(self, exe):
+        """Still waiting, and `exe` is the very file it was started from (not rebuilt since)."""
+        return self.proc.poll() is None and self.exe == exe and self.key == _exe_key(exe)
+
+    def hand_over(self, args, stdin_text=None):
+        """Sends `args` (the command line without the program) and `stdin_text`, then closes its
+        stdin; returns the process, now running that command, or None when it cannot take it
+        (it has exited, or an argument is not UTF-8: the line is JSON), and then it is closed."""
+        try:
+            line = json.dumps(args) + "\n"
+            "".join(args).encode("utf-8")  # a lone surrogate (a path that is not UTF-8) would be refused
+        except UnicodeEncodeError:
+            self.close()
+            return None
+        payload = line + (stdin_text or "")
+        try:
+            if len(payload) <= 16384:  # fits the empty pipe's buffer: written without blocking
+                self.proc.stdin.write(payload)
+                self.proc.stdin.close()
+            else:
+                threading.Thread(target=_write_and_close, args=(self.proc, payload), daemon=True).start()
+        except (BrokenPipeError, OSError):
+            self.close()
+            return None
+        return self.proc
+
+    def close(self):
+        try:
+            self.proc.stdin.close()  # end of input before a command line: it exits 0 at once
+        except OSError:
+            pass
+        threading.Thread(target=self._reap, daemon=True).start()
+
+    def _reap(self):
+        try:
+            self.proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait()
+        self.proc.stdout.close()
+        self.proc.stderr.close()
+
+
+_standby = {}  # executable -> its Standby (one at a time; a new executable closes the old one's)
+
+
+def standby_enabled():
+    """VDBAKE_STANDBY=0 turns standbys off (every preview bake starts its own process), to
+    measure the difference (scripts/bench_live --no-standby)."""
+    return os.environ.get("VDBAKE_STANDBY", "1") != "0"
+
+
+def prepare_standby(exe):
+    """Starts a standby for `exe` unless one is already waiting; closes any other's."""
+    if not standby_enabled():
+        return
+    current = _standby.get(exe)
+    if current is not None and current.fits(exe):
+        return
+    close_standbys()
+    try:
+        _standby[exe] = Standby(exe)
+    except OSError:
+        pass  # the bake will start its own process, and say what is wrong with `exe`
+
+
+def take_standby(exe):
+    """The standby waiting for `exe`, now the caller's (hand it a command), or None."""
+    standby = _standby.pop(exe, None)
+    if standby is None:
+        return None
+    if not standby.fits(exe) or not standby_enabled():
+        standby.close()
+        return None
+    return standby
+
+
+def close_standbys():
+    while _standby:
+        _standby.popitem()[1].close()

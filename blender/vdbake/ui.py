@@ -24,7 +24,8 @@ class VDBAKE_Preferences(bpy.types.AddonPreferences):
 
     executable: bpy.props.StringProperty(
         name="vdbake executable", subtype="FILE_PATH",
-        description="Path of the vdbake program; empty: $VDBAKE, then PATH, then the repository's build/vdbake")
+        description="Path of the vdbake program; empty: $VDBAKE, then PATH, then the repository's build/vdbake",
+        update=lambda self, context: runner.close_standbys())  # a live preview's standby runs the old one
 
     def draw(self, context):
         self.layout.prop(self, "executable")
