@@ -9,7 +9,16 @@ not need bpy happens outside the timer: an isolated edit starts vdbake from the 
 update callback itself, before that redraw; the recipe's name and domain (`vdbake recipe
 --json`, a process of its own) are read once per recipe text, not per edit; and the preview is
 swapped in as soon as vdbake reports the frame written (the file is complete and renamed into
-place then), without waiting for the process to exit."""
+place then), without waiting for the process to exit.
+
+vdbake's own start-up is off that path too: a process started for the edit spends ~80-110 ms
+(from Blender's large address space: the spawn, then the dynamic loader binding Debian's
+libopenvdb's 65 k symbols, then static initialisation) before it reads the recipe, on the same
+2 cores as the bake and the redraw. So a standby vdbake (`vdbake --standby`, runner.Standby)
+waits with all that done, and the edit hands it the bake's command line. The next one starts
+only when no preview bake is running or due (from the timer, once the bake exited), so its
+start-up never competes with a bake; an edit that finds none (the previous bake was cancelled
+mid-run, or VDBAKE_STANDBY=0) starts vdbake itself as before."""
 
 import os
 import time
