@@ -20,6 +20,7 @@ add_executable(core_tests
   precision_test.cpp
   json_test.cpp
   hostile_input_test.cpp
+  command_line_test.cpp
 )
 target_compile_options(core_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(core_tests PRIVATE vdbake_recipe GTest::gtest_main)
@@ -149,6 +150,12 @@ set_tests_properties(cli_addon_commands PROPERTIES TIMEOUT 120 LABELS cli)
 add_test(NAME cli_info_json COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_info_json.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli_info_json PROPERTIES TIMEOUT 120 LABELS cli)
+
+# vdbake --standby (the add-on's warm process for live previews): a handed-over command runs as
+# the same arguments would, bad framing, stdin ending first, SIGTERM idle and mid-write.
+add_test(NAME cli_standby COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_standby.sh $<TARGET_FILE:vdbake>
+  ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_standby PROPERTIES TIMEOUT 120 LABELS cli)
 
 # The add-on in headless Blender 3.4: install the zip, bake, import, material, sequence, render,
 # parameter edits, errors, cancel (tests/blender_addon.py).
