@@ -24,8 +24,21 @@ set(VDBAKE_WARNINGS -Wall -Wextra -Werror)
 set(VDBAKE_FP -ffp-contract=off)
 if(VDBAKE_SANITIZE)
   # scripts/test --sanitize; the run-time options (halt on the first report) are set there.
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # -O1 -g1 (after the build type's -O2 -g, so they win): line tables are all a report needs,
+  # and full debug info of OpenVDB's templates doubled the build. Measured on
+  # parallel_leaf_writer.cpp (AMD EPYC): 469 s and 4.3 GB at -O2 -g with every check, 215 s at
+  # -O1 -g1, 106 s without UBSan's pointer checks (below), against 63 s for Release.
+  add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # UBSan's pointer checks instrument every dereference, and OpenVDB's tree templates are little
+  # else: they cost more compile time than ASan itself there. So the rooms that compile OpenVDB
+  # headers (scene, bake, io, cli and their tests) leave them out, and ASan still catches what
+  # most of them would (a null or out-of-bounds access faults or is reported there). The rooms
+  # and suites without OpenVDB (util, noise, field, recipe: core_tests, expr_tests, the fuzzer)
+  # keep every check: VDBAKE_CORE_SANITIZE turns them back on.
+  set(VDBAKE_POINTER_CHECKS null,alignment,object-size,pointer-overflow,vptr,nonnull-attribute,returns-nonnull-attribute)
+  add_compile_options(-fno-sanitize=${VDBAKE_POINTER_CHECKS})
+  set(VDBAKE_CORE_SANITIZE -fsanitize=${VDBAKE_POINTER_CHECKS})
   # Warnings stay warnings here: GCC 12 with -fsanitize=address reports false positives inside
   # libstdc++ (-Wmaybe-uninitialized in <regex>'s std::function), and the Release build already
   # holds our code to -Werror.
@@ -43,6 +56,8 @@ endif()
 # (transitively) and no others, so an upward #include "room/file.h" fails to compile.
 # scripts/check_layers (the `layers` test) checks the same table on the sources themselves.
 file(STRINGS ${CMAKE_SOURCE_DIR}/src/layers.txt VDBAKE_LAYER_LINES REGEX "^[a-z]")
+# The rooms without OpenVDB headers (the sanitizer build checks them with every UBSan check).
+set(VDBAKE_CORE_ROOMS util noise field recipe)
 function(vdbake_room room)
   add_library(vdbake_${room} STATIC ${ARGN})
   set(dir ${CMAKE_BINARY_DIR}/rooms/${room})
@@ -50,6 +65,9 @@ function(vdbake_room room)
   file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/${room} ${dir}/${room} SYMBOLIC)
   target_include_directories(vdbake_${room} PUBLIC ${dir})
   target_compile_options(vdbake_${room} PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
+  if(room IN_LIST VDBAKE_CORE_ROOMS)
+    target_compile_options(vdbake_${room} PRIVATE ${VDBAKE_CORE_SANITIZE})
+  endif()
   foreach(line IN LISTS VDBAKE_LAYER_LINES)
     string(REGEX MATCHALL "[^ \t]+" words "${line}")
     list(POP_FRONT words name)

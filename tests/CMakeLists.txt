@@ -21,7 +21,7 @@ add_executable(core_tests
   json_test.cpp
   hostile_input_test.cpp
 )
-target_compile_options(core_tests PRIVATE ${VDBAKE_WARNINGS})
+target_compile_options(core_tests PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_CORE_SANITIZE})
 target_link_libraries(core_tests PRIVATE vdbake_recipe GTest::gtest_main)
 # Label unit-core: `-L unit` (a regex) still selects them, `-L core` selects them alone (CI's
 # sanitizer stage).
@@ -29,7 +29,7 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit-core
 
 # The expr language; its own binary because it counts allocations by replacing operator new.
 add_executable(expr_tests expr_test.cpp)
-target_compile_options(expr_tests PRIVATE ${VDBAKE_WARNINGS})
+target_compile_options(expr_tests PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_CORE_SANITIZE})
 target_link_libraries(expr_tests PRIVATE vdbake_recipe GTest::gtest_main)
 gtest_discover_tests(expr_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit-core)
 

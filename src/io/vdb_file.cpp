@@ -25,14 +25,15 @@ class SeekableArchive : public openvdb::io::Archive {
 
 }  // namespace
 
-void writeVdb(AtomicFile& out, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& fileMeta) {
+void writeVdb(AtomicFile& out, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& fileMeta,
+              LeafWrites leafWrites) {
   CheckedStreamBuf buf(out.open());
   std::ostream os(&buf);
   os.exceptions(std::ios::badbit | std::ios::failbit);  // the first failed write stops the archive
   try {
     SeekableArchive archive;
     archive.setCompression(openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK);
-    archive.writeTo(os, withParallelLeafWrites(grids), fileMeta);
+    archive.writeTo(os, leafWrites == LeafWrites::kParallel ? withParallelLeafWrites(grids) : grids, fileMeta);
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& e) {
@@ -40,9 +41,10 @@ void writeVdb(AtomicFile& out, const openvdb::GridPtrVec& grids, const openvdb::
   }
 }
 
-void writeVdb(const std::string& path, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& fileMeta) {
+void writeVdb(const std::string& path, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& fileMeta,
+              LeafWrites leafWrites) {
   AtomicFile out(path);
-  writeVdb(out, grids, fileMeta);
+  writeVdb(out, grids, fileMeta, leafWrites);
   out.commit();
 }
 

@@ -28,12 +28,19 @@ constexpr const char* kTime = "vdbake:time";    ///< double seconds, animated re
 constexpr const char* kFps = "vdbake:fps";      ///< double, animated recipes
 }  // namespace meta
 
+/// How the leaves' buffers are compressed: on every thread (io/parallel_leaf_writer.h, what
+/// vdbake writes with) or one after another as OpenVDB's own writer does (the benchmark's
+/// baseline). The bytes are the same.
+enum class LeafWrites { kParallel, kSerial };
+
 /// Writes `grids` with file metadata atomically (temporary file, then rename). Blosc and the
 /// active mask compress; float grids marked saveFloatAsHalf are stored as half.
 /// Throws std::runtime_error naming the path on failure.
-void writeVdb(const std::string& path, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& fileMeta);
+void writeVdb(const std::string& path, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& fileMeta,
+              LeafWrites leafWrites = LeafWrites::kParallel);
 /// The same into a staged file (part of an OutputSet); the caller commits.
-void writeVdb(AtomicFile& out, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& fileMeta);
+void writeVdb(AtomicFile& out, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& fileMeta,
+              LeafWrites leafWrites = LeafWrites::kParallel);
 
 struct VdbContents {
   openvdb::GridPtrVec grids;

@@ -8,14 +8,18 @@
 //
 // Names: node/KIND/TARGET (samples/s = voxels evaluated per second, one block = 512 samples),
 // bake/fbm8/RES/threads:N (Mvox/s of the bake without file output), octaves/fbm/N/gain:G/PRECISION
-// (fBm at high octave counts: no denormal stall; float against double kernels).
+// (fBm at high octave counts: no denormal stall; float against double kernels),
+// write/fbm8/RES/{parallel,serial}/threads:N (the .vdb write of that bake into /dev/shm without
+// fsync: vdbake's parallel leaf writer against OpenVDB's serial one, same bytes).
 
 #include <benchmark/benchmark.h>
 #include <hwy/targets.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -24,6 +28,8 @@
 #include "bake/baker.h"
 #include "field/fractal.h"
 #include "field/registry.h"
+#include "io/atomic_file.h"
+#include "io/vdb_file.h"
 #include "noise/noise.h"
 #include "noise/precision.h"
 #include "recipe/recipe.h"
@@ -154,6 +160,36 @@ void bakeBenchmark(benchmark::State& state, int resolution, int threads) {
   state.SetLabel(noise::activeTarget());
 }
 
+/// fbm8 baked once per resolution (the write benchmarks share it).
+const BakeResult& fbm8Bake(int resolution) {
+  static std::map<int, BakeResult> baked;
+  auto it = baked.find(resolution);
+  if (it == baked.end()) {
+    const Recipe recipe = loadRecipe(std::string(VDBAKE_SOURCE_DIR) + "/recipes/bench/fbm8.toml",
+                                     {"domain.resolution=" + std::to_string(resolution)});
+    it = baked.emplace(resolution, bake(recipe, BakeOptions{})).first;
+  }
+  return it->second;
+}
+
+void writeBenchmark(benchmark::State& state, int resolution, LeafWrites leafWrites, int threads) {
+  const BakeResult* baked = nullptr;
+  try {
+    baked = &fbm8Bake(resolution);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  setDurableWrites(false);  // the write itself, not the disk's fsync
+  const std::string path = "/dev/shm/vdbake_bench_write.vdb";
+  const openvdb::MetaMap meta;
+  for (auto _ : state) writeVdb(path, baked->grids, meta, leafWrites);
+  std::remove(path.c_str());
+  setDurableWrites(true);
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(resolution) * resolution * resolution);
+}
+
 void registerAll() {
   std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
   for (const field::NodeKind& kind : field::registry())
@@ -177,6 +213,15 @@ void registerAll() {
                                    bakeBenchmark, resolution, threads)
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
+  for (int resolution : {128, 256})
+    for (LeafWrites leafWrites : {LeafWrites::kParallel, LeafWrites::kSerial})
+      for (int threads : {1, 2})
+        benchmark::RegisterBenchmark(("write/fbm8/" + std::to_string(resolution) + "/" +
+                                      (leafWrites == LeafWrites::kParallel ? "parallel" : "serial") +
+                                      "/threads:" + std::to_string(threads)).c_str(),
+                                     writeBenchmark, resolution, leafWrites, threads)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
 }
 
 }  // namespace
