@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -514,6 +516,34 @@ field = "heat"
   const Recipe m = parseRecipe(kMarble, "m.toml", {});
   const SliceImage mi = sliceGrids(bake(m, {}).grids, domainIndexBox(m.domain), 2, 0.0);
   EXPECT_EQ(std::count(mi.channels.begin(), mi.channels.end(), "Y"), 1);
+}
+
+// Two vector grids in one slice (color and velocity both preview as R G B): the second goes into
+// an EXR layer of its own name, so neither hides the other, and the colour stays the image's RGB.
+TEST_F(Bake, SliceChannelsOfTwoVectorGridsDoNotCollide) {
+  const Recipe r = parseRecipe(R"toml(
+[domain]
+min = [-1, -1, -1]
+max = [1, 1, 1]
+resolution = 8
+[fields.c]
+type = "expr"
+expr = "0.5 + 0.25 * x"
+[fields.v]
+type = "expr"
+expr = "-2 * y"
+[grids.color]
+field = "c"
+ramp = "blackbody"
+[grids.velocity]
+fields = ["v", "v", "v"]
+)toml", "cv.toml", {});
+  const BakeResult res = bake(r, {});
+  const SliceImage img = sliceGrids(res.grids, domainIndexBox(r.domain), 2, 0.0);
+  ASSERT_EQ(img.channels, (std::vector<std::string>{"R", "G", "B", "velocity.R", "velocity.G", "velocity.B"}));
+  const auto minmax = std::minmax_element(img.data[3].begin(), img.data[3].end());
+  EXPECT_LT(*minmax.first, 0.0f);  // the velocity's own values, not the colour's [0, 1]
+  EXPECT_GT(*minmax.second, 1.0f);
 }
 
 // A bake of every grid of the grid-type table writes what the table says: value type, grid class

@@ -42,6 +42,19 @@ std::vector<std::string> channelsOf(const openvdb::GridBase& grid) {
   return {grid.getName()};
 }
 
+/// `channels` of a grid named `grid` as they go into an image that already holds `taken`: as
+/// they are, or, when one of them is taken (color and velocity both hold R G B), all prefixed
+/// with the grid's name as an EXR layer ("velocity.R"), so no channel hides another.
+std::vector<std::string> layered(std::vector<std::string> channels, const std::string& grid,
+                                 const std::vector<std::string>& taken) {
+  const bool clash = std::any_of(channels.begin(), channels.end(), [&](const std::string& c) {
+    return std::find(taken.begin(), taken.end(), c) != taken.end();
+  });
+  if (clash)
+    for (std::string& c : channels) c = grid + "." + c;
+  return channels;
+}
+
 uint8_t toSrgb8(float linear) {
   const float c = std::clamp(linear, 0.0f, 1.0f);
   const float s = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
@@ -62,14 +75,16 @@ SliceImage sliceGrids(const openvdb::GridPtrVec& grids, const openvdb::CoordBBox
   const openvdb::Vec3d ijk = grids.front()->transform().worldToIndex(world);
   const int index = std::clamp(static_cast<int>(std::lround(ijk[axis])), box.min()[axis], box.max()[axis]);
   const size_t pixels = static_cast<size_t>(img.width) * static_cast<size_t>(img.height);
+  std::vector<size_t> scalarChannels;
   for (const auto& base : grids) {
     if (auto fg = openvdb::gridConstPtrCast<openvdb::FloatGrid>(base)) {
-      img.channels.push_back(channelsOf(*fg).front());
+      scalarChannels.push_back(img.channels.size());
+      img.channels.push_back(layered({channelsOf(*fg).front()}, fg->getName(), img.channels).front());
       img.data.emplace_back(pixels);
       auto& out = img.data.back();
       sampleGrid(*fg, box, axis, index, [&](size_t i, float v) { out[i] = v; });
     } else if (auto cg = openvdb::gridConstPtrCast<openvdb::Vec3SGrid>(base)) {
-      for (const std::string& ch : channelsOf(*cg)) {
+      for (const std::string& ch : layered(channelsOf(*cg), cg->getName(), img.channels)) {
         img.channels.push_back(ch);
         img.data.emplace_back(pixels);
       }
@@ -83,12 +98,9 @@ SliceImage sliceGrids(const openvdb::GridPtrVec& grids, const openvdb::CoordBBox
   // or temperature alone would read as black there. Without density, the first named float
   // channel is repeated as Y; the named channel stays for readers that look for it.
   const bool hasY = std::find(img.channels.begin(), img.channels.end(), "Y") != img.channels.end();
-  for (size_t c = 0; c < img.channels.size() && !hasY; ++c) {
-    const std::string& name = img.channels[c];
-    if (name == "R" || name == "G" || name == "B") continue;
+  if (!hasY && !scalarChannels.empty()) {
     img.channels.push_back("Y");
-    img.data.push_back(img.data[c]);
-    break;
+    img.data.push_back(img.data[scalarChannels.front()]);
   }
   return img;
 }

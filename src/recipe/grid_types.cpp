@@ -9,7 +9,8 @@ const std::vector<std::string> kVectorKeys = {"fields", "mask"};
 
 // Scalars are fog volumes (Blender and Houdini read density that way); velocities are world
 // displacements per second, so they move with the transform (contravariant relative). A
-// gradient grid is stored the same way.
+// gradient is a covector (it transforms with the inverse transpose: covariant), as OpenVDB's
+// own gradient tools tag theirs.
 std::vector<GridType> makeGridTypes() {
   const std::string density = "density";
   return {
@@ -23,7 +24,7 @@ std::vector<GridType> makeGridTypes() {
        "flame emission"},
       {"velocity", GridKind::kVector, "vec3s", "", "contravariant relative", kVectorKeys, density, {"R", "G", "B"},
        PreviewLook::kRgb, "world units per second from three fields (e.g. curl_noise); drives motion blur"},
-      {"gradient", GridKind::kVector, "vec3s", "", "contravariant relative", kVectorKeys, density, {"R", "G", "B"},
+      {"gradient", GridKind::kVector, "vec3s", "", "covariant", kVectorKeys, density, {"R", "G", "B"},
        PreviewLook::kRgb, "a vector of three fields (e.g. the components of noise_gradient)"},
   };
 }
