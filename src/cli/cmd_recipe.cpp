@@ -16,7 +16,9 @@ Command addRecipeCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("recipe", "Validate a recipe and print it resolved, with source locations");
   addRecipeInputOptions(cmd, *input);
   cmd->add_flag("--json", *json, "Print JSON (the only form for now; README: Machine-readable output)")->required();
-  return {cmd, [cmd, input]() {
+  // `json` rides along though the action never reads it: CLI11 writes the flag into it during
+  // parse, after this function returns (ASan caught the write into freed memory).
+  return {cmd, [cmd, input, json]() {
     checkRecipeInput(cmd, *input);
     const Recipe recipe = loadRecipe(*input, {});
     std::printf("%s\n", recipeJson(recipe).c_str());

@@ -43,6 +43,12 @@ void writeLeafBuffersInParallel(std::ostream& os, const TreeT& tree, bool toHalf
   const size_t threads = static_cast<size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
   const size_t tokens = std::min(kMaxTokens, kTokensPerThread * threads);
 
+  // The chunks' bytes live in `slots`, not in the pipeline's tokens: when the output stage throws
+  // (a failed write), TBB cancels the pipeline without destroying the objects in flight, and a
+  // token that owned its string would leak it (LeakSanitizer found this on the fault tests).
+  // At most `tokens` chunks are in flight and the stages at both ends are serial and in order,
+  // so the live chunks are consecutive and chunk % tokens names a slot no other live chunk has.
+  std::vector<std::string> slots(tokens);
   size_t next = 0;
   tbb::parallel_pipeline(
       tokens,
@@ -54,19 +60,22 @@ void writeLeafBuffersInParallel(std::ostream& os, const TreeT& tree, bool toHalf
                                        }
                                        return next++;
                                      }) &
-          tbb::make_filter<size_t, std::string>(tbb::filter_mode::parallel,
-                                                [&](size_t chunk) {
-                                                  std::ostringstream bytes;
-                                                  bytes.copyfmt(prototype);
-                                                  const size_t end = std::min(leaves.size(), (chunk + 1) * perChunk);
-                                                  for (size_t i = chunk * perChunk; i < end; ++i)
-                                                    leaves[i]->writeBuffers(bytes, toHalf);
-                                                  return std::move(bytes).str();
-                                                }) &
-          tbb::make_filter<std::string, void>(tbb::filter_mode::serial_in_order, [&](const std::string& bytes) {
+          tbb::make_filter<size_t, size_t>(tbb::filter_mode::parallel,
+                                           [&](size_t chunk) {
+                                             std::ostringstream bytes;
+                                             bytes.copyfmt(prototype);
+                                             const size_t end = std::min(leaves.size(), (chunk + 1) * perChunk);
+                                             for (size_t i = chunk * perChunk; i < end; ++i)
+                                               leaves[i]->writeBuffers(bytes, toHalf);
+                                             slots[chunk % tokens] = std::move(bytes).str();
+                                             return chunk;
+                                           }) &
+          tbb::make_filter<size_t, void>(tbb::filter_mode::serial_in_order, [&](size_t chunk) {
             // The real stream: the checked write layer below it (and its fault injection)
             // sees these writes exactly as it saw OpenVDB's own.
+            std::string& bytes = slots[chunk % tokens];
             os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+            std::string().swap(bytes);
           }));
 }
 
