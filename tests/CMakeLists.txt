@@ -15,6 +15,7 @@ add_executable(core_tests
   nodes_test.cpp
   fractal_test.cpp
   bounds_test.cpp
+  fbm_box_bounds_test.cpp
   worley_test.cpp
   expr_bounds_test.cpp
   precision_test.cpp

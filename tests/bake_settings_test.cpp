@@ -168,6 +168,11 @@ TEST(CullReport, OneLinePerLevelInWalkOrder) {
   EXPECT_LT(l0, boxes);
   EXPECT_LT(boxes, leaves);
   EXPECT_NE(describeCullStats(CullStats{}).find("(0.0% of"), std::string::npos);  // no division by zero
+  // After a bake: the leaves holding an active voxel, against which the evaluated ones count.
+  c.leavesActive = 40;
+  const std::string baked = describeCullStats(c);
+  EXPECT_EQ(std::count(baked.begin(), baked.end(), '\n'), 3 + kCullLevels);
+  EXPECT_NE(baked.find("\n    40 leaves hold an active voxel: 1.25x as many evaluated\n"), std::string::npos);
 }
 
 TEST(QualityOverrides, PresetThenPrecisionOnTopOfTheRecipes) {

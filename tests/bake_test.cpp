@@ -404,6 +404,10 @@ TEST_F(Bake, CulledBakeEqualsDenseBakeForEveryBundledRecipe) {
       dense.frame = culledOptions.frame = r.animation.first;
       const BakeResult a = bake(r, culledOptions), b = bake(r, dense);
       expectSameGrids(a, b, entry.path().filename().string());
+      // Culling skips only empty leaves: the leaves holding an active voxel are the dense bake's
+      // (evaluated or tiles), and at most what was evaluated or tiled.
+      EXPECT_EQ(a.stats.cull.leavesActive, b.stats.cull.leavesActive) << entry.path().filename().string();
+      EXPECT_LE(b.stats.cull.leavesActive, b.stats.cull.leavesKept) << entry.path().filename().string();
       culled += a.stats.cull.leavesTotal - a.stats.cull.leavesKept;
       ++recipes;
     }

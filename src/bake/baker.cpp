@@ -117,6 +117,7 @@ class Baker {
     arena.execute([&] { tbb::parallel_for(tbb::blocked_range<uint64_t>(0, leaves, 16), body); });
 
     const auto evaluated = std::chrono::steady_clock::now();
+    const uint64_t activeLeafCount = activeLeaves(slots, leaves, plan.tiles);  // before assemble() takes the slots
     BakeResult result = assemble(slots, leaves, plan.tiles, options);
     const auto end = std::chrono::steady_clock::now();
     result.stats.seconds = std::chrono::duration<double>(end - start).count();
@@ -129,6 +130,7 @@ class Baker {
     result.stats.voxelsEvaluated = leaves * kBlockSize;
     result.stats.leavesEvaluated = leaves;
     result.stats.cull = plan.stats;
+    result.stats.cull.leavesActive = activeLeafCount;
     result.stats.nonFinite = nonFinite.load();
     for (const LeafScratch& s : scratch) result.stats.nonFinite += s.now.nonFinite + s.earlier.nonFinite;
     return result;
@@ -286,6 +288,26 @@ class Baker {
       leaf->setValueMask(mask);
       slots.color[g * slotCount + slot] = std::move(leaf);
     }
+  }
+
+  /// Leaves where some grid has an active voxel: the evaluated ones that kept a leaf (a slot is
+  /// filled only then) and those the active tiles cover. What culling is measured against: the bounds can at best skip every other leaf.
+  uint64_t activeLeaves(const LeafSlots& slots, uint64_t leaves, const std::vector<PlannedTile>& tiles) const {
+    const size_t grids = mRecipe.grids.size();
+    uint64_t active = 0;
+    for (uint64_t i = 0; i < leaves; ++i)
+      for (size_t g = 0; g < grids; ++g)
+        if (slots.scalar[g * leaves + i] || slots.color[g * leaves + i]) {
+          ++active;
+          break;
+        }
+    for (const PlannedTile& t : tiles) {
+      bool any = false;
+      for (const PlannedTile::Grid& g : t.grids) any = any || g.active;
+      const uint64_t span = static_cast<uint64_t>(kCullNodeVoxels[t.level] / kCullNodeVoxels[kCullLevels - 1]);
+      if (any) active += span * span * span;
+    }
+    return active;
   }
 
   /// Attaches the planned tiles and the leaves in slot order (deterministic), then collapses

@@ -21,6 +21,12 @@ std::string describeCullStats(const CullStats& c) {
                 static_cast<unsigned long long>(c.leavesKept), static_cast<unsigned long long>(c.leavesTotal),
                 c.leavesTotal ? 100.0 * (1.0 - static_cast<double>(c.leavesKept) / static_cast<double>(c.leavesTotal)) : 0.0);
   std::string out = head;
+  if (c.leavesActive > 0) {
+    std::snprintf(head, sizeof head, "    %llu leaves hold an active voxel: %.2fx as many evaluated\n",
+                  static_cast<unsigned long long>(c.leavesActive),
+                  static_cast<double>(c.leavesKept) / static_cast<double>(c.leavesActive));
+    out += head;
+  }
   for (int l = 0; l < kCullLevels; ++l) {
     if (l == kCullLevels - 1) out += levelLine("boxes of 64^3 to 16^3 voxels", c.boxesTested, c.boxesCulled, c.boxesTiled);
     out += levelLine("level " + std::to_string(l) + " (" + std::to_string(kCullNodeVoxels[l]) + "^3 voxel nodes)", c.tested[l],

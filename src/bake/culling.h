@@ -25,6 +25,9 @@ struct CullStats {
   uint64_t boxesTested = 0, boxesCulled = 0, boxesTiled = 0;
   uint64_t leavesTotal = 0;           ///< leaves covering the domain
   uint64_t leavesKept = 0;            ///< leaves left to evaluate
+  /// Set by the bake once the leaves are evaluated: the leaves (evaluated or in active tiles)
+  /// where some grid has an active voxel, the least any culling could keep (0: not known).
+  uint64_t leavesActive = 0;
 };
 
 /// A node where every grid is either empty or provably one exact value: baked as an active tile

@@ -47,16 +47,20 @@ void forEachChunk(const double* const pos[D], size_t n, float* const out[O], Chu
   }
   const size_t rest = n - i;
   if (rest == 0) return;
-  alignas(64) double px[D][kChunk] = {};
+  // Only the padding lanes are zeroed: a short call (the fractal bounds' 64-point lattices)
+  // would otherwise spend most of its time clearing 12 KiB it never reads.
+  const size_t padded = (rest + kPad - 1) / kPad * kPad;
+  alignas(64) double px[D][kChunk];
   alignas(64) float po[O][kChunk];
   const double* p[D];
   float* o[O];
   for (int a = 0; a < D; ++a) {
     std::copy_n(pos[a] + i, rest, px[a]);
+    std::fill(px[a] + rest, px[a] + padded, 0.0);
     p[a] = px[a];
   }
   for (int k = 0; k < O; ++k) o[k] = po[k];
-  chunk(p, (rest + kPad - 1) / kPad * kPad, o);
+  chunk(p, padded, o);
   for (int k = 0; k < O; ++k) std::copy_n(po[k], rest, out[k] + i);
 }
 
