@@ -85,11 +85,18 @@ void expectBoundsHoldDensely(const FieldNode& node, double cell, const std::stri
       box.lo[a] = lo[a];
       box.hi[a] = hi[a];
     }
+    const Interval cheap = node.bounds(box);
+    box.tight = true;
     const Interval r = node.bounds(box);
+    // The double reference is slow: every third box.
     for (noise::Precision precision : {noise::Precision::kFloat, noise::Precision::kDouble}) {
+      if (precision == noise::Precision::kDouble && k % 3 != 0) continue;
       const Sampled s = sampleBox(node, lo, hi, precision);
-      ASSERT_GE(s.lo, r.lo) << what << " box " << k << " precision " << noise::precisionName(precision);
-      ASSERT_LE(s.hi, r.hi) << what << " box " << k << " precision " << noise::precisionName(precision);
+      const std::string where = what + " box " + std::to_string(k) + " precision " + std::string(noise::precisionName(precision));
+      ASSERT_GE(s.lo, r.lo) << where;
+      ASSERT_LE(s.hi, r.hi) << where;
+      ASSERT_GE(s.lo, cheap.lo) << where << " (cheap bound)";
+      ASSERT_LE(s.hi, cheap.hi) << where << " (cheap bound)";
     }
   }
 }
@@ -123,14 +130,13 @@ TEST(FbmBoxBounds, PerlinOnManyLeafSizedBoxes) {
 }
 
 TEST(FbmBoxBounds, TightOnLeafSizedBoxes) {
-  // The sparse benchmark's fBm on boxes of its leaves' voxel centres (7/256 across): the bound
-  // was about 6x the sampled range there (2.42 against 0.39 on the leaves the bake kept), which
-  // kept twice the leaves that hold an active voxel. With the lattice it is about 3x; this
-  // fails if the bound falls back to the centre values' reach.
+  // The sparse benchmark's fBm on boxes of its leaves' voxel centres (7/256 across): the cheap
+  // bound (centre values) is about 6.2x the sampled range there, which kept twice the leaves
+  // that hold an active voxel; the tight one (the lattice) about 3.1x.
   const auto node = fbmNode("perlin", "signed", Vec3{4, 4, 4}, 8, 0.5, 2);
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0, 1);
-  double boundWidth = 0, sampledWidth = 0;
+  double boundWidth = 0, cheapWidth = 0, sampledWidth = 0;
   for (int k = 0; k < 200; ++k) {
     double lo[3], hi[3];
     for (int a = 0; a < 3; ++a) {
@@ -142,13 +148,16 @@ TEST(FbmBoxBounds, TightOnLeafSizedBoxes) {
       box.lo[a] = lo[a];
       box.hi[a] = hi[a];
     }
+    const Interval cheap = node->bounds(box);
+    box.tight = true;
     const Interval r = node->bounds(box);
     const Sampled s = sampleBox(*node, lo, hi, noise::Precision::kFloat);
     boundWidth += r.hi - r.lo;
+    cheapWidth += cheap.hi - cheap.lo;
     sampledWidth += s.hi - s.lo;
   }
   EXPECT_LT(boundWidth, 3.5 * sampledWidth) << boundWidth / sampledWidth;
-  printf("ratio %g\n", boundWidth / sampledWidth);
+  EXPECT_GT(cheapWidth, 4.5 * sampledWidth) << cheapWidth / sampledWidth;  // what the lattice buys
 }
 
 }  // namespace

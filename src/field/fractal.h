@@ -42,8 +42,12 @@ Interval fractalRange(FractalKind kind, const FractalSpec& spec);
 
 /// fBm's interval over a world box at `time`: each octave's value at the box centre plus or
 /// minus its Lipschitz reach, capped by its range (tight for boxes small against the octave's
-/// cells, the global range otherwise). Lattice bases without `evolve`; others get fractalRange.
-Interval fbmRangeInBox(const FractalSpec& spec, const double lo[3], const double hi[3], double time);
+/// cells, the global range otherwise). With `lattice`, the octaves whose cells are near the
+/// box's size are bounded from values at a 4^3 lattice of points in the box instead, a quarter
+/// of the reach each (several times tighter on leaf-sized boxes, and several times the cost).
+/// Lattice bases without `evolve`; others get fractalRange.
+Interval fbmRangeInBox(const FractalSpec& spec, const double lo[3], const double hi[3], double time,
+                       bool lattice = true);
 
 /// The shaped basis of octave `o` (its frequency, shift and seed) at every point of the block;
 /// the building block of every kind above, exposed for tests.

@@ -25,7 +25,7 @@ double shaped(double n, BasisShape shape) {
 
 }  // namespace
 
-Interval fbmRangeInBox(const FractalSpec& s, const double lo[3], const double hi[3], double time) {
+Interval fbmRangeInBox(const FractalSpec& s, const double lo[3], const double hi[3], double time, bool lattice) {
   const double lipschitz = s.cellular == CellularBasis::kNone && !usesEvolve(s) ? noise::basisLipschitz(s.basis)
                                                                                : std::numeric_limits<double>::infinity();
   if (!std::isfinite(lipschitz)) return fractalRange(FractalKind::kFbm, s);
@@ -64,12 +64,12 @@ Interval fbmRangeInBox(const FractalSpec& s, const double lo[3], const double hi
   double reach = lipschitz * std::sqrt(radius2);
   for (int o = 0; o < octaves.count(); ++o, reach *= std::fabs(s.lacunarity)) {
     const double weight = octaves.fbmWeight(o);
-    if (!(reach <= kLattice * 0.5 * width)) {  // also for a NaN reach: nothing is known
+    if (!(reach <= (lattice ? kLattice * 0.5 : 1.0) * width)) {  // also for a NaN reach: nothing is known
       sum = sum + basis * weight;
       continue;
     }
     const noise::NoiseTransform xf = octaves.transform(o, time);
-    if (reach <= 0.125 * width) {
+    if (reach <= 0.125 * width || !lattice) {
       const double n = shaped(noise::evaluateReference(s.basis, center[0], center[1], center[2], xf), s.shape);
       // The float kernels may differ from the reference by kFloatKernelTolerance: with it the
       // bound holds for them too (and a zero reach never pins the octave to a single value).

@@ -19,6 +19,9 @@ struct BoundsContext {
   double bandLimitSpacing = 0;  ///< as EvalSettings::bandLimitSpacing for the samples in the box
   /// Intervals of the fields this node depends on over the same box, by program index.
   const Interval* fields = nullptr;
+  /// Spend more for a tighter interval (fBm: its low octaves from a lattice of values in the
+  /// box, about 1-4 us more). The planner asks only where the cheap bound left a box undecided.
+  bool tight = false;
 };
 
 class FieldNode {

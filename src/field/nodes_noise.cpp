@@ -29,7 +29,8 @@ class FractalNode final : public FieldNode {
   }
   Interval bounds(const BoundsContext& box) const override {
     const FractalSpec spec = bandLimitedSpec(mKind, mSpec, box.bandLimitSpacing);
-    const Interval r = mKind == FractalKind::kFbm ? fbmRangeInBox(spec, box.lo, box.hi, box.time) : fractalRange(mKind, spec);
+    const Interval r = mKind == FractalKind::kFbm ? fbmRangeInBox(spec, box.lo, box.hi, box.time, box.tight)
+                                                  : fractalRange(mKind, spec);
     return r * mScale + mBias;
   }
   double cost(double spacing) const override { return fractalSampleCost(mKind, mSpec, spacing); }
