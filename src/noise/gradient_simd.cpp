@@ -14,24 +14,13 @@
 
 #include <algorithm>
 
-#include "noise/batch_internal.h"
-#include "noise/hash.h"
 #include "noise/lattice_simd-inl.h"
-#include "noise/noise.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace vdbake::noise {
 namespace HWY_NAMESPACE {
-namespace hn = hwy::HWY_NAMESPACE;
 
 using Batch3 = LatticeBatch<3>;
-
-/// Trilinear blend of c[m], m = x + 2y + 4z, in the order noise_simd.cpp uses (x, then y, then z).
-HWY_INLINE VF Trilinear(const VF c[8], const VF w[3]) {
-  const VF y0 = Lerp(Lerp(c[0], c[1], w[0]), Lerp(c[2], c[3], w[0]), w[1]);
-  const VF y1 = Lerp(Lerp(c[4], c[5], w[0]), Lerp(c[6], c[7], w[0]), w[1]);
-  return Lerp(y0, y1, w[2]);
-}
 
 /// value = Trilinear(c, w); d[a] = dw[a] * (blend of the differences along a over the two
 /// other axes).
@@ -54,25 +43,19 @@ HWY_INLINE void TrilinearWithGradient(const VF c[8], const VF w[3], const VF dw[
 void PerlinGradientStage(const Batch3& b, const AxisWrap wrap[3], size_t n, uint32_t seed,
                          float* const out[4]) {
   const DF df;
-  const DI di;
-  const DU du;
-  const VU s = hn::Set(du, seed);
-  const VF one = hn::Set(df, 1.0f);
+  const VU s = hn::Set(DU(), seed);
   for (size_t i = 0; i < n; i += hn::Lanes(df)) {
-    VU k[3][2];
-    VF f[3][2], w[3], dw[3];
+    const CellKeys<3, 2> cell = LoadCellKeys<3, 2>(b, wrap, i, 0);
+    VF w[3], dw[3];
     for (int a = 0; a < 3; ++a) {
-      AxisKeys(a, hn::LoadU(di, b.lo[a] + i), hn::LoadU(di, b.hi[a] + i), wrap[a], 0, 2, k[a]);
-      f[a][0] = hn::LoadU(df, b.frac[a] + i);
-      f[a][1] = hn::Sub(f[a][0], one);
-      w[a] = Quintic(f[a][0]);
-      dw[a] = QuinticDerivative(f[a][0]);
+      w[a] = Quintic(cell.f[a]);
+      dw[a] = QuinticDerivative(cell.f[a]);
     }
     VF c[8], g[3][8];
     for (int m = 0; m < 8; ++m) {
-      const int cx = m & 1, cy = (m >> 1) & 1, cz = m >> 2;
-      const VU h = Mix32(hn::Xor(hn::Xor(s, k[0][cx]), hn::Xor(k[1][cy], k[2][cz])));
-      c[m] = GradientDot(h, f[0][cx], f[1][cy], f[2][cz]);
+      const VU h = CornerHash(s, cell, m);
+      c[m] = GradientDot(h, CornerOffset(cell.f[0], m & 1), CornerOffset(cell.f[1], (m >> 1) & 1),
+                         CornerOffset(cell.f[2], m >> 2));
       VF gm[3];
       GradientVector(h, gm);
       for (int a = 0; a < 3; ++a) g[a][m] = gm[a];
@@ -87,24 +70,15 @@ void PerlinGradientStage(const Batch3& b, const AxisWrap wrap[3], size_t n, uint
 void ValueLinearGradientStage(const Batch3& b, const AxisWrap wrap[3], size_t n, uint32_t seed,
                               float* const out[4]) {
   const DF df;
-  const DI di;
-  const DU du;
-  const VU s = hn::Set(du, seed);
+  const VU s = hn::Set(DU(), seed);
   const VF one = hn::Set(df, 1.0f);
   const VF dw[3] = {one, one, one};
   for (size_t i = 0; i < n; i += hn::Lanes(df)) {
-    VU k[3][2];
-    VF w[3];
-    for (int a = 0; a < 3; ++a) {
-      AxisKeys(a, hn::LoadU(di, b.lo[a] + i), hn::LoadU(di, b.hi[a] + i), wrap[a], 0, 2, k[a]);
-      w[a] = hn::LoadU(df, b.frac[a] + i);
-    }
+    const CellKeys<3, 2> cell = LoadCellKeys<3, 2>(b, wrap, i, 0);
     VF c[8];
-    for (int m = 0; m < 8; ++m)
-      c[m] = HashToValue(
-          Mix32(hn::Xor(hn::Xor(s, k[0][m & 1]), hn::Xor(k[1][(m >> 1) & 1], k[2][m >> 2]))));
+    for (int m = 0; m < 8; ++m) c[m] = HashToValue(CornerHash(s, cell, m));
     VF value, d[3];
-    TrilinearWithGradient(c, w, dw, &value, d);
+    TrilinearWithGradient(c, cell.f, dw, &value, d);
     hn::StoreU(value, df, out[0] + i);
     for (int a = 0; a < 3; ++a) hn::StoreU(d[a], df, out[1 + a] + i);
   }
@@ -115,17 +89,14 @@ void ValueLinearGradientStage(const Batch3& b, const AxisWrap wrap[3], size_t n,
 void ValueCubicGradientStage(const Batch3& b, const AxisWrap wrap[3], size_t n, uint32_t seed,
                              float* const out[4]) {
   const DF df;
-  const DI di;
-  const DU du;
-  const VU s = hn::Set(du, seed);
+  const VU s = hn::Set(DU(), seed);
   for (size_t i = 0; i < n; i += hn::Lanes(df)) {
-    VU k[3][4];
+    const CellKeys<3, 4> cell = LoadCellKeys<3, 4>(b, wrap, i, -1);
+    const auto& k = cell.k;
     VF w[3][4], dw[3][4];
     for (int a = 0; a < 3; ++a) {
-      AxisKeys(a, hn::LoadU(di, b.lo[a] + i), hn::LoadU(di, b.hi[a] + i), wrap[a], -1, 4, k[a]);
-      const VF t = hn::LoadU(df, b.frac[a] + i);
-      CatmullRom(t, w[a]);
-      CatmullRomDerivative(t, dw[a]);
+      CatmullRom(cell.f[a], w[a]);
+      CatmullRomDerivative(cell.f[a], dw[a]);
     }
     const VF zero = hn::Zero(df);
     VF vz = zero, dxz = zero, dyz = zero, dzz = zero;

@@ -15,15 +15,11 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
-#include "noise/batch_internal.h"
-#include "noise/hash.h"
 #include "noise/lattice_simd-inl.h"
-#include "noise/noise.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace vdbake::noise {
 namespace HWY_NAMESPACE {
-namespace hn = hwy::HWY_NAMESPACE;
 
 /// Per-lane data of one axis over the 64-lane pattern of a leaf (entry e stands for lane
 /// index i with i & 63 == e). The x axis only fills entries 0..7 (one per x slab).
@@ -96,17 +92,15 @@ void PerlinGrid(const double* const axes[3], const NoiseTransform& xf, float* ou
     const VU kz[2] = {hn::LoadU(du, tz.k0 + e), hn::LoadU(du, tz.k1 + e)};
     const VF fy[2] = {hn::LoadU(df, ty.f0 + e), hn::LoadU(df, ty.f1 + e)};
     const VF fz[2] = {hn::LoadU(df, tz.f0 + e), hn::LoadU(df, tz.f1 + e)};
-    VF c[2][2][2];
+    VF c[8];
     for (int cz = 0; cz < 2; ++cz)
       for (int cy = 0; cy < 2; ++cy) {
         const VU kyz = hn::Xor(ky[cy], kz[cz]);
         for (int cx = 0; cx < 2; ++cx)
-          c[cz][cy][cx] = GradientDot(Mix32Tail(hn::Xor(sx[cx], kyz)), fx[cx], fy[cy], fz[cz]);
+          c[cx + 2 * cy + 4 * cz] = GradientDot(Mix32Tail(hn::Xor(sx[cx], kyz)), fx[cx], fy[cy], fz[cz]);
       }
-    const VF wy = hn::LoadU(df, ty.w + e), wz = hn::LoadU(df, tz.w + e);
-    const VF y0 = Lerp(Lerp(c[0][0][0], c[0][0][1], wx), Lerp(c[0][1][0], c[0][1][1], wx), wy);
-    const VF y1 = Lerp(Lerp(c[1][0][0], c[1][0][1], wx), Lerp(c[1][1][0], c[1][1][1], wx), wy);
-    hn::StoreU(Lerp(y0, y1, wz), df, out + i);
+    const VF w[3] = {wx, hn::LoadU(df, ty.w + e), hn::LoadU(df, tz.w + e)};
+    hn::StoreU(Trilinear(c, w), df, out + i);
   }
 }
 

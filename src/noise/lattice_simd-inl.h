@@ -50,6 +50,24 @@ inline AxisWrap MakeWrap(uint32_t period) {
   return w;
 }
 
+/// NaN -> 0, then clamped to +-limit: what every split does to a noise-space coordinate first.
+template <class V>
+HWY_INLINE V SanitizeCoord(V u, V limit) {
+  u = hn::IfThenElseZero(hn::Eq(u, u), u);
+  return hn::Min(hn::Max(u, hn::Neg(limit)), limit);
+}
+
+/// Stores cell index f (an integral double) as the biased low and the high 32-bit halves the
+/// hash keys are made of (see LatticeIndex).
+template <class DD>
+HWY_INLINE void StoreCellIndex(DD dd, hn::Vec<DD> f, int32_t* lo, int32_t* hi) {
+  const hn::Rebind<int32_t, DD> di;
+  const auto h = hn::Floor(hn::Mul(f, hn::Set(dd, 0x1p-32)));
+  const auto low = hn::Sub(hn::Sub(f, hn::Mul(h, hn::Set(dd, 0x1p32))), hn::Set(dd, 0x1p31));
+  hn::StoreU(hn::DemoteTo(di, low), di, lo);
+  hn::StoreU(hn::DemoteTo(di, h), di, hi);
+}
+
 /// Stage 1 for one axis: u = p * scale + offset in double, NaN -> 0, clamped; cell = floor(u),
 /// reduced modulo `period` when it is non-zero; fraction u - cell to float.
 inline void SplitAxis(const double* pos, size_t n, double scale, double offset, uint32_t period,
@@ -58,34 +76,26 @@ inline void SplitAxis(const double* pos, size_t n, double scale, double offset, 
   const hn::Rebind<float, decltype(dd)> df;
   const hn::Rebind<int32_t, decltype(dd)> di;
   const auto limit = hn::Set(dd, kMaxLatticeCoord);
-  const auto neg_limit = hn::Set(dd, -kMaxLatticeCoord);
-  const auto two_m32 = hn::Set(dd, 0x1p-32);
-  const auto two_32 = hn::Set(dd, 0x1p32);
-  const auto two_31 = hn::Set(dd, 0x1p31);
   const auto s = hn::Set(dd, scale);
   const auto o = hn::Set(dd, offset);
   const auto p = hn::Set(dd, static_cast<double>(period));
   const auto zero = hn::Zero(dd);
   for (size_t i = 0; i < n; i += hn::Lanes(dd)) {
-    auto u = hn::Add(hn::Mul(hn::LoadU(dd, pos + i), s), o);
-    u = hn::IfThenElseZero(hn::Eq(u, u), u);  // NaN -> 0
-    u = hn::Min(hn::Max(u, neg_limit), limit);
+    const auto u = SanitizeCoord(hn::Add(hn::Mul(hn::LoadU(dd, pos + i), s), o), limit);
     const auto f = hn::Floor(u);
     hn::StoreU(hn::DemoteTo(df, hn::Sub(u, f)), df, frac + i);
-    if (period != 0) {
-      // f - period * floor(f / period): the quotient is off by at most one (one rounding of the
-      // division), and every product and difference is an exact integer below 2^53; one
-      // correction step each way makes the remainder exact.
-      auto r = hn::Sub(f, hn::Mul(hn::Floor(hn::Div(f, p)), p));
-      r = hn::IfThenElse(hn::Lt(r, zero), hn::Add(r, p), r);
-      r = hn::IfThenElse(hn::Ge(r, p), hn::Sub(r, p), r);
-      hn::StoreU(hn::DemoteTo(di, hn::Sub(r, two_31)), di, lo + i);
-      hn::StoreU(hn::DemoteTo(di, zero), di, hi + i);
-    } else {
-      const auto h = hn::Floor(hn::Mul(f, two_m32));
-      hn::StoreU(hn::DemoteTo(di, hn::Sub(hn::Sub(f, hn::Mul(h, two_32)), two_31)), di, lo + i);
-      hn::StoreU(hn::DemoteTo(di, h), di, hi + i);
+    if (period == 0) {
+      StoreCellIndex(dd, f, lo + i, hi + i);
+      continue;
     }
+    // f - period * floor(f / period): the quotient is off by at most one (one rounding of the
+    // division), and every product and difference is an exact integer below 2^53; one
+    // correction step each way makes the remainder exact.
+    auto r = hn::Sub(f, hn::Mul(hn::Floor(hn::Div(f, p)), p));
+    r = hn::IfThenElse(hn::Lt(r, zero), hn::Add(r, p), r);
+    r = hn::IfThenElse(hn::Ge(r, p), hn::Sub(r, p), r);
+    hn::StoreU(hn::DemoteTo(di, hn::Sub(r, hn::Set(dd, 0x1p31))), di, lo + i);
+    hn::StoreU(hn::DemoteTo(di, zero), di, hi + i);
   }
 }
 
@@ -107,32 +117,22 @@ inline void SplitSkewed(const double* const pos[D], size_t n, const double* scal
                         const double* offset, double skew, LatticeBatch<D>& b) {
   const hn::ScalableTag<double> dd;
   const hn::Rebind<float, decltype(dd)> df;
-  const hn::Rebind<int32_t, decltype(dd)> di;
   const auto limit = hn::Set(dd, kMaxSimplexCoord);
-  const auto neg_limit = hn::Set(dd, -kMaxSimplexCoord);
-  const auto two_m32 = hn::Set(dd, 0x1p-32);
-  const auto two_32 = hn::Set(dd, 0x1p32);
-  const auto two_31 = hn::Set(dd, 0x1p31);
   const auto k = hn::Set(dd, skew);
   for (size_t i = 0; i < n; i += hn::Lanes(dd)) {
     hn::Vec<decltype(dd)> u[D];
-    for (int a = 0; a < D; ++a) {
-      u[a] = hn::Add(hn::Mul(hn::LoadU(dd, pos[a] + i), hn::Set(dd, scale[a])),
-                     hn::Set(dd, offset[a]));
-      u[a] = hn::IfThenElseZero(hn::Eq(u[a], u[a]), u[a]);  // NaN -> 0
-      u[a] = hn::Min(hn::Max(u[a], neg_limit), limit);
-    }
+    for (int a = 0; a < D; ++a)
+      u[a] = SanitizeCoord(hn::Add(hn::Mul(hn::LoadU(dd, pos[a] + i), hn::Set(dd, scale[a])),
+                                   hn::Set(dd, offset[a])),
+                           limit);
     auto sum = u[0];
     for (int a = 1; a < D; ++a) sum = hn::Add(sum, u[a]);
     const auto s = hn::Mul(sum, k);
     for (int a = 0; a < D; ++a) {
       const auto xs = hn::Add(u[a], s);
       const auto f = hn::Floor(xs);
-      const auto h = hn::Floor(hn::Mul(f, two_m32));
       hn::StoreU(hn::DemoteTo(df, hn::Sub(xs, f)), df, b.frac[a] + i);
-      hn::StoreU(hn::DemoteTo(di, hn::Sub(hn::Sub(f, hn::Mul(h, two_32)), two_31)), di,
-                 b.lo[a] + i);
-      hn::StoreU(hn::DemoteTo(di, h), di, b.hi[a] + i);
+      StoreCellIndex(dd, f, b.lo[a] + i, b.hi[a] + i);
     }
   }
 }
@@ -327,6 +327,65 @@ HWY_INLINE void CatmullRomDerivative(VF t, VF w[4]) {
   w[2] = hn::Mul(half, hn::Sub(hn::Add(hn::Set(df, 1.0f), hn::Mul(hn::Set(df, 8.0f), t)),
                                hn::Mul(hn::Set(df, 9.0f), t2)));
   w[3] = hn::Mul(half, hn::Sub(hn::Mul(hn::Set(df, 3.0f), t2), hn::Add(t, t)));
+}
+
+/// One vector of points of a split batch, ready for its corners: per axis the fraction in the
+/// cell and the keys of cells d0 .. d0 + kCells - 1.
+template <int D, int kCells>
+struct CellKeys {
+  VF f[D];
+  VU k[D][kCells];
+};
+
+/// The CellKeys of points i .. i + Lanes - 1; wrap == nullptr: no axis is periodic.
+template <int D, int kCells>
+HWY_INLINE CellKeys<D, kCells> LoadCellKeys(const LatticeBatch<D>& b, const AxisWrap* wrap,
+                                            size_t i, int d0) {
+  const DF df;
+  const DI di;
+  CellKeys<D, kCells> c;
+  for (int a = 0; a < D; ++a) {
+    AxisKeys(a, hn::LoadU(di, b.lo[a] + i), hn::LoadU(di, b.hi[a] + i), wrap ? wrap[a] : AxisWrap{},
+             d0, kCells, c.k[a]);
+    c.f[a] = hn::LoadU(df, b.frac[a] + i);
+  }
+  return c;
+}
+
+/// Hash of corner m of a cell (bit a of m: the upper cell along axis a), seed xor the axes'
+/// keys, mixed (xor commutes, so the grouping does not change the bits).
+template <int D>
+HWY_INLINE VU CornerHash(VU seed, const CellKeys<D, 2>& c, int m) {
+  VU h = seed;
+  for (int a = 0; a < D; ++a) h = hn::Xor(h, c.k[a][(m >> a) & 1]);
+  return Mix32(h);
+}
+
+/// Offset of a point from corner side `upper` of its cell along one axis: f or f - 1.
+HWY_INLINE VF CornerOffset(VF f, int upper) {
+  return upper ? hn::Sub(f, hn::Set(DF(), 1.0f)) : f;
+}
+
+/// Trilinear blend of c[m], m = x + 2y + 4z, along x, then y, then z.
+HWY_INLINE VF Trilinear(const VF c[8], const VF w[3]) {
+  const VF y0 = Lerp(Lerp(c[0], c[1], w[0]), Lerp(c[2], c[3], w[0]), w[1]);
+  const VF y1 = Lerp(Lerp(c[4], c[5], w[0]), Lerp(c[6], c[7], w[0]), w[1]);
+  return Lerp(y0, y1, w[2]);
+}
+
+/// The gradient GradientDot4() uses, as a vector (gradientVector4() in hash.h).
+HWY_INLINE void GradientVector4(VU h, VF g[4]) {
+  const DF df;
+  const DI di;
+  const DU du;
+  const VI zero = hn::BitCast(di, hn::ShiftRight<30>(h));
+  const VU top = hn::Set(du, 0x80000000u);
+  const VF one = hn::Set(df, 1.0f);
+  const VU sign[4] = {hn::ShiftLeft<5>(h), hn::ShiftLeft<4>(h), hn::ShiftLeft<3>(h),
+                      hn::ShiftLeft<2>(h)};
+  for (int a = 0; a < 4; ++a)
+    g[a] = hn::IfThenZeroElse(hn::RebindMask(df, hn::Eq(zero, hn::Set(di, a))),
+                              FlipSign(one, hn::And(sign[a], top)));
 }
 
 }  // namespace HWY_NAMESPACE

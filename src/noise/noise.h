@@ -65,17 +65,6 @@ constexpr double kSimplex4Scale = 62.7;
 /// Worst-case |simplex4| = 62.7 * 0.01592922 = 0.998762.
 constexpr double kSimplex4Bound = 0.9988;
 
-/// Worst-case Lipschitz constants (sup |grad n| over all hash values, noise space), found like the
-/// bounds: at the cell centre for Perlin (3.75 in 3D, 5.625 in 4D) and value cubic (4.6875 =
-/// 3 * 1.25^2 along an axis: at t = 1/2 the Catmull-Rom weights sum to 1.25 in modulus, their
-/// derivatives to 3); 2 sqrt(3) at a lattice corner for value linear; 6.9596 / 6.8984 for simplex.
-constexpr double kPerlinLipschitz = 3.75;
-constexpr double kPerlin4Lipschitz = 5.625;
-constexpr double kValueLinearLipschitz = 3.4642;
-constexpr double kValueCubicLipschitz = 4.6875;
-constexpr double kSimplexLipschitz = 6.9597;
-constexpr double kSimplex4Lipschitz = 6.8985;
-
 /// Largest |u| (in lattice units) the lattice kernels resolve; beyond it u is clamped. 2^52 keeps
 /// the double-to-integer split exact; at that distance a double cannot hold a fraction anyway.
 constexpr double kMaxLatticeCoord = 4503599627370496.0;  // 2^52

@@ -97,13 +97,17 @@ double basisBound(Basis4 basis) {
   return 1.0;
 }
 
+// The Lipschitz constants (sup |grad n| over all hash values, noise space, rounded up; found as
+// the note at the top of this file says) sit at the cell centre for Perlin (3.75 in 3D, 5.625
+// in 4D) and value cubic (4.6875 = 3 * 1.25^2 along an axis: at t = 1/2 the Catmull-Rom weights
+// sum to 1.25 in modulus, their derivatives to 3); at a lattice corner for value linear
+// (2 sqrt(3)); 6.9596 / 6.8984 for simplex. Value cell is a step function: unbounded.
 double basisLipschitz(Basis basis) {
-  // Worst cases over all hash values, rounded up (see the note at the top of this file).
   switch (basis) {
-    case Basis::kPerlin: return kPerlinLipschitz;
-    case Basis::kSimplex: return kSimplexLipschitz;
-    case Basis::kValueCubic: return kValueCubicLipschitz;
-    case Basis::kValueLinear: return kValueLinearLipschitz;
+    case Basis::kPerlin: return 3.75;
+    case Basis::kSimplex: return 6.9597;
+    case Basis::kValueCubic: return 4.6875;
+    case Basis::kValueLinear: return 3.4642;
     case Basis::kValueCell: return std::numeric_limits<double>::infinity();
   }
   return std::numeric_limits<double>::infinity();
@@ -111,8 +115,8 @@ double basisLipschitz(Basis basis) {
 
 double basisLipschitz(Basis4 basis) {
   switch (basis) {
-    case Basis4::kPerlin: return kPerlin4Lipschitz;
-    case Basis4::kSimplex: return kSimplex4Lipschitz;
+    case Basis4::kPerlin: return 5.625;
+    case Basis4::kSimplex: return 6.8985;
   }
   return std::numeric_limits<double>::infinity();
 }

@@ -14,92 +14,52 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
-#include "noise/batch_internal.h"
-#include "noise/hash.h"
 #include "noise/lattice_simd-inl.h"
-#include "noise/noise.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace vdbake::noise {
 namespace HWY_NAMESPACE {
-namespace hn = hwy::HWY_NAMESPACE;
 
 using Batch3 = LatticeBatch<3>;
 
 void PerlinStage(const Batch3& b, const AxisWrap wrap[3], size_t n, uint32_t seed, float* out) {
   const DF df;
-  const DI di;
-  const DU du;
-  const VU s = hn::Set(du, seed);
-  const VF one = hn::Set(df, 1.0f);
+  const VU s = hn::Set(DU(), seed);
   for (size_t i = 0; i < n; i += hn::Lanes(df)) {
-    VU k[3][2];
-    VF f[3];
-    for (int a = 0; a < 3; ++a) {
-      const VI lo = hn::LoadU(di, b.lo[a] + i);
-      const VI hi = hn::LoadU(di, b.hi[a] + i);
-      AxisKeys(a, lo, hi, wrap[a], 0, 2, k[a]);
-      f[a] = hn::LoadU(df, b.frac[a] + i);
-    }
-    VF c[2][2][2];
-    for (int cz = 0; cz < 2; ++cz)
-      for (int cy = 0; cy < 2; ++cy)
-        for (int cx = 0; cx < 2; ++cx) {
-          const VU h = Mix32(hn::Xor(hn::Xor(s, k[0][cx]), hn::Xor(k[1][cy], k[2][cz])));
-          c[cz][cy][cx] = GradientDot(h, cx ? hn::Sub(f[0], one) : f[0],
-                                      cy ? hn::Sub(f[1], one) : f[1],
-                                      cz ? hn::Sub(f[2], one) : f[2]);
-        }
-    const VF wx = Quintic(f[0]), wy = Quintic(f[1]), wz = Quintic(f[2]);
-    const VF y0 = Lerp(Lerp(c[0][0][0], c[0][0][1], wx), Lerp(c[0][1][0], c[0][1][1], wx), wy);
-    const VF y1 = Lerp(Lerp(c[1][0][0], c[1][0][1], wx), Lerp(c[1][1][0], c[1][1][1], wx), wy);
-    hn::StoreU(Lerp(y0, y1, wz), df, out + i);
+    const CellKeys<3, 2> cell = LoadCellKeys<3, 2>(b, wrap, i, 0);
+    VF c[8];
+    for (int m = 0; m < 8; ++m)
+      c[m] = GradientDot(CornerHash(s, cell, m), CornerOffset(cell.f[0], m & 1),
+                         CornerOffset(cell.f[1], (m >> 1) & 1), CornerOffset(cell.f[2], m >> 2));
+    const VF w[3] = {Quintic(cell.f[0]), Quintic(cell.f[1]), Quintic(cell.f[2])};
+    hn::StoreU(Trilinear(c, w), df, out + i);
   }
 }
 
 void ValueLinearStage(const Batch3& b, const AxisWrap wrap[3], size_t n, uint32_t seed,
                       float* out) {
   const DF df;
-  const DI di;
-  const DU du;
-  const VU s = hn::Set(du, seed);
+  const VU s = hn::Set(DU(), seed);
   for (size_t i = 0; i < n; i += hn::Lanes(df)) {
-    VU k[3][2];
-    VF f[3];
-    for (int a = 0; a < 3; ++a) {
-      const VI lo = hn::LoadU(di, b.lo[a] + i);
-      const VI hi = hn::LoadU(di, b.hi[a] + i);
-      AxisKeys(a, lo, hi, wrap[a], 0, 2, k[a]);
-      f[a] = hn::LoadU(df, b.frac[a] + i);
-    }
-    VF c[2][2][2];
-    for (int cz = 0; cz < 2; ++cz)
-      for (int cy = 0; cy < 2; ++cy)
-        for (int cx = 0; cx < 2; ++cx)
-          c[cz][cy][cx] =
-              HashToValue(Mix32(hn::Xor(hn::Xor(s, k[0][cx]), hn::Xor(k[1][cy], k[2][cz]))));
-    const VF y0 = Lerp(Lerp(c[0][0][0], c[0][0][1], f[0]), Lerp(c[0][1][0], c[0][1][1], f[0]), f[1]);
-    const VF y1 = Lerp(Lerp(c[1][0][0], c[1][0][1], f[0]), Lerp(c[1][1][0], c[1][1][1], f[0]), f[1]);
-    hn::StoreU(Lerp(y0, y1, f[2]), df, out + i);
+    const CellKeys<3, 2> cell = LoadCellKeys<3, 2>(b, wrap, i, 0);
+    VF c[8];
+    for (int m = 0; m < 8; ++m) c[m] = HashToValue(CornerHash(s, cell, m));
+    hn::StoreU(Trilinear(c, cell.f), df, out + i);
   }
 }
 
 void ValueCellStage(const Batch3& b, const AxisWrap wrap[3], size_t n, uint32_t seed, float* out) {
   const DF df;
-  const DI di;
   const DU du;
   const VU s = hn::Set(du, seed);
   const VF half = hn::Set(df, 0.5f);
   for (size_t i = 0; i < n; i += hn::Lanes(df)) {
+    const CellKeys<3, 2> cell = LoadCellKeys<3, 2>(b, wrap, i, 0);
     VU h = s;
     for (int a = 0; a < 3; ++a) {
-      const VI lo = hn::LoadU(di, b.lo[a] + i);
-      const VI hi = hn::LoadU(di, b.hi[a] + i);
       // Nearest lattice point: the upper corner when the fraction is at least one half.
-      const auto up = hn::RebindMask(di, hn::Ge(hn::LoadU(df, b.frac[a] + i), half));
-      VU k[2];
-      AxisKeys(a, lo, hi, wrap[a], 0, 2, k);
-      h = hn::Xor(h, hn::IfThenElse(hn::RebindMask(du, up), k[1], k[0]));
+      const auto up = hn::RebindMask(du, hn::Ge(cell.f[a], half));
+      h = hn::Xor(h, hn::IfThenElse(up, cell.k[a][1], cell.k[a][0]));
     }
     hn::StoreU(HashToValue(Mix32(h)), df, out + i);
   }
@@ -108,26 +68,19 @@ void ValueCellStage(const Batch3& b, const AxisWrap wrap[3], size_t n, uint32_t 
 void ValueCubicStage(const Batch3& b, const AxisWrap wrap[3], size_t n, uint32_t seed,
                      float* out) {
   const DF df;
-  const DI di;
-  const DU du;
-  const VU s = hn::Set(du, seed);
+  const VU s = hn::Set(DU(), seed);
   for (size_t i = 0; i < n; i += hn::Lanes(df)) {
-    VU k[3][4];
+    const CellKeys<3, 4> cell = LoadCellKeys<3, 4>(b, wrap, i, -1);
     VF w[3][4];
-    for (int a = 0; a < 3; ++a) {
-      const VI lo = hn::LoadU(di, b.lo[a] + i);
-      const VI hi = hn::LoadU(di, b.hi[a] + i);
-      AxisKeys(a, lo, hi, wrap[a], -1, 4, k[a]);
-      CatmullRom(hn::LoadU(df, b.frac[a] + i), w[a]);
-    }
+    for (int a = 0; a < 3; ++a) CatmullRom(cell.f[a], w[a]);
     VF acc_z = hn::Zero(df);
     for (int cz = 0; cz < 4; ++cz) {
       VF acc_y = hn::Zero(df);
       for (int cy = 0; cy < 4; ++cy) {
-        const VU kyz = hn::Xor(s, hn::Xor(k[1][cy], k[2][cz]));
+        const VU kyz = hn::Xor(s, hn::Xor(cell.k[1][cy], cell.k[2][cz]));
         VF acc_x = hn::Zero(df);
         for (int cx = 0; cx < 4; ++cx)
-          acc_x = hn::Add(acc_x, hn::Mul(w[0][cx], HashToValue(Mix32(hn::Xor(kyz, k[0][cx])))));
+          acc_x = hn::Add(acc_x, hn::Mul(w[0][cx], HashToValue(Mix32(hn::Xor(kyz, cell.k[0][cx])))));
         acc_y = hn::Add(acc_y, hn::Mul(w[1][cy], acc_x));
       }
       acc_z = hn::Add(acc_z, hn::Mul(w[2][cz], acc_y));

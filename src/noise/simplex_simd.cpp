@@ -11,36 +11,19 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
-#include "noise/batch_internal.h"
-#include "noise/hash.h"
-#include "noise/lattice_simd-inl.h"
-#include "noise/noise.h"
-#include "noise/simplex_lattice.h"
+#include "noise/simplex_sum-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace vdbake::noise {
 namespace HWY_NAMESPACE {
-namespace hn = hwy::HWY_NAMESPACE;
 
-/// The 4 corners of the simplex around each lane: offsets d[corner][axis] and hashes.
-struct SimplexCorners3 {
-  VF d[4][3];
-  VU h[4];
-};
-
-HWY_INLINE void FindCorners(const LatticeBatch<3>& b, size_t i, VU seed, SimplexCorners3& c) {
+/// The corners of the one of the cube's six simplices that holds each lane.
+HWY_INLINE void FindSimplexCorners(const LatticeBatch<3>& b, size_t i, VU seed,
+                                   SimplexCorners<3>& c) {
   const DF df;
-  const DI di;
   const DU du;
-  VF fs[3];
-  VU k0[3], k1[3];
-  for (int a = 0; a < 3; ++a) {
-    const VI lo = hn::LoadU(di, b.lo[a] + i);
-    const VI hi = hn::LoadU(di, b.hi[a] + i);
-    k0[a] = AxisKey(a, lo, hi, 0);
-    k1[a] = AxisKey(a, lo, hi, 1);
-    fs[a] = hn::LoadU(df, b.frac[a] + i);
-  }
+  const CellKeys<3, 2> cell = LoadCellKeys<3, 2>(b, nullptr, i, 0);
+  const VF* fs = cell.f;
   // Axis order by skewed fraction, ties to the lower axis: "a before b" is fs[a] >= fs[b].
   const MF xy = hn::Ge(fs[0], fs[1]), xz = hn::Ge(fs[0], fs[2]), yz = hn::Ge(fs[1], fs[2]);
   // Corner 1 steps the first axis in that order; corner 2 the first two; corner 3 all three.
@@ -60,80 +43,26 @@ HWY_INLINE void FindCorners(const LatticeBatch<3>& b, size_t i, VU seed, Simplex
     c.d[1][a] = hn::Add(hn::Sub(x0, hn::IfThenElseZero(first[a], one)), g);
     c.d[2][a] = hn::Add(hn::Sub(x0, hn::IfThenElseZero(firstTwo[a], one)), g2);
     c.d[3][a] = hn::Add(hn::Sub(x0, one), g3);
-    key[0] = hn::Xor(key[0], k0[a]);
-    key[1] = hn::Xor(key[1], hn::IfThenElse(hn::RebindMask(du, first[a]), k1[a], k0[a]));
-    key[2] = hn::Xor(key[2], hn::IfThenElse(hn::RebindMask(du, firstTwo[a]), k1[a], k0[a]));
-    key[3] = hn::Xor(key[3], k1[a]);
+    const VU k0 = cell.k[a][0], k1 = cell.k[a][1];
+    key[0] = hn::Xor(key[0], k0);
+    key[1] = hn::Xor(key[1], hn::IfThenElse(hn::RebindMask(du, first[a]), k1, k0));
+    key[2] = hn::Xor(key[2], hn::IfThenElse(hn::RebindMask(du, firstTwo[a]), k1, k0));
+    key[3] = hn::Xor(key[3], k1);
   }
   for (int k = 0; k < 4; ++k) c.h[k] = Mix32(key[k]);
-}
-
-/// 0.5 - |d|^2 clamped at 0: the kernel's base; zero outside the corner's radius.
-HWY_INLINE VF Falloff(const VF d[3]) {
-  const DF df;
-  const VF r2 = hn::Add(hn::Add(hn::Mul(d[0], d[0]), hn::Mul(d[1], d[1])), hn::Mul(d[2], d[2]));
-  return hn::Max(hn::Sub(hn::Set(df, static_cast<float>(kSimplexRadius2)), r2), hn::Zero(df));
-}
-
-void SimplexStage(const LatticeBatch<3>& b, size_t n, uint32_t seed, float* out) {
-  const DF df;
-  const DU du;
-  const VU s = hn::Set(du, seed);
-  const VF scale = hn::Set(df, static_cast<float>(kSimplexScale));
-  for (size_t i = 0; i < n; i += hn::Lanes(df)) {
-    SimplexCorners3 c;
-    FindCorners(b, i, s, c);
-    VF sum = hn::Zero(df);
-    for (int k = 0; k < 4; ++k) {
-      const VF t = Falloff(c.d[k]);
-      const VF t2 = hn::Mul(t, t);
-      sum = hn::Add(sum, hn::Mul(hn::Mul(t2, t2), GradientDot(c.h[k], c.d[k][0], c.d[k][1], c.d[k][2])));
-    }
-    hn::StoreU(hn::Mul(sum, scale), df, out + i);
-  }
-}
-
-/// Value as SimplexStage, plus d/du of each corner term t^4 (g . d), t = 0.5 - |d|^2:
-/// t^4 g - 8 t^3 (g . d) d (the corners are fixed inside a simplex, so dd/du = identity).
-void SimplexGradientStage(const LatticeBatch<3>& b, size_t n, uint32_t seed, float* const out[4]) {
-  const DF df;
-  const DU du;
-  const VU s = hn::Set(du, seed);
-  const VF scale = hn::Set(df, static_cast<float>(kSimplexScale));
-  const VF eight = hn::Set(df, 8.0f);
-  for (size_t i = 0; i < n; i += hn::Lanes(df)) {
-    SimplexCorners3 c;
-    FindCorners(b, i, s, c);
-    VF sum = hn::Zero(df);
-    VF grad[3] = {sum, sum, sum};
-    for (int k = 0; k < 4; ++k) {
-      const VF t = Falloff(c.d[k]);
-      const VF t2 = hn::Mul(t, t);
-      const VF t4 = hn::Mul(t2, t2);
-      const VF gd = GradientDot(c.h[k], c.d[k][0], c.d[k][1], c.d[k][2]);
-      sum = hn::Add(sum, hn::Mul(t4, gd));
-      VF g[3];
-      GradientVector(c.h[k], g);
-      const VF radial = hn::Mul(hn::Mul(eight, hn::Mul(t2, t)), gd);
-      for (int a = 0; a < 3; ++a)
-        grad[a] = hn::Add(grad[a], hn::Sub(hn::Mul(t4, g[a]), hn::Mul(radial, c.d[k][a])));
-    }
-    hn::StoreU(hn::Mul(sum, scale), df, out[0] + i);
-    for (int a = 0; a < 3; ++a) hn::StoreU(hn::Mul(grad[a], scale), df, out[1 + a] + i);
-  }
 }
 
 void SimplexChunk(const double* const pos[3], size_t n, const NoiseTransform& xf, float* out) {
   LatticeBatch<3> batch;
   SplitSkewed<3>(pos, n, xf.scale, xf.offset, kSkew3, batch);
-  SimplexStage(batch, n, mixSeed(xf.seed), out);
+  SimplexStage<3>(batch, n, mixSeed(xf.seed), static_cast<float>(kSimplexScale), out);
 }
 
 void SimplexGradientChunk(const double* const pos[3], size_t n, const NoiseTransform& xf,
                           float* const out[4]) {
   LatticeBatch<3> batch;
   SplitSkewed<3>(pos, n, xf.scale, xf.offset, kSkew3, batch);
-  SimplexGradientStage(batch, n, mixSeed(xf.seed), out);
+  SimplexGradientStage<3>(batch, n, mixSeed(xf.seed), static_cast<float>(kSimplexScale), out);
 }
 
 }  // namespace HWY_NAMESPACE
