@@ -15,7 +15,8 @@ namespace {
 /// Sub-boxes per axis of the lattice that bounds the low octaves (see fbmRangeInBox): 4^3
 /// points, so each point stands for a sub-box a quarter of the box's half-diagonal across.
 /// Measured on recipes/bench/sparse.toml (leaves evaluated / leaves holding an active voxel):
-/// 2^3 points 1.70, 3^3 1.55, 4^3 1.45, 6^3 1.36 at 3.4x the evaluations of 4^3.
+/// 2^3 points 1.70, 3^3 1.55, 4^3 1.45, 6^3 1.36 (3.4x the points of 4^3), in a scratch model
+/// of this bound (the bake with it: 1.44).
 constexpr int kLattice = 4;
 constexpr int kLatticePoints = kLattice * kLattice * kLattice;
 
