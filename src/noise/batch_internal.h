@@ -32,6 +32,11 @@ void noise4GradientChunk(Basis4 basis, const double* const pos[4], size_t n,
 const char* targetName();                                               // noise_simd.cpp
 /// Perlin at the kChunk points of a leaf grid (noise::LeafGrid): axes[a] holds its 8 coordinates.
 void perlinGridChunk(const double* const axes[3], const NoiseTransform& xf, float* out);  // grid_simd.cpp
+/// sum[i] += weight * perlin(leaf point i) over the kChunk points of a leaf grid.
+void perlinGridAccumulate(const double* const axes[3], const NoiseTransform& xf, double weight,
+                          double* sum);  // grid_simd.cpp
+/// sum[i] += weight * double(raw[i]), i < kChunk.
+void accumulateWeighted(const float* raw, double weight, double* sum);  // grid_simd.cpp
 
 /// Calls chunk(pos, count, out) over n points with D input axes and O output arrays: whole
 /// chunks in place, the tail through zero-padded scratch (so every call sees a multiple of kPad).

@@ -104,6 +104,27 @@ void PerlinGrid(const double* const axes[3], const NoiseTransform& xf, float* ou
   }
 }
 
+/// sum[i] += weight * double(raw[i]) over a chunk: an octave's weighted contribution to a
+/// fractal sum, in double at the target's width (the same bits at every width: one rounding
+/// per product and per sum, no FMA).
+void AccumulateWeighted(const float* raw, double weight, double* sum) {
+  const hn::ScalableTag<double> dd;
+  const hn::Rebind<float, decltype(dd)> df;
+  const auto w = hn::Set(dd, weight);
+  for (size_t i = 0; i < detail::kChunk; i += hn::Lanes(dd)) {
+    const auto v = hn::PromoteTo(dd, hn::LoadU(df, raw + i));
+    hn::StoreU(hn::Add(hn::LoadU(dd, sum + i), hn::Mul(w, v)), dd, sum + i);
+  }
+}
+
+/// PerlinGrid() weighted into a sum, the octave's samples never leaving L1.
+void PerlinGridAccumulate(const double* const axes[3], const NoiseTransform& xf, double weight,
+                          double* sum) {
+  alignas(64) float raw[detail::kChunk];
+  PerlinGrid(axes, xf, raw);
+  AccumulateWeighted(raw, weight, sum);
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace vdbake::noise
 HWY_AFTER_NAMESPACE();
@@ -112,9 +133,20 @@ HWY_AFTER_NAMESPACE();
 namespace vdbake::noise::detail {
 
 HWY_EXPORT(PerlinGrid);
+HWY_EXPORT(PerlinGridAccumulate);
+HWY_EXPORT(AccumulateWeighted);
 
 void perlinGridChunk(const double* const axes[3], const NoiseTransform& xf, float* out) {
   HWY_DYNAMIC_DISPATCH(PerlinGrid)(axes, xf, out);
+}
+
+void perlinGridAccumulate(const double* const axes[3], const NoiseTransform& xf, double weight,
+                          double* sum) {
+  HWY_DYNAMIC_DISPATCH(PerlinGridAccumulate)(axes, xf, weight, sum);
+}
+
+void accumulateWeighted(const float* raw, double weight, double* sum) {
+  HWY_DYNAMIC_DISPATCH(AccumulateWeighted)(raw, weight, sum);
 }
 
 }  // namespace vdbake::noise::detail

@@ -132,6 +132,10 @@ bool findLeafGrid(const double* x, const double* y, const double* z, LeafGrid* g
 /// that splits and hashes each axis' 8 coordinates once (grid_simd.cpp); other bases expand it.
 void evaluate(Basis basis, const LeafGrid& grid, const NoiseTransform& xf, float* out);
 
+/// sum[i] += weight * double(v[i]) for v the evaluate() above: an fBm octave added where it is
+/// made, with the bits of adding it afterwards.
+void accumulate(Basis basis, const LeafGrid& grid, const NoiseTransform& xf, double weight, double* sum);
+
 /// Evaluates a 4D basis at n points (x[i], y[i], z[i], w[i]). For noise evolving in time pass
 /// w[i] = t (all equal). For a seamless loop of T frames put (z, w) on a circle,
 /// r * (cos 2 pi f / T, sin 2 pi f / T) at frame f (x, y the point's own coordinates): frame T

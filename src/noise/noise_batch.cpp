@@ -54,6 +54,16 @@ void evaluate(Basis basis, const LeafGrid& grid, const NoiseTransform& xf, float
   evaluate(basis, p[0], p[1], p[2], detail::kChunk, xf, out);
 }
 
+void accumulate(Basis basis, const LeafGrid& grid, const NoiseTransform& xf, double weight, double* sum) {
+  if (basis == Basis::kPerlin) {
+    const double* const axes[3] = {grid.axis[0], grid.axis[1], grid.axis[2]};
+    return detail::perlinGridAccumulate(axes, xf, weight, sum);
+  }
+  alignas(64) float raw[detail::kChunk];
+  evaluate(basis, grid, xf, raw);
+  detail::accumulateWeighted(raw, weight, sum);
+}
+
 void evaluate(Basis basis, const double* x, const double* y, const double* z, size_t n,
               const NoiseTransform& xf, float* out) {
   const double* const pos[3] = {x, y, z};
