@@ -110,11 +110,17 @@ void fbm(const OctavePoints& p, double* out) {
   const OctaveSchedule& octaves = p.octaves;
   alignas(64) double n[kBlockSize];
   for (size_t i = 0; i < kBlockSize; ++i) out[i] = 0.0;
-  if (p.grid && p.spec.shape == BasisShape::kSigned) {
-    // The common case (a bake's leaf, plain fBm): each octave is weighted into the sum by the
-    // kernel's own SIMD target while it is in L1, in place of a copy to double and a scalar pass.
-    for (int o = 0; o < octaves.count(); ++o)
-      noise::accumulate(p.spec.basis, p.leaf, octaves.transform(o, p.e.time), octaves.fbmWeight(o), out);
+  const FractalSpec& s = p.spec;
+  if (s.shape == BasisShape::kSigned && s.cellular == CellularBasis::kNone && !usesEvolve(s)) {
+    // Plain fBm, the common case: each octave is weighted into the sum by the kernel's own SIMD
+    // target while it is in L1, in place of a copy to double and a scalar pass (same bits).
+    for (int o = 0; o < octaves.count(); ++o) {
+      const noise::NoiseTransform xf = octaves.transform(o, p.e.time);
+      if (p.grid)
+        noise::accumulate(s.basis, p.leaf, xf, octaves.fbmWeight(o), out);
+      else
+        noise::accumulate(p.e.precision, s.basis, p.p.x, p.p.y, p.p.z, kBlockSize, xf, octaves.fbmWeight(o), out);
+    }
     return;
   }
   for (int o = 0; o < octaves.count(); ++o) {

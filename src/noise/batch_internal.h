@@ -35,8 +35,8 @@ void perlinGridChunk(const double* const axes[3], const NoiseTransform& xf, floa
 /// sum[i] += weight * perlin(leaf point i) over the kChunk points of a leaf grid.
 void perlinGridAccumulate(const double* const axes[3], const NoiseTransform& xf, double weight,
                           double* sum);  // grid_simd.cpp
-/// sum[i] += weight * double(raw[i]), i < kChunk.
-void accumulateWeighted(const float* raw, double weight, double* sum);  // grid_simd.cpp
+/// sum[i] += weight * double(raw[i]), i < n.
+void accumulateWeighted(const float* raw, size_t n, double weight, double* sum);  // grid_simd.cpp
 
 /// Calls chunk(pos, count, out) over n points with D input axes and O output arrays: whole
 /// chunks in place, the tail through zero-padded scratch (so every call sees a multiple of kPad).

@@ -104,17 +104,19 @@ void PerlinGrid(const double* const axes[3], const NoiseTransform& xf, float* ou
   }
 }
 
-/// sum[i] += weight * double(raw[i]) over a chunk: an octave's weighted contribution to a
-/// fractal sum, in double at the target's width (the same bits at every width: one rounding
-/// per product and per sum, no FMA).
-void AccumulateWeighted(const float* raw, double weight, double* sum) {
+/// sum[i] += weight * double(raw[i]), i < n: an octave's weighted contribution to a fractal
+/// sum, in double at the target's width (the same bits at every width and in the scalar tail:
+/// one rounding per product and per sum, no FMA).
+void AccumulateWeighted(const float* raw, size_t n, double weight, double* sum) {
   const hn::ScalableTag<double> dd;
   const hn::Rebind<float, decltype(dd)> df;
   const auto w = hn::Set(dd, weight);
-  for (size_t i = 0; i < detail::kChunk; i += hn::Lanes(dd)) {
+  const size_t whole = n / hn::Lanes(dd) * hn::Lanes(dd);
+  for (size_t i = 0; i < whole; i += hn::Lanes(dd)) {
     const auto v = hn::PromoteTo(dd, hn::LoadU(df, raw + i));
     hn::StoreU(hn::Add(hn::LoadU(dd, sum + i), hn::Mul(w, v)), dd, sum + i);
   }
+  for (size_t i = whole; i < n; ++i) sum[i] += weight * static_cast<double>(raw[i]);
 }
 
 /// PerlinGrid() weighted into a sum, the octave's samples never leaving L1.
@@ -122,7 +124,7 @@ void PerlinGridAccumulate(const double* const axes[3], const NoiseTransform& xf,
                           double* sum) {
   alignas(64) float raw[detail::kChunk];
   PerlinGrid(axes, xf, raw);
-  AccumulateWeighted(raw, weight, sum);
+  AccumulateWeighted(raw, detail::kChunk, weight, sum);
 }
 
 }  // namespace HWY_NAMESPACE
@@ -145,8 +147,8 @@ void perlinGridAccumulate(const double* const axes[3], const NoiseTransform& xf,
   HWY_DYNAMIC_DISPATCH(PerlinGridAccumulate)(axes, xf, weight, sum);
 }
 
-void accumulateWeighted(const float* raw, double weight, double* sum) {
-  HWY_DYNAMIC_DISPATCH(AccumulateWeighted)(raw, weight, sum);
+void accumulateWeighted(const float* raw, size_t n, double weight, double* sum) {
+  HWY_DYNAMIC_DISPATCH(AccumulateWeighted)(raw, n, weight, sum);
 }
 
 }  // namespace vdbake::noise::detail

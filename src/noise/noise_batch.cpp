@@ -61,7 +61,7 @@ void accumulate(Basis basis, const LeafGrid& grid, const NoiseTransform& xf, dou
   }
   alignas(64) float raw[detail::kChunk];
   evaluate(basis, grid, xf, raw);
-  detail::accumulateWeighted(raw, weight, sum);
+  detail::accumulateWeighted(raw, detail::kChunk, weight, sum);
 }
 
 void evaluate(Basis basis, const double* x, const double* y, const double* z, size_t n,

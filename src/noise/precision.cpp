@@ -6,6 +6,7 @@
 
 #include <algorithm>
 
+#include "noise/batch_internal.h"
 #include "noise/block_size.h"
 
 namespace vdbake::noise {
@@ -49,6 +50,20 @@ void evaluate(Precision precision, Basis basis, const double* x, const double* y
   widenedChunks<1>(n, outs, [&](size_t i, size_t m, float (*raw)[kChunk]) {
     evaluate(basis, x + i, y + i, z + i, m, xf, raw[0]);
   });
+}
+
+void accumulate(Precision precision, Basis basis, const double* x, const double* y, const double* z, size_t n,
+                const NoiseTransform& xf, double weight, double* sum) {
+  if (precision == Precision::kDouble) {
+    for (size_t i = 0; i < n; ++i) sum[i] += weight * evaluateReference(basis, x[i], y[i], z[i], xf);
+    return;
+  }
+  alignas(64) float raw[kChunk];
+  for (size_t i = 0; i < n; i += kChunk) {
+    const size_t m = std::min(kChunk, n - i);
+    evaluate(basis, x + i, y + i, z + i, m, xf, raw);
+    detail::accumulateWeighted(raw, m, weight, sum + i);
+  }
 }
 
 void evaluate4(Precision precision, Basis4 basis, const double* x, const double* y, const double* z,

@@ -36,6 +36,10 @@ bool parsePrecision(std::string_view name, Precision* precision);
 /// noise::evaluate at the given precision, into doubles.
 void evaluate(Precision precision, Basis basis, const double* x, const double* y, const double* z, size_t n,
               const NoiseTransform& xf, double* out);
+/// sum[i] += weight * v[i] for v the evaluate() above, bit for bit; the float path weights each
+/// chunk in at the SIMD target's width while it is in L1 (an fBm octave's inner loop).
+void accumulate(Precision precision, Basis basis, const double* x, const double* y, const double* z, size_t n,
+                const NoiseTransform& xf, double weight, double* sum);
 /// noise::evaluate4 at the given precision.
 void evaluate4(Precision precision, Basis4 basis, const double* x, const double* y, const double* z,
                const double* w, size_t n, const NoiseTransform4& xf, double* out);
