@@ -55,30 +55,78 @@ endif()
 # only through target_link_libraries: a room sees the include paths of the rooms it links
 # (transitively) and no others, so an upward #include "room/file.h" fails to compile.
 # scripts/check_layers (the `layers` test) checks the same table on the sources themselves.
-file(STRINGS ${CMAKE_SOURCE_DIR}/src/layers.txt VDBAKE_LAYER_LINES REGEX "^[a-z]")
+#
+# A room with OpenVDB keeps its light files (layers.txt's `light` lines: the executable's) in a
+# second library, vdbake_ROOM_light, which links only the light side of its rooms (never
+# OpenVDB), and vdbake_ROOM links it: the test binaries link vdbake_ROOM and get both. The rest
+# is position-independent code for the OpenVDB module (vdbake_openvdb, below).
+file(STRINGS ${CMAKE_SOURCE_DIR}/src/layers.txt VDBAKE_LAYER_LINES REGEX "^[a-z]+ .*(yes|no)$")
+file(STRINGS ${CMAKE_SOURCE_DIR}/src/layers.txt VDBAKE_LIGHT_LINES REGEX "^light ")
+set(VDBAKE_LIGHT_FILES)
+foreach(line IN LISTS VDBAKE_LIGHT_LINES)
+  string(REGEX MATCHALL "[^ \t]+" words "${line}")
+  list(POP_FRONT words)
+  list(APPEND VDBAKE_LIGHT_FILES ${words})
+endforeach()
 # The rooms without OpenVDB headers (the sanitizer build checks them with every UBSan check).
 set(VDBAKE_CORE_ROOMS util noise field recipe)
 function(vdbake_room room)
-  add_library(vdbake_${room} STATIC ${ARGN})
+  set(light)
+  set(rest)
+  foreach(source IN LISTS ARGN)
+    string(REGEX REPLACE "^src/(.*)\\.cpp$" "\\1" stem "${source}")
+    if(stem IN_LIST VDBAKE_LIGHT_FILES)
+      list(APPEND light ${source})
+    else()
+      list(APPEND rest ${source})
+    endif()
+  endforeach()
   set(dir ${CMAKE_BINARY_DIR}/rooms/${room})
   file(MAKE_DIRECTORY ${dir})
   file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/${room} ${dir}/${room} SYMBOLIC)
-  target_include_directories(vdbake_${room} PUBLIC ${dir})
-  target_compile_options(vdbake_${room} PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
-  if(room IN_LIST VDBAKE_CORE_ROOMS)
-    target_compile_options(vdbake_${room} PRIVATE ${VDBAKE_CORE_SANITIZE})
-  endif()
+  set(deps)
   foreach(line IN LISTS VDBAKE_LAYER_LINES)
     string(REGEX MATCHALL "[^ \t]+" words "${line}")
     list(POP_FRONT words name)
     list(POP_BACK words)
     if(name STREQUAL room)
-      foreach(dep IN LISTS words)
-        if(NOT dep STREQUAL "-")
-          target_link_libraries(vdbake_${room} PUBLIC vdbake_${dep})
-        endif()
-      endforeach()
+      list(REMOVE_ITEM words "-")
+      set(deps ${words})
     endif()
+  endforeach()
+  add_library(vdbake_${room} STATIC ${rest})
+  set(targets vdbake_${room})
+  # What a light file of a room that links this one may link: this room when it has no OpenVDB,
+  # else its light library and the light side of the rooms it links.
+  set(light_side)
+  if(room IN_LIST VDBAKE_CORE_ROOMS)
+    set(light_side vdbake_${room})
+  else()
+    set_target_properties(vdbake_${room} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_compile_options(vdbake_${room} PRIVATE -fno-semantic-interposition)
+    foreach(dep IN LISTS deps)
+      get_property(dep_light GLOBAL PROPERTY vdbake_light_side_${dep})
+      list(APPEND light_side ${dep_light})
+    endforeach()
+    if(light)
+      add_library(vdbake_${room}_light STATIC ${light})
+      list(APPEND targets vdbake_${room}_light)
+      target_link_libraries(vdbake_${room}_light PUBLIC ${light_side})
+      target_link_libraries(vdbake_${room} PUBLIC vdbake_${room}_light)
+      list(PREPEND light_side vdbake_${room}_light)
+    endif()
+    list(REMOVE_DUPLICATES light_side)
+  endif()
+  set_property(GLOBAL PROPERTY vdbake_light_side_${room} ${light_side})
+  foreach(target IN LISTS targets)
+    target_include_directories(${target} PUBLIC ${dir})
+    target_compile_options(${target} PRIVATE ${VDBAKE_WARNINGS} ${VDBAKE_FP})
+    if(room IN_LIST VDBAKE_CORE_ROOMS)
+      target_compile_options(${target} PRIVATE ${VDBAKE_CORE_SANITIZE})
+    endif()
+  endforeach()
+  foreach(dep IN LISTS deps)
+    target_link_libraries(vdbake_${room} PUBLIC vdbake_${dep})
   endforeach()
 endfunction()
 
@@ -173,6 +221,8 @@ vdbake_room(scene
   src/scene/nodes_level_set.cpp
   src/scene/nodes_mesh.cpp
   src/scene/scene_kinds.cpp
+  src/scene/scene_factories.cpp
+  src/scene/sdf_mask_params.cpp
 )
 target_link_libraries(vdbake_scene PUBLIC ${VDBAKE_OPENVDB})
 vdbake_room(bake
@@ -239,18 +289,43 @@ vdbake_room(cli
   src/cli/json_bake_events.cpp
   src/cli/text_bake_events.cpp
   src/cli/standby.cpp
+  src/cli/openvdb_module.cpp
+  src/cli/openvdb_module_entry.cpp
 )
-target_link_libraries(vdbake_cli PUBLIC CLI11::CLI11)
-target_compile_definitions(vdbake_cli PUBLIC VDBAKE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(vdbake_cli_light PUBLIC CLI11::CLI11)
+target_compile_definitions(vdbake_cli_light PUBLIC VDBAKE_VERSION="${PROJECT_VERSION}")
 
+# The OpenVDB module (src/cli/openvdb_module.h): the rooms' code that is not light, beside the
+# executable, which loads it for the commands that need OpenVDB. It links OpenVDB and the file
+# formats, and finds everything else (the light rooms, toml++, Highway, the C++ runtime) in the
+# executable, which exports its symbols: one copy of each room in the process.
+set(VDBAKE_MODULE_FILE vdbake_openvdb.so)
+add_library(vdbake_openvdb MODULE $<TARGET_OBJECTS:vdbake_scene> $<TARGET_OBJECTS:vdbake_bake>
+  $<TARGET_OBJECTS:vdbake_io> $<TARGET_OBJECTS:vdbake_cli>)
+target_link_libraries(vdbake_openvdb PRIVATE ${VDBAKE_OPENVDB} OpenEXR::OpenEXR OpenEXR::Iex PNG::PNG)
+# Its own functions bind inside it: fewer symbol lookups when it loads.
+target_link_options(vdbake_openvdb PRIVATE LINKER:-Bsymbolic-functions)
+set_target_properties(vdbake_openvdb PROPERTIES PREFIX "" SUFFIX "" OUTPUT_NAME ${VDBAKE_MODULE_FILE}
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_compile_definitions(vdbake_cli_light PRIVATE VDBAKE_OPENVDB_MODULE="${VDBAKE_MODULE_FILE}")
+
+# The executable: main and every light object (whole: the module may call any of them). The
+# libraries after them only carry the include paths and the third-party libraries; nothing of
+# OpenVDB, OpenEXR, PNG or TBB is linked (the `startup` test checks it is never loaded).
+set(VDBAKE_LIGHT_LIBRARIES vdbake_util vdbake_noise vdbake_field vdbake_recipe vdbake_scene_light vdbake_io_light
+  vdbake_cli_light)
 add_executable(vdbake src/cli/main.cpp)
+foreach(lib IN LISTS VDBAKE_LIGHT_LIBRARIES)
+  target_sources(vdbake PRIVATE $<TARGET_OBJECTS:${lib}>)
+endforeach()
 target_compile_options(vdbake PRIVATE ${VDBAKE_WARNINGS})
-target_link_libraries(vdbake PRIVATE vdbake_cli)
+target_link_libraries(vdbake PRIVATE vdbake_cli_light ${CMAKE_DL_LIBS})
+set_target_properties(vdbake PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} ENABLE_EXPORTS ON)
 if(NOT VDBAKE_SANITIZE)
   target_sources(vdbake PRIVATE src/cli/allocator.cpp)
   target_link_libraries(vdbake PRIVATE PkgConfig::jemalloc)
 endif()
-set_target_properties(vdbake PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_dependencies(vdbake vdbake_openvdb)  # building vdbake builds the whole program
 
 enable_testing()
 add_subdirectory(tests)

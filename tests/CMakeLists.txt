@@ -156,6 +156,10 @@ set_tests_properties(cli_info_json PROPERTIES TIMEOUT 120 LABELS cli)
 add_test(NAME cli_standby COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_standby.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli_standby PROPERTIES TIMEOUT 120 LABELS cli)
+# Start-up: list, recipe, set and --version never load OpenVDB or the module; the rest do.
+add_test(NAME cli_startup COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_startup.sh $<TARGET_FILE:vdbake>
+  ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_startup PROPERTIES TIMEOUT 120 LABELS cli)
 
 # The add-on in headless Blender 3.4: install the zip, bake, import, material, sequence, render,
 # parameter edits, errors, cancel (tests/blender_addon.py).

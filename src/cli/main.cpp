@@ -1,7 +1,5 @@
 // vdbake: bakes procedural solid textures into sparse OpenVDB volumes.
 
-#include <openvdb/openvdb.h>
-
 #include <unistd.h>
 
 #include <cstdio>
@@ -13,8 +11,8 @@
 #include <system_error>
 #include <vector>
 
-#include "bake/bake_settings.h"
 #include "cli/commands.h"
+#include "cli/openvdb_module.h"
 #include "cli/standby.h"
 #include "io/temp_registry.h"
 #include "noise/noise.h"
@@ -53,18 +51,32 @@ int main(int argc, char** argv) {
   using namespace vdbake::cli;
   std::set_terminate(reportUncaught);
   vdbake::removeTemporariesOnSignals();
-  vdbake::scene::registerSceneKinds();  // before anything reads the registry
+  // Before anything reads the registry; their factories load the OpenVDB module when a recipe
+  // first uses one (`vdbake recipe` of a masked recipe).
+  vdbake::scene::registerSceneKinds(&moduleSceneFactories);
   CLI::App app{"vdbake " VDBAKE_VERSION " - bake procedural solid textures into sparse OpenVDB volumes"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "vdbake " VDBAKE_VERSION, "Print the version (vdbake 0.1.0) and exit");
+  // The commands that need OpenVDB come from its module, loaded only when the command line
+  // names one of them or none of list, recipe, set (--help lists every command; --standby
+  // loads it before its command arrives, which is what it is for). See cli/openvdb_module.h.
+  const OpenVdbModule* vdb = nullptr;
+  try {
+    if (needsOpenVdbModule(argc, argv)) vdb = &openVdbModule();
+  } catch (const ModuleError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitRuntime;
+  }
+  using Add = Command (*)(CLI::App&);
+  std::vector<Add> adds = {addListCommand, addRecipeCommand, addSetCommand};
+  if (vdb)  // in today's order, which --help shows
+    adds = {vdb->addBake,  addListCommand, vdb->addInfo,    vdb->addSlice, vdb->addTradeoff, vdb->addLevelSet,
+            vdb->addMerge, vdb->addCompare, vdb->addFarm, addRecipeCommand, addSetCommand};
   std::vector<Command> commands;
-  for (auto add : {addBakeCommand, addListCommand, addInfoCommand, addSliceCommand, addTradeoffCommand,
-                    addLevelSetCommand, addMergeCommand, addCompareCommand, addFarmCommand, addRecipeCommand,
-                    addSetCommand}) commands.push_back(add(app));
+  for (Add add : adds) commands.push_back(add(app));
   app.footer(kStandbyHelp);
   try {
     if (isStandby(argc, argv)) {
-      openvdb::initialize();  // what every command needs, done before the command arrives
       const std::optional<std::vector<std::string>> args = readStandbyCommand();
       if (!args) return kExitOk;  // closed unused
       app.name(argv[0]);
@@ -96,7 +108,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: VDBAKE_SIMD=%s: not a SIMD target this CPU and build support (e.g. AVX3, AVX2, SSE4, SCALAR)\n", simd);
     return kExitBadInput;
   }
-  openvdb::initialize();
   for (auto& command : commands) {
     if (!command.app->parsed()) continue;
     try {
@@ -105,9 +116,6 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "error: %s\n", e.what());
       return kExitBadInput;
     } catch (const UsageError& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
-      return kExitBadInput;
-    } catch (const vdbake::SettingsError& e) {  // the library's bad input, as UsageError is the CLI's
       std::fprintf(stderr, "error: %s\n", e.what());
       return kExitBadInput;
     } catch (const std::bad_alloc&) {

@@ -1,11 +1,11 @@
 // `level_set`: a mask from a signed distance grid in an existing .vdb (Houdini, Blender's
-// mesh-to-volume, `vdbake levelset`, any OpenVDB tool).
+// mesh-to-volume, `vdbake levelset`, any OpenVDB tool). Declared in scene_kinds.cpp.
 
 #include <filesystem>
 
 #include <openvdb/openvdb.h>
 
-#include "scene/scene_kinds.h"
+#include "scene/scene_factories.h"
 #include "scene/sdf_mask.h"
 #include "util/input_file.h"
 #include "util/suggest.h"
@@ -82,25 +82,14 @@ openvdb::FloatGrid::Ptr readLevelSet(const std::string& path, const std::string*
 
 }  // namespace
 
-void registerLevelSetKind(std::vector<field::NodeKind>& kinds) {
-  field::NodeKind k;
-  k.name = "level_set";
-  k.doc = "A mask from a signed distance grid (negative inside) in a .vdb file: 1 inside, fading to 0 over `falloff` outside; "
-          "sampled trilinearly.";
-  k.range = "[0, 1]";
-  k.params = {field::requiredStringParam("file", "the .vdb file, relative to the recipe's directory"),
-              field::optionalParam(field::stringParam("grid", "the grid's name (default: the file's first float level set)"))};
-  for (auto& p : sdfMaskParamSpecs()) k.params.push_back(p);
-  k.factory = [](const field::ParamValues& v, const field::BuildContext& ctx) -> field::FieldNodePtr {
-    const std::string path = resolveInput(ctx, v.string("file"));
-    const std::string* name = v.has("grid") ? &v.string("grid") : nullptr;
-    openvdb::FloatGrid::Ptr grid = readLevelSet(path, name);
-    const SdfMaskParams p = sdfMaskParams(v);
-    checkBandCovers(*grid, p);
-    if (ctx.readsFile) ctx.readsFile(path);
-    return std::make_unique<SdfMaskNode>(grid, p);
-  };
-  kinds.push_back(std::move(k));
+field::FieldNodePtr makeLevelSetNode(const field::ParamValues& v, const field::BuildContext& ctx) {
+  const std::string path = resolveInput(ctx, v.string("file"));
+  const std::string* name = v.has("grid") ? &v.string("grid") : nullptr;
+  openvdb::FloatGrid::Ptr grid = readLevelSet(path, name);
+  const SdfMaskParams p = sdfMaskParams(v);
+  checkBandCovers(*grid, p);
+  if (ctx.readsFile) ctx.readsFile(path);
+  return std::make_unique<SdfMaskNode>(grid, p);
 }
 
 }  // namespace vdbake::scene

@@ -7,20 +7,10 @@
 #include <openvdb/openvdb.h>
 
 #include "field/node.h"
-#include "field/param_builders.h"
 #include "scene/grid_range.h"
+#include "scene/sdf_mask_params.h"
 
 namespace vdbake::scene {
-
-struct SdfMaskParams {
-  double falloff = 0.05;  ///< world units outside the surface over which the mask fades to 0
-  double offset = 0;      ///< world units the surface moves outward (negative: inward)
-  bool invert = false;    ///< 1 outside, 0 inside
-};
-
-/// The parameters every SDF mask kind shares (falloff, offset, invert), for the registry.
-std::vector<field::ParamSpec> sdfMaskParamSpecs();
-SdfMaskParams sdfMaskParams(const field::ParamValues& v);
 
 /// Throws ParamError at `falloff` or `offset` when the grid's narrow band is too thin for them:
 /// outside the band the grid holds its background (+b outside, -b inside for a level set), and
