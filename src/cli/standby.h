@@ -2,8 +2,9 @@
 // (cli/openvdb_module.h) and libraries and runs their static initialisation (about 80 ms, most
 // of it the dynamic loader binding Debian's libopenvdb's 65 k symbols), then blocks until one
 // command line arrives on stdin and runs it exactly as if it had been given as arguments: the
-// same parser, dispatch, exit codes and signal handling; the rest of stdin is that command's stdin. The Blender add-on keeps one
-// ready so that a live preview's bake does not wait for vdbake to start.
+// same parser, dispatch, exit codes and signal handling; the rest of stdin is that command's
+// stdin. The Blender add-on keeps one ready so that a live preview's bake does not wait for
+// vdbake to start.
 #pragma once
 
 #include <optional>
