@@ -42,4 +42,10 @@ grep -q 'no CMakeCache.txt' "$OUT/err" || { echo "bench_peer did not say why"; c
 check_bad "$ROOT/scripts/bench_peer" "$OUT" --cases fbm9 --vdbake "$VDBAKE"
 check_bad "$ROOT/scripts/bench_simd" --repeats 2 --bench-nodes "$BENCH_NODES" --vdbake "$VDBAKE"
 check_bad "$ROOT/scripts/bench_simd" --kinds nosuchkind --no-bake --bench-nodes "$BENCH_NODES"
+
+# bench_startup: one run of each command, a row each; a directory without vdbake is bad input.
+"$ROOT/scripts/bench_startup" "$(dirname "$VDBAKE")" --runs 1 >"$OUT/startup"
+[ "$(grep -c '^| [-a-z].* | [0-9.]* ([0-9.]*-[0-9.]*) | [0-9.]* |$' "$OUT/startup")" -eq 4 ] ||
+  { echo "bench_startup did not print 4 rows"; cat "$OUT/startup"; exit 1; }
+check_bad "$ROOT/scripts/bench_startup" "$OUT"
 echo ok
