@@ -15,9 +15,11 @@ constexpr int kSlots = 64;
 
 enum SlotState : int { kFree = 0, kFilling = 1, kReady = 2 };
 
+// Every member initialised, so gSlots is constant-initialised (zeroed memory at load) rather
+// than built by a static constructor that touched its 64 pages at every start (0.7 ms, perf).
 struct Slot {
   std::atomic<int> state{kFree};
-  char path[PATH_MAX];
+  char path[PATH_MAX] = {};
 };
 static_assert(std::atomic<int>::is_always_lock_free, "the signal handler reads slot states");
 
