@@ -311,7 +311,8 @@ target_compile_definitions(vdbake_cli_light PRIVATE VDBAKE_OPENVDB_MODULE="${VDB
 
 # The executable: main and every light object (whole: the module may call any of them). The
 # libraries after them only carry the include paths and the third-party libraries; nothing of
-# OpenVDB, OpenEXR, PNG or TBB is linked (tests/cli_startup.sh checks none of it is ever loaded for list, recipe, set).
+# OpenVDB, OpenEXR, PNG or TBB is linked (tests/cli_startup.sh checks that list, recipe and set
+# never load any of it).
 set(VDBAKE_LIGHT_LIBRARIES vdbake_util vdbake_noise vdbake_field vdbake_recipe vdbake_scene_light vdbake_io_light
   vdbake_cli_light)
 add_executable(vdbake src/cli/main.cpp)
