@@ -1,5 +1,5 @@
 #!/bin/sh
-# scripts/bench_simd and scripts/bench_peer without the peer: they read the figures they report
+# scripts/bench_simd, scripts/bench_peer (and scripts/bench's --fastnoise2) without the peer: they read the figures they report
 # from vdbake's bake summary and bench_nodes' JSON, so a change to either that breaks the parsing
 # fails here, not in a benchmark run. Also the bench recipes bake, and bad input exits 2 with one
 # line. Small sizes (64^3: evaluate times print to the millisecond): nothing here measures speed.
@@ -40,6 +40,8 @@ check_bad() {
 check_bad "$ROOT/scripts/bench_peer" "$OUT" --vdbake "$VDBAKE"
 grep -q 'no CMakeCache.txt' "$OUT/err" || { echo "bench_peer did not say why"; cat "$OUT/err"; exit 1; }
 check_bad "$ROOT/scripts/bench_peer" "$OUT" --cases fbm9 --vdbake "$VDBAKE"
+check_bad "$ROOT/scripts/bench" --fastnoise2 "$OUT" --no-build --no-doc --build-dir "$(dirname "$VDBAKE")"
+grep -q 'no CMakeCache.txt' "$OUT/err" || { echo "bench --fastnoise2 did not say why"; cat "$OUT/err"; exit 1; }
 check_bad "$ROOT/scripts/bench_simd" --repeats 2 --bench-nodes "$BENCH_NODES" --vdbake "$VDBAKE"
 check_bad "$ROOT/scripts/bench_simd" --kinds nosuchkind --no-bake --bench-nodes "$BENCH_NODES"
 
