@@ -17,8 +17,8 @@
 //   OpenVDB leaf stores z fastest, so the call gets the axes swapped (its x is our z): the buffer
 //   then holds the leaf in OpenVDB order. It takes a start position and a step, not indices.
 // - Compute only: each thread reuses one 512-float buffer. vdbake's evaluate phase writes into
-//   freshly allocated leaves, and first-touching 64 MiB of new pages is a third of its time here
-//   (perf: clear_page_erms + memset); `--fresh-leaves 1` makes the peer pay the same, one new
+//   freshly allocated leaves, and first-touching 64 MiB of new pages is about a quarter of its
+//   time here (perf: clear_page_erms); `--fresh-leaves 1` makes the peer pay the same, one new
 //   2 KiB buffer per leaf, all kept until the end as a grid keeps its leaves. Threads take leaves
 //   from a shared counter in runs of 16, as a work-stealing pool would.
 
