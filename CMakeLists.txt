@@ -153,6 +153,7 @@ vdbake_room(noise
   src/noise/noise4_reference.cpp
   src/noise/gradient_simd.cpp
   src/noise/gradient_reference.cpp
+  src/noise/half_float_simd.cpp
 )
 target_link_libraries(vdbake_noise PRIVATE hwy::hwy)
 vdbake_room(field
@@ -252,6 +253,8 @@ vdbake_room(io
   src/io/temp_registry.cpp
   src/io/vdb_file.cpp
   src/io/parallel_leaf_writer.cpp
+  src/io/fast_leaf_buffers.cpp
+  src/io/vdb_compression.cpp
   src/io/slice.cpp
   src/io/exr_writer.cpp
   src/io/png_writer.cpp

@@ -37,7 +37,7 @@ gtest_discover_tests(expr_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit-core
 
 # The bake, files and slices.
 add_executable(bake_tests bake_test.cpp extremes_test.cpp determinism_test.cpp write_layer_test.cpp limits_test.cpp
-  partition_test.cpp parallel_leaf_writer_test.cpp bake_settings_test.cpp
+  partition_test.cpp parallel_leaf_writer_test.cpp half_float_test.cpp fast_leaf_buffers_test.cpp bake_settings_test.cpp
   frame_sequence_writer_test.cpp)
 target_compile_options(bake_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(bake_tests PRIVATE vdbake_io vdbake_scene GTest::gtest_main)

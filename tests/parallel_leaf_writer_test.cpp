@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 #include <typeinfo>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -46,7 +47,8 @@ typename GridT::Ptr makeGrid(const std::string& name, Make value) {
   grid->setName(name);
   grid->setTransform(openvdb::math::Transform::createLinearTransform(0.25));
   auto acc = grid->getAccessor();
-  // 80³ voxels: 1000 leaves, several of the writer's chunks (a chunk is 128 float leaves).
+  // 80³ voxels: 1000 leaves, several of the writer's chunks (a chunk is 128 float leaves); most
+  // hold two distinct inactive values, which OpenVDB's own leaf writer writes.
   for (int x = -40; x < 40; ++x)
     for (int y = -40; y < 40; ++y)
       for (int z = -40; z < 40; ++z) {
@@ -56,6 +58,14 @@ typename GridT::Ptr makeGrid(const std::string& name, Make value) {
         } else {
           acc.setValue(c, value(c));
         }
+      }
+  // Leaves the fast float path writes (io/fast_leaf_buffers.h): 64 fully active ones, and
+  // partial ones whose inactive voxels all hold the background.
+  for (int x = 200; x < 232; ++x)
+    for (int y = 0; y < 32; ++y)
+      for (int z = 0; z < 32; ++z) {
+        acc.setValue(openvdb::Coord(x, y, z), value(openvdb::Coord(x, y, z)));
+        if ((x * 7 + y * 3 + z) % 5 != 0) acc.setValue(openvdb::Coord(x, y + 64, z), value(openvdb::Coord(z, x, y)));
       }
   // Tiles next to the leaves: a 128³ active tile and a 16³ one at the second level.
   grid->tree().addTile(2, openvdb::Coord(4096, 0, 0), value(openvdb::Coord(7)), true);
@@ -96,35 +106,64 @@ TEST_F(ParallelLeafWriter, WritesTheBytesOfAPlainFileWrite) {
   meta.insertMeta(meta::kRecipe, openvdb::StringMetadata("kind = \"fbm\"\n"));
   meta.insertMeta(meta::kSeed, openvdb::Int32Metadata(7));
 
-  const std::string ours = (dir / "ours.vdb").string();
-  const std::string plain = (dir / "plain.vdb").string();
-  writeVdb(ours, in, meta);
-  openvdb::io::File file(plain);
-  file.setCompression(openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK);
-  file.write(in, meta);
-  file.close();
+  // Blosc, and the active mask alone (what `auto` writes when Blosc does not pay).
+  const std::pair<VdbCompression, uint32_t> compressions[] = {
+      {VdbCompression::kBlosc, openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK},
+      {VdbCompression::kNone, openvdb::io::COMPRESS_ACTIVE_MASK}};
+  for (const auto& [ourCompression, flags] : compressions) {
+    SCOPED_TRACE(compressionName(ourCompression));
+    const std::string ours = (dir / "ours.vdb").string();
+    const std::string plain = (dir / "plain.vdb").string();
+    VdbWriteOptions options;
+    options.compression = ourCompression;
+    writeVdb(ours, in, meta, options);
+    openvdb::io::File file(plain);
+    file.setCompression(flags);
+    file.write(in, meta);
+    file.close();
 
-  // Every archive header carries a fresh random UUID; all other bytes must agree.
-  std::string a = readAll(ours);
-  const std::string b = readAll(plain);
-  const std::string tagA = uniqueTag(ours), tagB = uniqueTag(plain);
-  ASSERT_EQ(tagA.size(), 36u);
-  const size_t at = a.find(tagA);
-  ASSERT_NE(at, std::string::npos);
-  ASSERT_EQ(at, b.find(tagB));
-  a.replace(at, tagA.size(), tagB);
-  ASSERT_EQ(a.size(), b.size());
-  EXPECT_TRUE(a == b) << "first difference at byte " << std::mismatch(a.begin(), a.end(), b.begin()).first - a.begin();
+    // Every archive header carries a fresh random UUID; all other bytes must agree.
+    std::string a = readAll(ours);
+    const std::string b = readAll(plain);
+    const std::string tagA = uniqueTag(ours), tagB = uniqueTag(plain);
+    ASSERT_EQ(tagA.size(), 36u);
+    const size_t at = a.find(tagA);
+    ASSERT_NE(at, std::string::npos);
+    ASSERT_EQ(at, b.find(tagB));
+    a.replace(at, tagA.size(), tagB);
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_TRUE(a == b) << "first difference at byte " << std::mismatch(a.begin(), a.end(), b.begin()).first - a.begin();
 
-  // And it reads back as the same grids.
-  const VdbContents back = readVdb(ours);
-  ASSERT_EQ(back.grids.size(), in.size());
-  openvdb::FloatGrid::Ptr density;
-  for (const auto& g : back.grids)
-    if (g->getName() == "density") density = openvdb::gridPtrCast<openvdb::FloatGrid>(g);
-  ASSERT_TRUE(density);
-  EXPECT_EQ(density->activeVoxelCount(), in[0]->activeVoxelCount());
-  EXPECT_EQ(density->tree().getValue(openvdb::Coord(3, -5, 11)), valueAt(openvdb::Coord(3, -5, 11)));
+    // And it reads back as the same grids.
+    const VdbContents back = readVdb(ours);
+    ASSERT_EQ(back.grids.size(), in.size());
+    openvdb::FloatGrid::Ptr density, half;
+    for (const auto& g : back.grids) {
+      if (g->getName() == "density") density = openvdb::gridPtrCast<openvdb::FloatGrid>(g);
+      if (g->getName() == "half") half = openvdb::gridPtrCast<openvdb::FloatGrid>(g);
+    }
+    ASSERT_TRUE(density && half);
+    EXPECT_EQ(density->activeVoxelCount(), in[0]->activeVoxelCount());
+    for (const openvdb::Coord c : {openvdb::Coord(3, -5, 11), openvdb::Coord(201, 7, 30)})
+      EXPECT_EQ(density->tree().getValue(c), valueAt(c));
+    // (210, 6 + 64, 3) of the partial block holds the value of (3, 210, 6), stored as half.
+    const float stored = openvdb::math::half(valueAt(openvdb::Coord(3, 210, 6)) * 0.5f);
+    EXPECT_EQ(half->tree().getValue(openvdb::Coord(210, 70, 3)), stored);
+  }
+}
+
+TEST_F(ParallelLeafWriter, AutoKeepsBloscOnlyWhereItPays) {
+  namespace io = openvdb::io;
+  // Hashed values do not compress; a constant field does.
+  const openvdb::GridPtrVec noisy = grids();
+  EXPECT_EQ(archiveCompression(noisy, VdbCompression::kAuto), io::COMPRESS_ACTIVE_MASK);
+  auto flat = makeGrid<openvdb::FloatGrid>("flat", [](const openvdb::Coord&) { return 0.75f; });
+  EXPECT_EQ(archiveCompression({flat}, VdbCompression::kAuto), io::COMPRESS_BLOSC | io::COMPRESS_ACTIVE_MASK);
+  EXPECT_EQ(archiveCompression(noisy, VdbCompression::kBlosc), io::COMPRESS_BLOSC | io::COMPRESS_ACTIVE_MASK);
+  EXPECT_EQ(archiveCompression({flat}, VdbCompression::kNone), io::COMPRESS_ACTIVE_MASK);
+  // The file says which: a reader needs nothing from us to open either.
+  writeVdb((dir / "flat.vdb").string(), {flat}, openvdb::MetaMap());
+  EXPECT_EQ(readVdb((dir / "flat.vdb").string()).grids.size(), 1u);
 }
 
 TEST_F(ParallelLeafWriter, WrapsTheBakeGridKindsAndSharesTheirTrees) {

@@ -76,7 +76,7 @@ openvdb::MetaMap bakeFileMetadata(const Recipe& recipe, const std::string& key, 
 
 WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
                             const std::string& key, bool half, int64_t frame, const Quality& quality,
-                            const openvdb::MetaMap& extraMeta) {
+                            const openvdb::MetaMap& extraMeta, VdbCompression compression) {
   const auto start = std::chrono::steady_clock::now();
   // A directory where a file should go would only fail at the final rename; refuse before
   // anything is written.
@@ -99,7 +99,9 @@ WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, cons
   openvdb::MetaMap meta = bakeFileMetadata(recipe, key, half, frame, quality);
   for (auto it = extraMeta.beginMeta(); it != extraMeta.endMeta(); ++it) meta.insertMeta(it->first, *it->second);
   AtomicFile& vdb = set.add(paths.vdb);
-  writeVdb(vdb, result.grids, meta);
+  VdbWriteOptions options;
+  options.compression = compression;
+  writeVdb(vdb, result.grids, meta, options);
   const uint64_t vdbBytes = vdb.writer()->size();
   set.commitAll();
   WriteStats s;

@@ -7,6 +7,7 @@
 
 #include "bake/bake_settings.h"  // bakeKey: the key outputsUpToDate compares
 #include "bake/baker.h"
+#include "io/vdb_compression.h"
 #include "recipe/recipe.h"
 
 namespace vdbake {
@@ -33,10 +34,11 @@ struct WriteStats {
 };
 
 /// Writes the .vdb (atomically, with the recipe and settings as file metadata, plus `extraMeta`:
-/// a farm part's partition) and the previews.
+/// a farm part's partition; compressed as `compression` chooses) and the previews.
 WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
                             const std::string& key, bool half, int64_t frame, const Quality& quality,
-                            const openvdb::MetaMap& extraMeta = openvdb::MetaMap());
+                            const openvdb::MetaMap& extraMeta = openvdb::MetaMap(),
+                            VdbCompression compression = VdbCompression::kAuto);
 
 /// The file metadata of a bake (recipe text and hash, overrides, seed, key, domain, quality, ...).
 openvdb::MetaMap bakeFileMetadata(const Recipe& recipe, const std::string& key, bool half, int64_t frame,

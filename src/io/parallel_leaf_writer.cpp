@@ -4,10 +4,13 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
+
+#include "io/fast_leaf_buffers.h"
 
 namespace vdbake {
 namespace {
@@ -20,6 +23,15 @@ namespace {
 constexpr size_t kChunkBytes = 256 * 1024;
 constexpr size_t kTokensPerThread = 4;
 constexpr size_t kMaxTokens = 64;
+
+// Float leaves (densities, temperatures, flames: most of a bake's bytes) take the fast path
+// where it gives OpenVDB's bytes; everything else is OpenVDB's own writeBuffers.
+template <typename LeafT>
+void writeLeafBuffers(std::ostream& os, const LeafT& leaf, bool toHalf) {
+  if constexpr (std::is_same_v<LeafT, openvdb::FloatTree::LeafNodeType>)
+    if (writeLeafBuffersFast(os, leaf, toHalf)) return;
+  leaf.writeBuffers(os, toHalf);
+}
 
 template <typename TreeT>
 void writeLeafBuffersInParallel(std::ostream& os, const TreeT& tree, bool toHalf) {
@@ -66,7 +78,7 @@ void writeLeafBuffersInParallel(std::ostream& os, const TreeT& tree, bool toHalf
                                              bytes.copyfmt(prototype);
                                              const size_t end = std::min(leaves.size(), (chunk + 1) * perChunk);
                                              for (size_t i = chunk * perChunk; i < end; ++i)
-                                               leaves[i]->writeBuffers(bytes, toHalf);
+                                               writeLeafBuffers(bytes, *leaves[i], toHalf);
                                              slots[chunk % tokens] = std::move(bytes).str();
                                              return chunk;
                                            }) &

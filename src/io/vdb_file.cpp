@@ -26,14 +26,14 @@ class SeekableArchive : public openvdb::io::Archive {
 }  // namespace
 
 void writeVdb(AtomicFile& out, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& fileMeta,
-              LeafWrites leafWrites) {
+              const VdbWriteOptions& options) {
   CheckedStreamBuf buf(out.open());
   std::ostream os(&buf);
   os.exceptions(std::ios::badbit | std::ios::failbit);  // the first failed write stops the archive
   try {
     SeekableArchive archive;
-    archive.setCompression(openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK);
-    archive.writeTo(os, leafWrites == LeafWrites::kParallel ? withParallelLeafWrites(grids) : grids, fileMeta);
+    archive.setCompression(archiveCompression(grids, options.compression));
+    archive.writeTo(os, options.leafWrites == LeafWrites::kParallel ? withParallelLeafWrites(grids) : grids, fileMeta);
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& e) {
@@ -42,9 +42,9 @@ void writeVdb(AtomicFile& out, const openvdb::GridPtrVec& grids, const openvdb::
 }
 
 void writeVdb(const std::string& path, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& fileMeta,
-              LeafWrites leafWrites) {
+              const VdbWriteOptions& options) {
   AtomicFile out(path);
-  writeVdb(out, grids, fileMeta, leafWrites);
+  writeVdb(out, grids, fileMeta, options);
   out.commit();
 }
 

@@ -1,9 +1,11 @@
-// .vdb files: checked atomic writes with Blosc and the active mask, reads for info/slice.
+// .vdb files: checked atomic writes with the active mask and, where it pays, Blosc; reads for info/slice.
 #pragma once
 
 #include <string>
 
 #include <openvdb/openvdb.h>
+
+#include "io/vdb_compression.h"
 
 namespace vdbake {
 
@@ -33,14 +35,19 @@ constexpr const char* kFps = "vdbake:fps";      ///< double, animated recipes
 /// baseline). The bytes are the same.
 enum class LeafWrites { kParallel, kSerial };
 
-/// Writes `grids` with file metadata atomically (temporary file, then rename). Blosc and the
-/// active mask compress; float grids marked saveFloatAsHalf are stored as half.
-/// Throws std::runtime_error naming the path on failure.
+struct VdbWriteOptions {
+  VdbCompression compression = VdbCompression::kAuto;  ///< io/vdb_compression.h
+  LeafWrites leafWrites = LeafWrites::kParallel;
+};
+
+/// Writes `grids` with file metadata atomically (temporary file, then rename). The active mask
+/// compresses, and Blosc as `options` choose; float grids marked saveFloatAsHalf are stored as
+/// half. Throws std::runtime_error naming the path on failure.
 void writeVdb(const std::string& path, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& fileMeta,
-              LeafWrites leafWrites = LeafWrites::kParallel);
+              const VdbWriteOptions& options = {});
 /// The same into a staged file (part of an OutputSet); the caller commits.
 void writeVdb(AtomicFile& out, const openvdb::GridPtrVec& grids, const openvdb::MetaMap& fileMeta,
-              LeafWrites leafWrites = LeafWrites::kParallel);
+              const VdbWriteOptions& options = {});
 
 struct VdbContents {
   openvdb::GridPtrVec grids;

@@ -174,7 +174,7 @@ const BakeResult& fbm8Bake(int resolution) {
   return it->second;
 }
 
-void writeBenchmark(benchmark::State& state, int resolution, LeafWrites leafWrites, int threads) {
+void writeBenchmark(benchmark::State& state, int resolution, VdbWriteOptions options, int threads) {
   const BakeResult* baked = nullptr;
   try {
     baked = &fbm8Bake(resolution);
@@ -186,7 +186,7 @@ void writeBenchmark(benchmark::State& state, int resolution, LeafWrites leafWrit
   setDurableWrites(false);  // the write itself, not the disk's fsync
   const std::string path = "/dev/shm/vdbake_bench_write.vdb";
   const openvdb::MetaMap meta;
-  for (auto _ : state) writeVdb(path, baked->grids, meta, leafWrites);
+  for (auto _ : state) writeVdb(path, baked->grids, meta, options);
   std::remove(path.c_str());
   setDurableWrites(true);
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(resolution) * resolution * resolution);
@@ -215,13 +215,18 @@ void registerAll() {
                                    bakeBenchmark, resolution, threads)
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
+  // serial: OpenVDB's own leaf writes with Blosc, the baseline; parallel: ours, with Blosc and
+  // with the active mask alone (what `auto` picks for this noise).
+  const std::pair<const char*, VdbWriteOptions> writers[] = {
+      {"serial", {VdbCompression::kBlosc, LeafWrites::kSerial}},
+      {"parallel", {VdbCompression::kBlosc, LeafWrites::kParallel}},
+      {"parallel-none", {VdbCompression::kNone, LeafWrites::kParallel}}};
   for (int resolution : {128, 256})
-    for (LeafWrites leafWrites : {LeafWrites::kParallel, LeafWrites::kSerial})
+    for (const auto& [name, options] : writers)
       for (int threads : {1, 2})
-        benchmark::RegisterBenchmark(("write/fbm8/" + std::to_string(resolution) + "/" +
-                                      (leafWrites == LeafWrites::kParallel ? "parallel" : "serial") +
-                                      "/threads:" + std::to_string(threads)).c_str(),
-                                     writeBenchmark, resolution, leafWrites, threads)
+        benchmark::RegisterBenchmark(("write/fbm8/" + std::to_string(resolution) + "/" + name + "/threads:" +
+                                      std::to_string(threads)).c_str(),
+                                     writeBenchmark, resolution, options, threads)
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();
 }
