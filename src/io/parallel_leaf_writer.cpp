@@ -18,8 +18,9 @@ namespace {
 // Memory: the pipeline holds at most kTokensPerThread × threads chunks (capped at kMaxTokens),
 // each about kChunkBytes of leaf values before compression, so the writer's peak is at most
 // kMaxTokens × kChunkBytes (16 MiB, compressed strings are never larger than raw plus a small
-// header) on top of the grids — inside the memory rule's 64 MiB allowance. A chunk of many
-// leaves keeps the per-task overhead (a stream, a string) small next to the Blosc work.
+// header; the slots keep that capacity until the grid is written) on top of the grids — inside
+// the memory rule's 64 MiB allowance. A chunk of many leaves keeps the per-task overhead (a
+// stream, a string) small next to the Blosc work.
 constexpr size_t kChunkBytes = 256 * 1024;
 constexpr size_t kTokensPerThread = 4;
 constexpr size_t kMaxTokens = 64;
@@ -32,6 +33,29 @@ void writeLeafBuffers(std::ostream& os, const LeafT& leaf, bool toHalf) {
     if (writeLeafBuffersFast(os, leaf, toHalf)) return;
   leaf.writeBuffers(os, toHalf);
 }
+
+/// A stream buffer that appends to a string it does not own. The chunk slots below keep their
+/// strings' capacity from chunk to chunk: a fresh std::ostringstream per chunk grew by
+/// reallocation and freed its memory each time, and on 2 threads the page faults and TLB
+/// shootdowns of that churn made the uncompressed write 3x slower than on 1 (bench_nodes
+/// write/fbm8/256/parallel-none, AMD EPYC VM: 178 ms against 54 ms).
+class AppendBuf final : public std::streambuf {
+ public:
+  explicit AppendBuf(std::string& out) : mOut(out) {}
+
+ protected:
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    mOut.append(s, static_cast<size_t>(n));
+    return n;
+  }
+  int_type overflow(int_type c) override {
+    if (!traits_type::eq_int_type(c, traits_type::eof())) mOut.push_back(traits_type::to_char_type(c));
+    return traits_type::not_eof(c);
+  }
+
+ private:
+  std::string& mOut;
+};
 
 template <typename TreeT>
 void writeLeafBuffersInParallel(std::ostream& os, const TreeT& tree, bool toHalf) {
@@ -74,20 +98,21 @@ void writeLeafBuffersInParallel(std::ostream& os, const TreeT& tree, bool toHalf
                                      }) &
           tbb::make_filter<size_t, size_t>(tbb::filter_mode::parallel,
                                            [&](size_t chunk) {
-                                             std::ostringstream bytes;
+                                             std::string& slot = slots[chunk % tokens];
+                                             slot.clear();
+                                             AppendBuf buf(slot);
+                                             std::ostream bytes(&buf);
                                              bytes.copyfmt(prototype);
                                              const size_t end = std::min(leaves.size(), (chunk + 1) * perChunk);
                                              for (size_t i = chunk * perChunk; i < end; ++i)
                                                writeLeafBuffers(bytes, *leaves[i], toHalf);
-                                             slots[chunk % tokens] = std::move(bytes).str();
                                              return chunk;
                                            }) &
           tbb::make_filter<size_t, void>(tbb::filter_mode::serial_in_order, [&](size_t chunk) {
             // The real stream: the checked write layer below it (and its fault injection)
             // sees these writes exactly as it saw OpenVDB's own.
-            std::string& bytes = slots[chunk % tokens];
+            const std::string& bytes = slots[chunk % tokens];
             os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-            std::string().swap(bytes);
           }));
 }
 
