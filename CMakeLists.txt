@@ -154,6 +154,7 @@ vdbake_room(noise
   src/noise/gradient_simd.cpp
   src/noise/gradient_reference.cpp
   src/noise/half_float_simd.cpp
+  src/noise/sine_simd.cpp
 )
 target_link_libraries(vdbake_noise PRIVATE hwy::hwy)
 vdbake_room(field

@@ -161,6 +161,10 @@ TEST_F(ParallelLeafWriter, AutoKeepsBloscOnlyWhereItPays) {
   EXPECT_EQ(archiveCompression({flat}, VdbCompression::kAuto), io::COMPRESS_BLOSC | io::COMPRESS_ACTIVE_MASK);
   EXPECT_EQ(archiveCompression(noisy, VdbCompression::kBlosc), io::COMPRESS_BLOSC | io::COMPRESS_ACTIVE_MASK);
   EXPECT_EQ(archiveCompression({flat}, VdbCompression::kNone), io::COMPRESS_ACTIVE_MASK);
+  // Tiles only: the tile tables are the file, and Blosc shrinks them.
+  auto tiles = openvdb::FloatGrid::create(0.0f);
+  tiles->tree().addTile(2, openvdb::Coord(0), 1.5f, true);
+  EXPECT_EQ(archiveCompression({tiles}, VdbCompression::kAuto), io::COMPRESS_BLOSC | io::COMPRESS_ACTIVE_MASK);
   // The file says which: a reader needs nothing from us to open either.
   writeVdb((dir / "flat.vdb").string(), {flat}, openvdb::MetaMap());
   EXPECT_EQ(readVdb((dir / "flat.vdb").string()).grids.size(), 1u);

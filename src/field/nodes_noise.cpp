@@ -8,6 +8,7 @@
 #include "field/param_groups.h"
 #include "field/param_builders.h"
 #include "field/registry.h"
+#include "noise/sine.h"
 
 namespace vdbake::field {
 namespace {
@@ -68,7 +69,9 @@ class MarbleNode final : public FbmSineNode {
     const BlockPositions& p = ctx.positions();
     evaluateFractal(FractalKind::kFbm, mSpec, p, ctx.settings(), out);
     const double* c = mAxis == 0 ? p.x : mAxis == 1 ? p.y : p.z;
-    for (size_t i = 0; i < kBlockSize; ++i) out[i] = 0.5 * (1.0 + std::sin(mK1 * c[i] + out[i] * mInvW));
+    for (size_t i = 0; i < kBlockSize; ++i) out[i] = mK1 * c[i] + out[i] * mInvW;
+    noise::sinInPlace(out, kBlockSize);
+    for (size_t i = 0; i < kBlockSize; ++i) out[i] = 0.5 * (1.0 + out[i]);
   }
   Interval bounds(const BoundsContext& box) const override {
     return sineBounds(Interval{box.lo[mAxis], box.hi[mAxis]} * mK1, mInvW);
@@ -91,8 +94,10 @@ class WoodNode final : public FbmSineNode {
     const int a = (mAxis + 1) % 3, b = (mAxis + 2) % 3;
     for (size_t i = 0; i < kBlockSize; ++i) {
       const double u = axes[a][i] - mCenter[a], v = axes[b][i] - mCenter[b];
-      out[i] = 0.5 * (1.0 + std::sin(mRing * std::sqrt(u * u + v * v) + mAmplitude * out[i]));
+      out[i] = mRing * std::sqrt(u * u + v * v) + mAmplitude * out[i];
     }
+    noise::sinInPlace(out, kBlockSize);
+    for (size_t i = 0; i < kBlockSize; ++i) out[i] = 0.5 * (1.0 + out[i]);
   }
   Interval bounds(const BoundsContext& box) const override {
     // Distance from the trunk axis over the box: nearest and farthest point in the two other axes.

@@ -5,6 +5,7 @@
 
 #include "field/param_builders.h"
 #include "field/registry.h"
+#include "noise/sine.h"
 
 namespace vdbake::field {
 namespace {
@@ -35,10 +36,12 @@ class StripesNode final : public FieldNode {
       : mAxis(axis), mScale(kPi / width), mPhase(phase), mSmooth(smooth) {}
   void evaluate(const BlockContext& ctx, double* out) const override {
     const double* c = axisCoords(ctx.positions(), mAxis);
+    for (size_t i = 0; i < kBlockSize; ++i) out[i] = c[i] * mScale + mPhase;
+    noise::sinInPlace(out, kBlockSize);
     if (mSmooth) {
-      for (size_t i = 0; i < kBlockSize; ++i) out[i] = 0.5 + 0.5 * std::sin(c[i] * mScale + mPhase);
+      for (size_t i = 0; i < kBlockSize; ++i) out[i] = 0.5 + 0.5 * out[i];
     } else {
-      for (size_t i = 0; i < kBlockSize; ++i) out[i] = std::sin(c[i] * mScale + mPhase) > 0.0 ? 1.0 : 0.0;
+      for (size_t i = 0; i < kBlockSize; ++i) out[i] = out[i] > 0.0 ? 1.0 : 0.0;
     }
   }
   Interval bounds(const BoundsContext& box) const override {

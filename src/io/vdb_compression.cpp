@@ -41,12 +41,15 @@ void sampleGrid(const GridT& grid, SampleBytes& bytes, Convert convert) {
 void sample(const openvdb::GridBase& grid, SampleBytes& bytes) {
   using Half = openvdb::math::half;
   const bool asHalf = grid.saveFloatAsHalf();
-  if (const auto* g = dynamic_cast<const openvdb::FloatGrid*>(&grid)) {
+  // isType compares OpenVDB's type names: a dynamic_cast can miss across the module boundary.
+  if (grid.isType<openvdb::FloatGrid>()) {
+    const auto* g = static_cast<const openvdb::FloatGrid*>(&grid);
     if (asHalf)
       sampleGrid<openvdb::FloatGrid, Half>(*g, bytes, [](float v) { return Half(v); });
     else
       sampleGrid<openvdb::FloatGrid, float>(*g, bytes, [](float v) { return v; });
-  } else if (const auto* v = dynamic_cast<const openvdb::Vec3SGrid*>(&grid)) {
+  } else if (grid.isType<openvdb::Vec3SGrid>()) {
+    const auto* v = static_cast<const openvdb::Vec3SGrid*>(&grid);
     using HalfVec = openvdb::math::Vec3<Half>;
     if (asHalf)
       sampleGrid<openvdb::Vec3SGrid, HalfVec>(*v, bytes, [](const openvdb::Vec3s& x) {
@@ -86,9 +89,10 @@ uint32_t archiveCompression(const openvdb::GridPtrVec& grids, VdbCompression c) 
   SampleBytes bytes;
   for (const auto& g : grids)
     if (g) sample(*g, bytes);
-  return bytes.raw > 0 && static_cast<double>(bytes.blosc) <= kBloscMaxShare * static_cast<double>(bytes.raw)
-             ? blosc
-             : mask;
+  // No leaf at all (tiles only, or empty): the file is the nodes' tile tables, which Blosc
+  // shrinks several times over at no noticeable cost (a pruned hard-stripes bake: 84 -> 21 KiB).
+  if (bytes.raw == 0) return blosc;
+  return static_cast<double>(bytes.blosc) <= kBloscMaxShare * static_cast<double>(bytes.raw) ? blosc : mask;
 }
 
 }  // namespace vdbake

@@ -28,8 +28,8 @@ constexpr double kBloscMaxShare = 0.9;
 /// The OpenVDB archive flags (io::COMPRESS_*) to write `grids` with. Under `auto`, compresses up
 /// to 64 leaves spread over each float and vec3 grid the way the writer would (their active
 /// values, as halves where the grid is saved as half) and keeps Blosc when the sample shrinks
-/// to at most kBloscMaxShare. The sample depends only on the grids, so the same grids always
-/// get the same flags (a farm's merged file and a single-machine bake agree byte for byte).
+/// to at most kBloscMaxShare, or when the grids hold no leaf (their tile tables compress well).
+/// The sample depends only on the grids, so the same grids always get the same flags.
 uint32_t archiveCompression(const openvdb::GridPtrVec& grids, VdbCompression c);
 
 }  // namespace vdbake
