@@ -285,6 +285,7 @@ vdbake_room(cli
   src/cli/farm_plan.cpp
   src/cli/cmd_farm.cpp
   src/cli/cmd_merge.cpp
+  src/cli/compression_option.cpp
   src/cli/cmd_compare.cpp
   src/cli/cmd_recipe.cpp
   src/cli/cmd_set.cpp

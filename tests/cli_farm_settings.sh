@@ -2,7 +2,7 @@
 # `vdbake farm` resolves every setting once, when it writes the job set, and passes it to every
 # task: a --target-error (flag or recipe) is probed once and each part gets the chosen sampling
 # (`bake --sampling`) instead of --target-error, so no part probes and all parts of a frame bake
-# the same quality; --max-memory reaches every part's command. Checked on the plan JSON, then by
+# the same quality; --max-memory and --compression reach every task. Checked on the plan JSON, then by
 # running the planned commands (no Slurm needed) and comparing with a single --target-error bake.
 #   tests/cli_farm_settings.sh VDBAKE RECIPES_DIR
 set -euo pipefail
@@ -79,6 +79,27 @@ argv=("${argv[@]:1}")
 grep -qi "target error\|probe" "$t/task2.log" && fail "a part probed the recipe's target_error: $(cat "$t/task2.log")"
 echo "ok   a recipe's target_error: resolved by farm to $sampling2, its parts do not probe"
 
+# --- --compression: farm passes it to every part and to the merge, which writes the frame with it ---
+"$vdbake" farm "$recipes/marble.toml" --plan json --parts 2 -o "$t/comp" "${small[@]}" --compression none \
+  >"$t/plan3.json" 2>"$t/farm3.err" || { fail "farm --compression none"; cat "$t/farm3.err"; }
+commands "$t/plan3.json" >"$t/commands3"
+tasks=0
+while IFS=$'\t' read -r -a argv; do
+  kind="${argv[0]}"
+  argv=("${argv[@]:1}")
+  [[ "${argv[*]}" == *"--compression none"* ]] || fail "a $kind task without --compression none: ${argv[*]}"
+  "${argv[@]}" >"$t/task3.log" 2>&1 || { fail "$kind task failed: ${argv[*]}"; cat "$t/task3.log"; }
+  tasks=$((tasks + 1))
+done < <(tail -n +2 "$t/commands3")
+[[ $tasks -eq 3 ]] || fail "the plan has $tasks tasks, expected 2 parts and a merge"
+grep -q "^compression=none$" "$t/comp/farm/spec" || fail "the job set's spec lacks compression=none"
+if command -v vdb_print >/dev/null 2>&1; then
+  vdb_print -l -m "$t/comp/marble.vdb" >"$t/print3" 2>&1 || fail "vdb_print of the merged frame"
+  grep -q "file_compression: active values" "$t/print3" || fail "the merged frame is not written without Blosc: $(grep compression "$t/print3")"
+  grep -q "blosc" "$t/print3" && fail "the merged frame has a Blosc grid: $(grep compression "$t/print3")"
+fi
+echo "ok   farm --compression none: on every task, the merged frame written without Blosc"
+
 # --- --max-memory reaches the task: a limit below the part's estimate refuses it there ---
 "$vdbake" farm "$recipes/marble.toml" --plan json --parts 2 -o "$t/tight" "${small[@]}" --max-memory 1K >"$t/plan3.json" \
   || fail "farm --max-memory 1K"
@@ -111,5 +132,10 @@ refuse "bake --sampling of no candidate" "expected one of" "$vdbake" bake "$m" -
 refuse "bake --sampling with --target-error" "both choose the sampling" \
   "$vdbake" bake "$m" -o "$t/x" --sampling ss2 --target-error "$target"
 refuse "bake --sampling with --quality" "both choose the sampling" "$vdbake" bake "$m" -o "$t/x" --sampling ss2 --quality final
+# CLI11's own refusal: its line and its "Run with --help" hint.
+status=0
+err="$("$vdbake" bake "$m" -o "$t/x" --compression zip 2>&1 >/dev/null)" || status=$?
+[[ $status -eq 2 && "$err" == *"--compression: zip not in {auto,blosc,none}"* ]] \
+  || fail "bake --compression zip: exit $status, '$err'"
 [[ -e "$t/x" ]] && fail "a refused command wrote $t/x"
 exit $failed

@@ -16,6 +16,7 @@
 #include "cli/json_bake_events.h"
 #include "cli/bake_parts.h"
 #include "cli/commands.h"
+#include "cli/compression_option.h"
 #include "cli/frames.h"
 #include "cli/memory_limit.h"
 #include "cli/recipe_input.h"
@@ -36,7 +37,7 @@ struct BakeArgs {
   int threads = 0;
   std::vector<std::string> sets;
   bool half = false;
-  std::string compression = "auto";  ///< --compression: io/vdb_compression.h
+  std::string compression;  ///< --compression (cli/compression_option.h); empty: auto
   bool force = false;
   std::string maxMemory;
   std::string frames;
@@ -138,8 +139,7 @@ int runBake(const BakeArgs& args, BakeEventList& events, std::FILE* out) {
   const auto leaves = static_cast<uint64_t>(rangeLeaves(range));  // the progress total: a bake's range fits memory
   events.start({recipe, frames, quality, args.outDir, accuracy.expectedError()});
   uint64_t baked = 0, upToDate = 0;
-  VdbCompression compression = VdbCompression::kAuto;
-  parseCompression(args.compression, compression);  // CLI11 checked the name
+  const VdbCompression compression = compressionOf(args.compression);
   // A sequence writes each frame while the next one bakes, when two frames fit (io/frame_sequence_writer.h).
   FrameSequenceWriter writer(
       twoFramesFit,
@@ -217,10 +217,7 @@ Command addBakeCommand(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 4096));
   cmd->add_option("--set", args->sets, "Override a recipe value: --set fields.turb.octaves=4 (repeatable)");
   cmd->add_flag("--half", args->half, "Store float grids as half floats (half the file; Cycles renders half anyway)");
-  cmd->add_option("--compression", args->compression,
-                  "auto (default: Blosc where a sample of the leaves shrinks by 10% or more), blosc or none; "
-                  "the active mask always")
-      ->check(CLI::IsMember({"auto", "blosc", "none"}));
+  addCompressionOption(*cmd, args->compression);
   cmd->add_flag("--force", args->force, "Bake even when the outputs are up to date");
   cmd->add_flag("--stats", args->stats, "Report how much the bounds pass culled at each level");
   cmd->add_flag("--dry-run", args->dryRun, "Count active voxels, memory and file size from the bounds alone (any domain size, no per-leaf memory); bake nothing");

@@ -17,6 +17,7 @@
 #include "cli/bake_accuracy.h"
 #include "cli/bake_parts.h"
 #include "cli/commands.h"
+#include "cli/compression_option.h"
 #include "cli/farm_plan.h"
 #include "cli/frames.h"
 #include "cli/memory_limit.h"
@@ -40,6 +41,7 @@ struct FarmArgs {
   std::string plan;
   std::vector<std::string> sets;
   bool half = false;
+  std::string compression;  ///< --compression (cli/compression_option.h)
   std::string quality, precision;
   std::string targetError;
   std::string maxMemory;
@@ -214,6 +216,7 @@ FarmSpec specOf(const FarmArgs& a) {
   s.jobDir = s.outDir + "/farm";
   s.sets = a.sets;
   s.half = a.half;
+  s.compression = a.compression;
   s.quality = a.quality;
   s.precision = a.precision;
   s.maxMemory = a.maxMemory;
@@ -379,6 +382,7 @@ Command addFarmCommand(CLI::App& app) {
   cmd->add_option("--plan", args->plan, "Print the task graph for other farm managers")->check(CLI::IsMember({"json"}));
   cmd->add_option("--set", args->sets, "Override a recipe value (passed to every task)");
   cmd->add_flag("--half", args->half, "Store float grids as half floats");
+  addCompressionOption(*cmd, args->compression);
   cmd->add_option("--quality", args->quality, "Preset: draft, preview, final, reference")
       ->check(CLI::IsMember({"draft", "preview", "final", "reference"}));
   cmd->add_option("--precision", args->precision, "Noise kernels: float or double")->check(CLI::IsMember({"float", "double"}));

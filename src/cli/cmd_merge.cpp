@@ -7,6 +7,7 @@
 
 #include "bake/memory_estimate.h"
 #include "cli/commands.h"
+#include "cli/compression_option.h"
 #include "io/merge_parts.h"
 
 namespace vdbake::cli {
@@ -19,6 +20,7 @@ struct MergeArgs {
   std::vector<int64_t> frame;  ///< at most one: --frame F
   bool noPreviews = false;
   bool removeParts = false;
+  std::string compression;
 };
 
 int runMerge(const MergeArgs& args) {
@@ -30,6 +32,7 @@ int runMerge(const MergeArgs& args) {
   options.output = args.output;
   options.previews = !args.noPreviews;
   options.removeParts = args.removeParts;
+  options.compression = compressionOf(args.compression);
   MergeReport r;
   try {
     const std::vector<std::string> parts =
@@ -59,6 +62,7 @@ Command addMergeCommand(CLI::App& app) {
   cmd->add_option("--frame", args->frame, "With --dir: the frame to merge (animated recipes)")->expected(1);
   cmd->add_flag("--no-previews", args->noPreviews, "Skip the EXR/PNG slices of the merged grids");
   cmd->add_flag("--remove-parts", args->removeParts, "Delete the parts once the merged file is written");
+  addCompressionOption(*cmd, args->compression);
   return {cmd, [args]() { return runMerge(*args); }};
 }
 

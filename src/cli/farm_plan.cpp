@@ -37,6 +37,7 @@ std::vector<std::string> FarmSpec::bakeOptions() const {
     a.push_back(s);
   }
   if (half) a.push_back("--half");
+  if (!compression.empty()) a.insert(a.end(), {"--compression", compression});
   if (!quality.empty()) a.insert(a.end(), {"--quality", quality});
   if (!precision.empty()) a.insert(a.end(), {"--precision", precision});
   if (!sampling.empty()) a.insert(a.end(), {"--sampling", sampling});
@@ -49,7 +50,7 @@ std::string FarmSpec::serialise() const {
   std::ostringstream o;
   o << "vdbake=" << vdbake << "\nrecipe=" << recipe << "\nout=" << outDir << "\nparts=" << parts << "\nframes=" << frames
     << "\npartition=" << partition << "\nmax_parallel=" << maxParallel << "\ncpus_per_task=" << cpusPerTask
-    << "\nhalf=" << half << "\nquality=" << quality << "\nprecision=" << precision << "\nsampling=" << sampling
+    << "\nhalf=" << half << "\ncompression=" << compression << "\nquality=" << quality << "\nprecision=" << precision << "\nsampling=" << sampling
     << "\ntarget_error=" << targetError << "\nmax_memory=" << maxMemory << "\nno_cull=" << noCull << "\n";
   for (const auto& s : sets) o << "set=" << s << "\n";
   return o.str();
@@ -71,6 +72,7 @@ FarmSpec FarmSpec::parse(const std::string& text) {
     else if (k == "max_parallel") s.maxParallel = std::stoi(v);
     else if (k == "cpus_per_task") s.cpusPerTask = std::stoi(v);
     else if (k == "half") s.half = v == "1";
+    else if (k == "compression") s.compression = v;
     else if (k == "quality") s.quality = v;
     else if (k == "precision") s.precision = v;
     else if (k == "sampling") s.sampling = v;
@@ -127,9 +129,10 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
       merge.after.push_back(t.id);
       plan.tasks.push_back(std::move(t));
     }
-    merge.command = {spec.vdbake, "merge", "-o"};
+    merge.command = {spec.vdbake, "merge"};
+    if (!spec.compression.empty()) merge.command.insert(merge.command.end(), {"--compression", spec.compression});
     const OutputPaths out = outputPaths(recipe, spec.outDir, frame);
-    merge.command.push_back(out.vdb);
+    merge.command.insert(merge.command.end(), {"-o", out.vdb});
     merge.command.insert(merge.command.end(), merge.inputs.begin(), merge.inputs.end());
     merge.outputs = out.previews;
     merge.outputs.push_back(out.vdb);

@@ -20,6 +20,7 @@ struct FarmSpec {
   std::string jobDir;    ///< outDir/farm: scripts, task lists, logs
   std::vector<std::string> sets;
   bool half = false;
+  std::string compression;  ///< --compression for the parts and the merge; empty: auto
   std::string quality, precision;
   /// A target error's choice, resolved once when the job set is written (`bake --sampling`):
   /// every part of every frame bakes with it and none probes. Empty without a target.

@@ -231,7 +231,9 @@ MergeReport mergeParts(const std::vector<std::string>& paths, const MergeOptions
   // the .vdb (whose key marks the outputs current) is renamed last.
   OutputSet set;
   if (options.previews) report.previews = writePreviews(fileMeta, merged, report.output, set);
-  writeVdb(set.add(report.output), merged, fileMeta);
+  VdbWriteOptions write;
+  write.compression = options.compression;
+  writeVdb(set.add(report.output), merged, fileMeta, write);
   set.commitAll();
   report.writeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - mergedAt).count();
   if (options.removeParts)

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "io/vdb_compression.h"
+
 namespace vdbake {
 
 /// Parts that cannot make up one bake: missing, duplicated, from other settings, truncated, or
@@ -20,6 +22,7 @@ struct MergeOptions {
   std::string output;     ///< empty: the single bake's name beside the first part (NAME[_FFFF].vdb)
   bool previews = true;   ///< the recipe's EXR/PNG slices of the merged grids
   bool removeParts = false;
+  VdbCompression compression = VdbCompression::kAuto;  ///< of the merged file
 };
 
 struct MergeReport {
