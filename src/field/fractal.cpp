@@ -108,7 +108,6 @@ void sampleOctave(const OctavePoints& points, int o, double* n) {
 
 void fbm(const OctavePoints& p, double* out) {
   const OctaveSchedule& octaves = p.octaves;
-  alignas(64) double n[kBlockSize];
   for (size_t i = 0; i < kBlockSize; ++i) out[i] = 0.0;
   const FractalSpec& s = p.spec;
   if (s.shape == BasisShape::kSigned && s.cellular == CellularBasis::kNone && !usesEvolve(s)) {
@@ -123,6 +122,7 @@ void fbm(const OctavePoints& p, double* out) {
     }
     return;
   }
+  alignas(64) double n[kBlockSize];
   for (int o = 0; o < octaves.count(); ++o) {
     sampleOctave(p, o, n);
     const double w = octaves.fbmWeight(o);
