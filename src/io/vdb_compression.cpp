@@ -24,13 +24,11 @@ std::vector<StoredT> storedActiveValues(const LeafT& leaf, Convert convert) {
 
 template <typename GridT, typename StoredT, typename Convert>
 void sampleGrid(const GridT& grid, SampleBytes& bytes, Convert convert) {
-  using LeafT = typename GridT::TreeType::LeafNodeType;
-  std::vector<const LeafT*> leaves;
-  for (auto it = grid.tree().cbeginLeaf(); it; ++it) leaves.push_back(it.getLeaf());
-  if (leaves.empty()) return;
-  const size_t step = std::max<size_t>(1, leaves.size() / kSampleLeaves);
-  for (size_t i = 0; i < leaves.size(); i += step) {
-    const std::vector<StoredT> values = storedActiveValues<StoredT>(*leaves[i], convert);
+  const size_t step = std::max<size_t>(1, static_cast<size_t>(grid.tree().leafCount()) / kSampleLeaves);
+  size_t index = 0;
+  for (auto it = grid.tree().cbeginLeaf(); it; ++it) {
+    if (index++ % step != 0) continue;
+    const std::vector<StoredT> values = storedActiveValues<StoredT>(*it.getLeaf(), convert);
     if (values.empty()) continue;
     bytes.raw += values.size() * sizeof(StoredT);
     bytes.blosc += openvdb::io::bloscToStreamSize(reinterpret_cast<const char*>(values.data()), sizeof(StoredT),
@@ -41,7 +39,7 @@ void sampleGrid(const GridT& grid, SampleBytes& bytes, Convert convert) {
 void sample(const openvdb::GridBase& grid, SampleBytes& bytes) {
   using Half = openvdb::math::half;
   const bool asHalf = grid.saveFloatAsHalf();
-  // isType compares OpenVDB's type names: a dynamic_cast can miss across the module boundary.
+  // OpenVDB's own type test (as gridPtrCast does).
   if (grid.isType<openvdb::FloatGrid>()) {
     const auto* g = static_cast<const openvdb::FloatGrid*>(&grid);
     if (asHalf)

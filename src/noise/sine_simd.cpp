@@ -24,8 +24,8 @@ constexpr double kPio2_2 = 6.07710050630396597660e-11;
 constexpr double kPio2_2t = 2.02226624879595063154e-21;
 constexpr double kPio2_3 = 2.02226624871116645580e-21;
 constexpr double kPio2_3t = 8.47842766036889956997e-32;
-// Arguments the vector path takes: 2^-26 <= |x| < 2^18 (below, sin(x) is x to the last bit;
-// above, libm's reduction).
+// Arguments the vector path takes: 2^-26 <= |x| < 2^18. The rest go to libm: below, sin(x) is
+// x to the last bit; above, its exact large-argument reduction.
 constexpr double kSmall = 1.4901161193847656e-08;
 constexpr double kLarge = 262144.0;
 
@@ -53,7 +53,7 @@ HWY_INLINE V KernelCos(D d, V x, V y) {
   r = hn::Mul(z, r);
   const V zrxy = hn::Sub(hn::Mul(z, r), hn::Mul(x, y));
   // |x| < 0.3: 1 - (z/2 - (z*r - x*y)). Otherwise fdlibm splits 1 - z/2 as (1 - qx) - (z/2 - qx)
-  // with qx = x^2/4's... here x/4 truncated to its high word, or 0.28125 past 0.78125.
+  // for accuracy, with qx = |x|/4 with its low word cleared, or 0.28125 past 0.78125.
   const V ax = hn::Abs(x);
   const hn::RebindToUnsigned<D> du;
   const auto quarterBits = hn::And(hn::Sub(hn::BitCast(du, ax), hn::Set(du, 0x0020000000000000ull)),
