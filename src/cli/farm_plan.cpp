@@ -50,8 +50,8 @@ std::string FarmSpec::serialise() const {
   std::ostringstream o;
   o << "vdbake=" << vdbake << "\nrecipe=" << recipe << "\nout=" << outDir << "\nparts=" << parts << "\nframes=" << frames
     << "\npartition=" << partition << "\nmax_parallel=" << maxParallel << "\ncpus_per_task=" << cpusPerTask
-    << "\nhalf=" << half << "\ncompression=" << compression << "\nquality=" << quality << "\nprecision=" << precision << "\nsampling=" << sampling
-    << "\ntarget_error=" << targetError << "\nmax_memory=" << maxMemory << "\nno_cull=" << noCull << "\n";
+    << "\nhalf=" << half << "\ncompression=" << compression << "\nquality=" << quality << "\nprecision=" << precision
+    << "\nsampling=" << sampling << "\ntarget_error=" << targetError << "\nmax_memory=" << maxMemory << "\nno_cull=" << noCull << "\n";
   for (const auto& s : sets) o << "set=" << s << "\n";
   return o.str();
 }
