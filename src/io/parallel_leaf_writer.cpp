@@ -25,11 +25,12 @@ constexpr size_t kChunkBytes = 256 * 1024;
 constexpr size_t kTokensPerThread = 4;
 constexpr size_t kMaxTokens = 64;
 
-// Float leaves (densities, temperatures, flames: most of a bake's bytes) take the fast path
-// where it gives OpenVDB's bytes; everything else is OpenVDB's own writeBuffers.
+// Float and vec3 leaves (densities, temperatures, flames, colors, velocities: a bake's bytes)
+// take the fast path where it gives OpenVDB's bytes; everything else is OpenVDB's writeBuffers.
 template <typename LeafT>
 void writeLeafBuffers(std::ostream& os, const LeafT& leaf, bool toHalf) {
-  if constexpr (std::is_same_v<LeafT, openvdb::FloatTree::LeafNodeType>)
+  if constexpr (std::is_same_v<LeafT, openvdb::FloatTree::LeafNodeType> ||
+                std::is_same_v<LeafT, openvdb::Vec3STree::LeafNodeType>)
     if (writeLeafBuffersFast(os, leaf, toHalf)) return;
   leaf.writeBuffers(os, toHalf);
 }
