@@ -145,6 +145,7 @@ vdbake_room(noise
   src/noise/noise_reference.cpp
   src/noise/worley.cpp
   src/noise/worley_simd.cpp
+  src/noise/worley_leaf.cpp
   src/noise/noise_batch.cpp
   src/noise/precision.cpp
   src/noise/simplex_simd.cpp

@@ -17,6 +17,7 @@ add_executable(core_tests
   bounds_test.cpp
   fbm_box_bounds_test.cpp
   worley_test.cpp
+  worley_leaf_test.cpp
   sine_test.cpp
   expr_bounds_test.cpp
   precision_test.cpp

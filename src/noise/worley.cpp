@@ -10,6 +10,7 @@
 
 #include "noise/hash.h"
 #include "noise/worley.h"
+#include "noise/worley_leaf.h"
 
 namespace vdbake::noise {
 namespace {
@@ -343,8 +344,17 @@ void evaluateWorley(const WorleyParams& params, const double* x, const double* y
   alignas(64) double px[kWorleyChunk], py[kWorleyChunk], pz[kWorleyChunk];
   alignas(64) float po[kWorleyChunk];
   alignas(64) uint8_t wide[kWorleyChunk];
+  // Whole leaves sampled on a grid (how a bake calls) take the per-leaf plan where it is proven.
+  const bool leafPath = params.output != WorleyOutput::kCellId && params.output != WorleyOutput::kCellValue;
+  detail::WorleyLeafPlan plan;
   for (size_t i = 0; i < n; i += kWorleyChunk) {
     const size_t count = std::min(kWorleyChunk, n - i);
+    LeafGrid grid;
+    if (leafPath && count == kWorleyChunk && findLeafGrid(x + i, y + i, z + i, &grid) &&
+        detail::planWorleyLeaf(params, grid, xf, &plan)) {
+      detail::worleyLeafChunk(params, plan, xf.seed, out + i);
+      continue;
+    }
     const size_t padded = (count + kPad - 1) / kPad * kPad;
     const double* pos[3] = {x + i, y + i, z + i};
     float* dst = out + i;

@@ -13,10 +13,12 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "noise/hash.h"
 #include "noise/worley.h"
+#include "noise/worley_leaf.h"
 
 HWY_BEFORE_NAMESPACE();
 // Own namespace: noise_simd.cpp defines SplitStage, Mix32, TargetName in vdbake::noise.
@@ -248,6 +250,60 @@ void WorleyChunk(const WorleyParams& params, const double* const pos[3], size_t 
   }
 }
 
+/// A planned leaf (worley_leaf.h): per x index and run of the leaf order's low 6 bits, the
+/// measure of every kept feature is one add (or max) of its tabled shares, then the same
+/// insertion and Finish as SearchStage. Up to 4 vectors at a time share each broadcast x share.
+template <WorleyMetric M, int K>
+void LeafStage(const WorleyParams& params, const detail::WorleyLeafPlan& plan, const StageConstants& sc,
+               float* out) {
+  const DF df;
+  constexpr size_t kGroup = 4;
+  const size_t lanes = hn::Lanes(df);
+  const size_t group = std::min(kGroup, 64 / lanes);
+  const VF inf = hn::Set(df, std::numeric_limits<float>::infinity());
+  const VU noHash = hn::Zero(DU());
+  for (size_t i = 0; i < 8; ++i)
+    for (size_t jk = 0; jk < 64; jk += group * lanes) {
+      VF best[kGroup][K];
+      for (size_t g = 0; g < kGroup; ++g)
+        for (int k = 0; k < K; ++k) best[g][k] = inf;
+      for (int c = 0; c < plan.count; ++c) {
+        const VF x = hn::Set(df, plan.x[c][i]);
+        for (size_t g = 0; g < kGroup; ++g) {
+          if (g >= group) break;
+          VF v = Combine<M>(hn::Load(df, plan.zy[c] + jk + g * lanes), x);
+          for (int k = 0; k < K; ++k) {
+            const VF lo = hn::Min(best[g][k], v);
+            v = hn::Max(best[g][k], v);
+            best[g][k] = lo;
+          }
+        }
+      }
+      for (size_t g = 0; g < group; ++g)
+        hn::StoreU(Finish<M, K>(params, sc, best[g], noHash), df, out + i * 64 + jk + g * lanes);
+    }
+}
+
+template <WorleyMetric M>
+void LeafStageK(const WorleyParams& params, const detail::WorleyLeafPlan& plan, const StageConstants& sc,
+                float* out) {
+  switch (worleyNeededK(params)) {
+    case 1: LeafStage<M, 1>(params, plan, sc, out); break;
+    case 2: LeafStage<M, 2>(params, plan, sc, out); break;
+    case 3: LeafStage<M, 3>(params, plan, sc, out); break;
+    default: LeafStage<M, 4>(params, plan, sc, out); break;
+  }
+}
+
+void WorleyLeafChunk(const WorleyParams& params, const detail::WorleyLeafPlan& plan, uint32_t seed, float* out) {
+  const StageConstants sc(params, seed);
+  switch (params.metric) {
+    case WorleyMetric::kManhattan: LeafStageK<WorleyMetric::kManhattan>(params, plan, sc, out); break;
+    case WorleyMetric::kChebyshev: LeafStageK<WorleyMetric::kChebyshev>(params, plan, sc, out); break;
+    default: LeafStageK<WorleyMetric::kEuclidean>(params, plan, sc, out); break;
+  }
+}
+
 const char* TargetName() { return hwy::TargetName(HWY_TARGET); }
 
 }  // namespace HWY_NAMESPACE
@@ -258,6 +314,7 @@ HWY_AFTER_NAMESPACE();
 namespace vdbake::noise {
 namespace worley_simd {
 HWY_EXPORT(WorleyChunk);
+HWY_EXPORT(WorleyLeafChunk);
 HWY_EXPORT(TargetName);
 }  // namespace worley_simd
 
@@ -267,6 +324,11 @@ void worleySimdChunk(const WorleyParams& params, const double* const pos[3], siz
                      const NoiseTransform& xf, float* out, uint8_t* needsWideSearch) {
   using namespace worley_simd;
   HWY_DYNAMIC_DISPATCH(WorleyChunk)(params, pos, n, xf, out, needsWideSearch);
+}
+
+void worleyLeafChunk(const WorleyParams& params, const WorleyLeafPlan& plan, uint32_t seed, float* out) {
+  using namespace worley_simd;
+  HWY_DYNAMIC_DISPATCH(WorleyLeafChunk)(params, plan, seed, out);
 }
 
 const char* worleyActiveTarget() {
