@@ -66,14 +66,19 @@ bool splitAxis(const double* v, double scale, double offset, AxisSplit& s) {
   return s.hi() - s.lo() < kMaxLeafCells;
 }
 
-/// A feature point's axis-a offset from the voxel at index i: ((d + 0.5) - f) + jitter (r - 0.5)
-/// with d its cell minus the voxel's, in the per-voxel search's float operations. As a function
-/// of the voxel's coordinate it is non-increasing (within a cell f grows; at a cell border d
-/// drops by one while f restarts from 0, having reached at most 1), which is what lets the
-/// extremes over the leaf come from the lowest and highest coordinate.
-inline float axisOffset(const AxisSplit& s, int i, int64_t cell, float jitterTerm) {
-  const float centre = (static_cast<float>(cell - s.cell[i]) + 0.5f) - s.frac[i];
-  return centre + jitterTerm;
+/// The centres' offsets of the cells first .. first + span - 1 from each voxel index along one
+/// axis: (d + 0.5) - f, d the cell minus the voxel's, as the per-voxel search computes them.
+/// A feature's offset adds its jitter term. As a function of the voxel's coordinate the offset
+/// is non-increasing (within a cell f grows; at a cell border d drops by one while f restarts
+/// from 0, having reached at most 1), so its extremes over the leaf are at the lowest and the
+/// highest coordinate.
+struct AxisCentres {
+  float c[kMaxSpan][8];
+};
+
+void axisCentres(const AxisSplit& s, int64_t first, int span, AxisCentres& out) {
+  for (int c = 0; c < span; ++c)
+    for (int i = 0; i < 8; ++i) out.c[c][i] = (static_cast<float>(first + c - s.cell[i]) + 0.5f) - s.frac[i];
 }
 
 struct ShareRange {
@@ -81,11 +86,11 @@ struct ShareRange {
 };
 
 /// Exact maximum and a lower bound (exact unless the offset changes sign inside the leaf, then 0)
-/// of a feature's axis share over the leaf's 8 indices.
+/// of a feature's axis share over the leaf's 8 indices; `centre` its cell's row of AxisCentres.
 template <WorleyMetric M>
-ShareRange shareRange(const AxisSplit& s, int64_t cell, float jitterTerm) {
-  const float first = axisOffset(s, s.lowest, cell, jitterTerm);  // the largest offset
-  const float last = axisOffset(s, s.highest, cell, jitterTerm);  // the smallest
+ShareRange shareRange(const AxisSplit& s, const float* centre, float jitterTerm) {
+  const float first = centre[s.lowest] + jitterTerm;  // the largest offset
+  const float last = centre[s.highest] + jitterTerm;  // the smallest
   const float a = axisShare<M>(first), b = axisShare<M>(last);
   const bool oneSign = last >= 0.0f || first <= 0.0f;
   return {oneSign ? std::min(a, b) : 0.0f, std::max(a, b)};
@@ -106,19 +111,20 @@ bool plan(const WorleyParams& params, const AxisSplit (&axes)[3], uint32_t seed,
           const float centre = (side * static_cast<float>(ring + 1) + 0.5f) - axes[a].frac[i];
           reach = std::min(reach, axisShare<M>(std::max(0.0f, std::fabs(centre) - halfJitter)));
         }
-    int64_t first[3];
     int span[3];
     uint32_t key[3][kMaxSpan];
+    AxisCentres centres[3];
     for (int a = 0; a < 3; ++a) {
-      first[a] = axes[a].lo() - ring;
-      span[a] = static_cast<int>(axes[a].hi() + ring - first[a] + 1);
+      const int64_t first = axes[a].lo() - ring;
+      span[a] = static_cast<int>(axes[a].hi() + ring - first + 1);
       for (int c = 0; c < span[a]; ++c)
-        key[a][c] = axisKey(a, latticeIndexOf(wrapCell(first[a] + c, params.period[a])));
+        key[a][c] = axisKey(a, latticeIndexOf(wrapCell(first + c, params.period[a])));
+      axisCentres(axes[a], first, span[a], centres[a]);
     }
     // Every feature's jitter terms and measure bounds; the K smallest upper bounds.
     float term[kMaxFeatures][3];
     float lower[kMaxFeatures];
-    int64_t cellOf[kMaxFeatures][3];
+    int cellOf[kMaxFeatures][3];  // index into span
     float kth[K];
     std::fill(kth, kth + K, std::numeric_limits<float>::infinity());
     int n = 0;
@@ -129,12 +135,12 @@ bool plan(const WorleyParams& params, const AxisSplit (&axes)[3], uint32_t seed,
           const uint32_t h2 = mix32(h ^ kWorleyJitterSalt);
           const float r[3] = {static_cast<float>(h >> 11) * scale, static_cast<float>(h2 >> 11) * scale,
                               static_cast<float>(((h & 0x7ffu) << 10) | (h2 & 0x3ffu)) * scale};
-          const int64_t cell[3] = {first[0] + cx, first[1] + cy, first[2] + cz};
+          const int cell[3] = {cx, cy, cz};
           ShareRange range[3];
           for (int a = 0; a < 3; ++a) {
             term[n][a] = jitter * (r[a] - 0.5f);
             cellOf[n][a] = cell[a];
-            range[a] = shareRange<M>(axes[a], cell[a], term[n][a]);
+            range[a] = shareRange<M>(axes[a], centres[a].c[cell[a]], term[n][a]);
           }
           lower[n] = combine<M>(combine<M>(range[2].lo, range[1].lo), range[0].lo);
           float v = combine<M>(combine<M>(range[2].hi, range[1].hi), range[0].hi);
@@ -152,7 +158,7 @@ bool plan(const WorleyParams& params, const AxisSplit (&axes)[3], uint32_t seed,
       if (count == kMaxCandidates) return false;
       float share[3][8];
       for (int a = 0; a < 3; ++a)
-        for (int i = 0; i < 8; ++i) share[a][i] = axisShare<M>(axisOffset(axes[a], i, cellOf[f][a], term[f][a]));
+        for (int i = 0; i < 8; ++i) share[a][i] = axisShare<M>(centres[a].c[cellOf[f][a]][i] + term[f][a]);
       for (int j = 0; j < 8; ++j)
         for (int k = 0; k < 8; ++k) out->zy[count][j * 8 + k] = combine<M>(share[2][k], share[1][j]);
       std::copy_n(share[0], 8, out->x[count]);
