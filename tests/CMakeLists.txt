@@ -84,10 +84,16 @@ set_tests_properties(blender_render_marble PROPERTIES TIMEOUT 900 LABELS blender
 add_test(NAME layers COMMAND ${CMAKE_SOURCE_DIR}/scripts/check_layers ${CMAKE_SOURCE_DIR}/src)
 set_tests_properties(layers PROPERTIES LABELS lint)
 
-# docs/nodes.md is generated from the registry; it must not go stale.
+# The node reference in docs/recipes.md is generated from the registry; it must not go stale
+# (`build/vdbake list --markdown | scripts/doc_region docs/recipes.md nodes --update` rewrites it).
 add_test(NAME docs_nodes_current COMMAND sh -c
-  "$<TARGET_FILE:vdbake> list --markdown | diff -u ${CMAKE_SOURCE_DIR}/docs/nodes.md -")
+  "$<TARGET_FILE:vdbake> list --markdown | ${CMAKE_SOURCE_DIR}/scripts/doc_region ${CMAKE_SOURCE_DIR}/docs/recipes.md nodes")
 set_tests_properties(docs_nodes_current PROPERTIES LABELS cli)
+
+# README.md and docs/**/*.md: every relative link and #anchor resolves, no page names a machine's
+# own folders (scripts/check_docs; no build needed, well under a second).
+add_test(NAME docs_links COMMAND ${CMAKE_SOURCE_DIR}/scripts/check_docs ${CMAKE_SOURCE_DIR})
+set_tests_properties(docs_links PROPERTIES LABELS lint)
 
 # Benchmarks (Google Benchmark): every node kind per SIMD target, and the bake pipeline. Not a
 # ctest test; scripts/bench and docs/bench.md use it.

@@ -1,7 +1,7 @@
 // What each output grid means, declared once beside the node registry: its value type, OpenVDB
 // grid class and vector type, the keys its [grids.NAME] table takes, whose active voxels it
 // shares by default, and its preview channels. The recipe parser, the baker, the memory
-// estimates, the slices, tradeoff's plot, --target-error, `vdbake list` and docs/nodes.md all
+// estimates, the slices, tradeoff's plot, --target-error, `vdbake list` and docs/recipes.md all
 // read this table; none decides by a grid's name.
 #pragma once
 
