@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The add-on's UI path (modal Bake, Live Preview, cancel by a newer edit) in a windowed Blender
-# under Xvfb: tests/blender_addon_live.py. Skips (exit 77) only where Xvfb cannot run.
+# under Xvfb: tests/blender_addon_live.py. Where Xvfb cannot run it skips (exit 77) on a
+# developer's machine and fails under CI (tests/service_skip.sh).
 #   tests/blender_addon_live.sh VDBAKE_BINARY SOURCE_DIR
 set -euo pipefail
 if [[ $# -ne 2 ]]; then
@@ -9,13 +10,12 @@ if [[ $# -ne 2 ]]; then
 fi
 vdbake=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 src=$(cd "$2" && pwd)
+source "$src/tests/service_skip.sh"
 if ! command -v xvfb-run >/dev/null 2>&1; then
-  echo "blender_addon_live: SKIP: xvfb-run is not installed (Debian package xvfb)" >&2
-  exit 77
+  skip_or_fail blender_addon_live "xvfb-run is not installed (Debian package xvfb)"
 fi
 if ! timeout 30 xvfb-run -a -s "-screen 0 640x480x24" true >/dev/null 2>&1; then
-  echo "blender_addon_live: SKIP: Xvfb cannot start an X server here" >&2
-  exit 77
+  skip_or_fail blender_addon_live "Xvfb cannot start an X server here"
 fi
 source "$src/tests/ensure_blender.sh"
 ensure_blender blender_addon_live

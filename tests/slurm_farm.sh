@@ -5,17 +5,19 @@
 # `scontrol show job`, and compares the merged frames with a single bake, voxel for voxel and
 # tile for tile. Then a second job set has one part cancelled while the set runs, is
 # re-submitted, and only that part (and its frame's merge) runs again. The daemons are stopped
-# by their pid files. Skips (exit 77) only where Slurm is not installed or cannot be started.
+# by their pid files. Where Slurm is not installed or cannot be started it skips (exit 77) on a
+# developer's machine and fails under CI (tests/service_skip.sh).
 set -euo pipefail
 vdbake="$(realpath "$1")"
 recipes="$(realpath "$2")"
-skip() { echo "SKIP: $*"; exit 77; }
+# shellcheck source=tests/service_skip.sh
+. "$(dirname "$0")/service_skip.sh"
 
 t="$(mktemp -d /tmp/vdbake-slurm.XXXXXX)"
 # shellcheck source=tests/slurm_local.sh
 . "$(dirname "$0")/slurm_local.sh"
 trap 'slurm_stop "$t"; rm -rf "$t"' EXIT
-slurm_start "$t" || skip "$slurm_error"
+slurm_start "$t" || skip_or_fail slurm_farm "$slurm_error"
 mkdir -p "$t/out"
 
 wait_jobs() { slurm_wait_jobs "$1" 300 || { echo "FAIL: jobs still running after 300 s"; squeue; return 1; }; }

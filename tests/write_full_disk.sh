@@ -2,23 +2,24 @@
 # A bake into a file system too small for it: a 2 MiB tmpfs holding an earlier good small bake.
 # The bake must exit 1 with "No space left on device" naming the .vdb, leave the earlier .vdb and
 # previews byte-identical and no temporary behind. Needs root (mount); elsewhere it exits 77,
-# which ctest reports as skipped (SKIP_RETURN_CODE), never as passed.
+# which ctest reports as skipped (SKIP_RETURN_CODE), never as passed; under CI, where it runs as
+# root, a mount that fails is a failure (tests/service_skip.sh).
 #
 #   tests/write_full_disk.sh VDBAKE_BINARY SOURCE_DIR
 set -u
 if [ $# -ne 2 ] || [ ! -x "$1" ]; then echo "usage: $0 VDBAKE_BINARY SOURCE_DIR" >&2; exit 2; fi
 VDBAKE=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 SRC=$(cd "$2" && pwd)
-SKIP=77
+# shellcheck source=tests/service_skip.sh
+. "$SRC/tests/service_skip.sh"
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/vdbake_full.XXXXXX")
 DISK=$WORK/disk
 mkdir -p "$DISK"
 cleanup() { mountpoint -q "$DISK" && umount "$DISK"; rm -rf "$WORK"; }
 trap cleanup EXIT
-if [ "$(id -u)" -ne 0 ]; then echo "SKIP: mounting a small tmpfs needs root"; exit $SKIP; fi
+if [ "$(id -u)" -ne 0 ]; then skip_or_fail write_full_disk "mounting a small tmpfs needs root"; fi
 if ! mount -t tmpfs -o size=2M tmpfs "$DISK" 2>"$WORK/mount.err"; then
-  echo "SKIP: cannot mount a tmpfs here: $(cat "$WORK/mount.err")"
-  exit $SKIP
+  skip_or_fail write_full_disk "cannot mount a tmpfs here: $(cat "$WORK/mount.err")"
 fi
 
 RECIPE=$SRC/recipes/marble.toml
