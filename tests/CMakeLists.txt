@@ -4,7 +4,7 @@ include(GoogleTest)
 # Labels choose suites (ctest -L / -LE): `unit` the gtest binaries, `cli` the binary end to end,
 # `blender` renders through Blender, `slurm` needs a Slurm cluster (the farm tests), `heavy` is
 # slow (minutes under the sanitizers). The sanitizer run in .ci/run leaves out blender, slurm
-# and heavy: see README's "Tests and CI" for its budget.
+# and heavy: see "Tests and CI" in docs/internals.md for its budget.
 
 # Unit tests of the kernels, recipe and expr layers (no OpenVDB: fast to compile).
 add_executable(core_tests
@@ -138,11 +138,15 @@ gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 add_test(NAME cli_parts_merge COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_parts_merge.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR}/recipes)
 set_tests_properties(cli_parts_merge PROPERTIES TIMEOUT 300)
+# vdbake compare answers as diff does: 0 same, 1 differ, 2 trouble (missing, damaged, bad usage).
+add_test(NAME cli_compare COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_compare.sh $<TARGET_FILE:vdbake>
+  ${CMAKE_SOURCE_DIR}/recipes)
+set_tests_properties(cli_compare PROPERTIES TIMEOUT 120 LABELS cli)
 # farm resolves every setting once: --target-error probed once and passed to each part as
 # --sampling (no part probes; merged = a single --target-error bake), --max-memory in every task.
 add_test(NAME cli_farm_settings COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_farm_settings.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR}/recipes)
-set_tests_properties(cli_farm_settings PROPERTIES TIMEOUT 300 LABELS cli)
+set_tests_properties(cli_farm_settings PROPERTIES TIMEOUT 300 LABELS cli SKIP_RETURN_CODE 77)
 
 # vdbake farm on a real single-node Slurm started by the test (root; skips where Slurm is missing).
 add_test(NAME slurm_farm COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm_farm.sh $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR}/recipes)

@@ -7,6 +7,7 @@
 #   tests/cli_farm_settings.sh VDBAKE RECIPES_DIR
 set -euo pipefail
 source "$(dirname "$0")/cli_checks.sh" "$@"  # $vdbake, $recipes, scratch $t, fail, refuse
+source "$(dirname "$0")/service_skip.sh"      # skip_check, finish
 
 small=(--set domain.resolution=32)
 target=1e-2
@@ -97,8 +98,11 @@ if command -v vdb_print >/dev/null 2>&1; then
   vdb_print -l -m "$t/comp/marble.vdb" >"$t/print3" 2>&1 || fail "vdb_print of the merged frame"
   grep -q "file_compression: active values" "$t/print3" || fail "the merged frame is not written without Blosc: $(grep compression "$t/print3")"
   grep -q "blosc" "$t/print3" && fail "the merged frame has a Blosc grid: $(grep compression "$t/print3")"
+  echo "ok   farm --compression none: on every task, the merged frame written without Blosc"
+else
+  echo "ok   farm --compression none: on every task"
+  skip_check cli_farm_settings "the merged frame's compression: vdb_print is not installed (scripts/deps test installs libopenvdb-tools)"
 fi
-echo "ok   farm --compression none: on every task, the merged frame written without Blosc"
 
 # --- --max-memory reaches the task: a limit below the part's estimate refuses it there ---
 "$vdbake" farm "$recipes/marble.toml" --plan json --parts 2 -o "$t/tight" "${small[@]}" --max-memory 1K >"$t/plan3.json" \
@@ -138,4 +142,4 @@ err="$("$vdbake" bake "$m" -o "$t/x" --compression zip 2>&1 >/dev/null)" || stat
 [[ $status -eq 2 && "$err" == *"--compression: zip not in {auto,blosc,none}"* ]] \
   || fail "bake --compression zip: exit $status, '$err'"
 [[ -e "$t/x" ]] && fail "a refused command wrote $t/x"
-exit $failed
+finish cli_farm_settings $failed

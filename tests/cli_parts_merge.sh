@@ -23,8 +23,14 @@ case_() {
     "$vdbake" compare "$single" "$d/parts/$file" >>"$d.log" || { fail "$name: $file"; tail -n 1 "$d.log"; return; }
   done
   # The merged frames carry the single bake's key: baking into the parts' directory does nothing.
-  if "$vdbake" bake "$recipe" -o "$d/parts" "$@" 2>&1 | grep -vq "is up to date"; then
-    fail "$name: bake does not find the merged frames up to date"; "$vdbake" bake "$recipe" -o "$d/parts" "$@"; return
+  # It must succeed and say "is up to date" for every frame and nothing else (a bake that fails,
+  # or prints nothing, is no pass).
+  local again frames up_to_date status=0
+  again="$("$vdbake" bake "$recipe" -o "$d/parts" "$@" 2>&1)" || status=$?
+  frames=$(find "$d/single" -name '*.vdb' | wc -l)
+  up_to_date=$(grep -c "is up to date" <<<"$again" || true)
+  if [[ $status -ne 0 || $up_to_date -ne $frames ]] || grep -vq "is up to date" <<<"$again"; then
+    fail "$name: bake does not find the $frames merged frames up to date (exit $status): $again"; return
   fi
   echo "ok   $name ($n parts)"
 }
