@@ -3,7 +3,7 @@
 #include <charconv>
 #include <string>
 
-#include "field/expr_node.h"
+#include "field/expr_error.h"
 
 namespace vdbake::field {
 namespace {

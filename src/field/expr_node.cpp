@@ -14,8 +14,6 @@
 
 namespace vdbake::field {
 
-ExprError::ExprError(size_t off, const std::string& msg) : std::runtime_error(msg), offset(off) {}
-
 namespace {
 
 // ---- Kernels: one loop per op over N lanes. `out` never aliases an input (the register

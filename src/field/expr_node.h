@@ -18,29 +18,14 @@
 // broadcasting the number. The whole expression must be a number.
 #pragma once
 
-#include <functional>
-#include <optional>
-#include <stdexcept>
-#include <string>
+#include <cstddef>
 #include <string_view>
-#include <vector>
 
+#include "field/expr_error.h"
+#include "field/expr_lookup.h"
 #include "field/node.h"
 
 namespace vdbake::field {
-
-/// Error in an expression: byte offset into the source string and a one-line message.
-struct ExprError : std::runtime_error {
-  size_t offset;
-  ExprError(size_t off, const std::string& msg);
-};
-
-/// Resolves a field name to its program index (nullopt if no such field). `names` lists all field
-/// names, for did-you-mean. An empty `find` means there are no fields.
-struct FieldLookup {
-  std::function<std::optional<int>(std::string_view)> find;
-  std::vector<std::string> names;
-};
 
 /// Compiles `source`; throws ExprError. The node's dependencies() are the field indices it reads.
 /// Built-in names (x y z r t p pi tau e) take precedence over fields of the same name.

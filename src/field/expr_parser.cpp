@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "field/expr_error.h"
 #include "field/expr_lexer.h"
 #include "util/limits.h"
 #include "util/suggest.h"

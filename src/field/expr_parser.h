@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "field/expr_node.h"
+#include "field/expr_lookup.h"
 
 namespace vdbake::field {
 
