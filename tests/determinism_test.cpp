@@ -1,4 +1,4 @@
-// The determinism guarantee of README ("Determinism"), end to end through the baker: the same
+// The determinism guarantee of docs/accuracy.md ("Determinism"), end to end through the baker: the same
 // recipe gives bit-identical voxels at any thread count on every SIMD target; across SIMD
 // targets the float kernels agree within kSimdTolerance; the double kernels are scalar, so a
 // double-precision bake is bit-identical on every target.
@@ -19,7 +19,7 @@ namespace {
 /// Largest |difference| of a voxel between two SIMD targets in this recipe: the kernels differ by
 /// at most 2e-6 per basis sample across targets (noise_test, noise4_test: lane-count dependent
 /// rounding; Worley is bit-identical), summed over octaves with their weights (< 2) and scaled by
-/// the frequencies of the curl derivative (~8 here). Stated in README.
+/// the frequencies of the curl derivative (~8 here). Stated in docs/accuracy.md.
 constexpr double kSimdTolerance = 1e-4;
 
 const char* kRecipe = R"toml(

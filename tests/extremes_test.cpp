@@ -2,7 +2,7 @@
 // -0.0, octave counts up to the limit, lacunarity, gain, H and offsets at their edges, large
 // warps, long times, tiny voxels and a single-voxel domain. Each case asserts the documented
 // behaviour: finite, inside the documented bound, not degenerate (not constant, not blocky), or
-// refused. Cases covered elsewhere are not repeated (README "Extreme values" lists where):
+// refused. Cases covered elsewhere are not repeated (docs/accuracy.md, "Extreme values", lists where):
 // kernel-level far coordinates and NaN inputs (noise_test, noise4_test, worley_test), NaN/Inf in
 // recipes (recipe_test), NaN/Inf made by expr (bake_test), every Worley jitter against brute
 // force (worley_test), recipe refusals with file:line:col (cli_bad_input.sh).
@@ -286,7 +286,7 @@ TEST_F(Extremes, OctaveCountsUpToTheLimit) {
   s.octaves = 64;
   const auto b = run(FractalKind::kFbm, s, cloud(4));
   for (size_t i = 0; i < kBlockSize; ++i) ASSERT_NEAR(a[i], b[i], std::ldexp(noise::kPerlinBound, -38));
-  EXPECT_EQ(field::kMaxOctaves, 64.0);  // the limit documented in README; 65 is refused (recipe_test)
+  EXPECT_EQ(field::kMaxOctaves, 64.0);  // the limit documented in docs/accuracy.md; 65 is refused (recipe_test)
 }
 
 TEST_F(Extremes, LacunarityGainHAndOffsetsAtTheirEdges) {

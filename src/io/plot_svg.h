@@ -1,6 +1,6 @@
 // A log-log scatter plot written as SVG text: axis titles, decade ticks (1e-4, 0.01, 1, 100,
 // 1e4), one coloured, numbered marker per point, a legend naming each point, and the Pareto
-// front (the points no other point beats on both axes) drawn through them. Browsers and README
+// front (the points no other point beats on both axes) drawn through them. Browsers and the docs
 // show the SVG; rsvg-convert makes a PNG of it.
 #pragma once
 

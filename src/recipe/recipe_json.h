@@ -12,7 +12,7 @@ namespace vdbake {
 /// The document for a validated recipe (its `text` is re-read for locations). Every editable
 /// value is {"key", "type", "value", "location"}: `key` is what `--set` and `vdbake set` take,
 /// `location` "line:col" of the value in the text, or null when the recipe leaves it at its
-/// default. README "Machine-readable output" documents the shape.
+/// default. docs/cli.md, "Machine-readable output", documents the shape.
 std::string recipeJson(const Recipe& recipe);
 
 /// `animation` as JSON: {"first", "last", "fps", "loop"}, or null for a still recipe (shared by

@@ -1,6 +1,6 @@
 // One writer for every JSON vdbake prints for programs: `list --json`, `info --json`,
 // `recipe --json`, `bake --progress json` (one object a line), `farm --plan json`.
-// Conventions (README, "Machine-readable output"): UTF-8, keys in the order written, numbers
+// Conventions (docs/cli.md, "Machine-readable output"): UTF-8, keys in the order written, numbers
 // that round-trip (%.17g; non-finite numbers become null), no trailing commas.
 #pragma once
 

@@ -1,6 +1,6 @@
 // Limits on what a recipe may ask of the front end, so hostile or broken input ends in one
 // located error instead of a stack overflow, an endless read or gigabytes of allocation.
-// README.md ("Limits") lists them for users; change both together.
+// docs/accuracy.md ("Hostile input") lists them for users; change both together.
 //
 // The stack figures assume the 8 MiB main-thread stack of Linux and AddressSanitizer's larger
 // frames: the recursive-descent parsers (toml++, expr) are the only passes whose recursion
