@@ -40,7 +40,9 @@ head -c 200 "$a" >"$t/truncated.vdb"
 trouble "a truncated file" "damaged .vdb" "$a" "$t/truncated.vdb"
 printf 'not a volume\n' >"$t/text.vdb"
 trouble "a file that is not a .vdb" "text.vdb" "$t/text.vdb" "$a"
-trouble "a directory" "$t/a" "$t/a" "$a"
+trouble "a directory" "$t/a: it is a directory, not a .vdb file" "$t/a" "$a"
+mkfifo "$t/fifo.vdb"
+trouble "a FIFO (its open would block)" "it is a FIFO" "$t/fifo.vdb" "$a"
 
 # A bad command line: CLI11's refusal (its line and a --help hint), exit 2.
 for args in "" "$a" "$a $b $c" "--frobnicate $a $b"; do

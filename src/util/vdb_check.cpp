@@ -3,6 +3,8 @@
 #include <cstring>
 #include <fstream>
 
+#include "util/input_file.h"
+
 namespace vdbake {
 namespace {
 
@@ -16,11 +18,18 @@ constexpr uint32_t kMaxEntries = 1u << 20;   // metadata entries or grids: far b
 /// Reads the file's framing with every length checked against the bytes that remain.
 class Reader {
  public:
-  Reader(const std::string& path) : mPath(path), mIn(path, std::ios::binary) {
+  Reader(const std::string& path) : mPath(path), mIn(openRegular(path)) {
     if (!mIn) throw VdbFileError(path + ": cannot open");
     mIn.seekg(0, std::ios::end);
     mSize = static_cast<uint64_t>(mIn.tellg());
     mIn.seekg(0);
+  }
+
+  /// A directory would read as a damaged file and a FIFO would block the open: name the kind.
+  static std::ifstream openRegular(const std::string& path) {
+    const std::string kind = nonRegularFileKind(path);
+    if (!kind.empty()) throw VdbFileError(path + ": it is " + kind + ", not a .vdb file");
+    return std::ifstream(path, std::ios::binary);
   }
 
   [[noreturn]] void fail(const std::string& why) const {
