@@ -255,6 +255,7 @@ vdbake_room(io
   src/io/vdb_file.cpp
   src/io/parallel_leaf_writer.cpp
   src/io/fast_leaf_buffers.cpp
+  src/io/compression_kind.cpp
   src/io/vdb_compression.cpp
   src/io/slice.cpp
   src/io/exr_writer.cpp
@@ -269,20 +270,34 @@ vdbake_room(io
 target_link_libraries(vdbake_io PUBLIC ${VDBAKE_OPENVDB} OpenEXR::OpenEXR OpenEXR::Iex PNG::PNG)
 target_compile_definitions(vdbake_io PRIVATE VDBAKE_VERSION_STRING="${PROJECT_VERSION}")
 
+# The jobs a command asks for: the bake request declared once, the bake pipeline and frame loop,
+# farm parts, plan, spec and Slurm job sets, target errors and memory refusal.
+vdbake_room(job
+  src/job/bake_request.cpp
+  src/job/farm_spec.cpp
+  src/job/bake_accuracy.cpp
+  src/job/bake_parts.cpp
+  src/job/frames.cpp
+  src/job/memory_limit.cpp
+  src/job/farm_plan.cpp
+  src/job/farm_job.cpp
+  src/job/slurm_scripts.cpp
+  src/job/job_files.cpp
+  src/job/bake_events.cpp
+  src/job/bake_job.cpp
+)
+target_compile_definitions(vdbake_job PRIVATE VDBAKE_VERSION="${PROJECT_VERSION}")
+
 # The subcommands (CLI11): only map arguments to the rooms below. main.cpp is the executable's.
 vdbake_room(cli
   src/cli/cmd_bake.cpp
-  src/cli/bake_accuracy.cpp
   src/cli/cmd_list.cpp
   src/cli/cmd_info.cpp
   src/cli/cmd_slice.cpp
   src/cli/cmd_tradeoff.cpp
   src/cli/vdb_input.cpp
   src/cli/cmd_levelset.cpp
-  src/cli/bake_parts.cpp
-  src/cli/frames.cpp
-  src/cli/memory_limit.cpp
-  src/cli/farm_plan.cpp
+  src/cli/bake_request_options.cpp
   src/cli/cmd_farm.cpp
   src/cli/cmd_merge.cpp
   src/cli/compression_option.cpp
@@ -290,7 +305,6 @@ vdbake_room(cli
   src/cli/cmd_recipe.cpp
   src/cli/cmd_set.cpp
   src/cli/recipe_input.cpp
-  src/cli/bake_events.cpp
   src/cli/json_bake_events.cpp
   src/cli/text_bake_events.cpp
   src/cli/standby.cpp
@@ -306,7 +320,7 @@ target_compile_definitions(vdbake_cli_light PUBLIC VDBAKE_VERSION="${PROJECT_VER
 # executable, which exports its symbols: one copy of each room in the process.
 set(VDBAKE_MODULE_FILE vdbake_openvdb.so)
 add_library(vdbake_openvdb MODULE $<TARGET_OBJECTS:vdbake_scene> $<TARGET_OBJECTS:vdbake_bake>
-  $<TARGET_OBJECTS:vdbake_io> $<TARGET_OBJECTS:vdbake_cli>)
+  $<TARGET_OBJECTS:vdbake_io> $<TARGET_OBJECTS:vdbake_job> $<TARGET_OBJECTS:vdbake_cli>)
 target_link_libraries(vdbake_openvdb PRIVATE ${VDBAKE_OPENVDB} OpenEXR::OpenEXR OpenEXR::Iex PNG::PNG)
 # Its own functions bind inside it: fewer symbol lookups when it loads.
 target_link_options(vdbake_openvdb PRIVATE LINKER:-Bsymbolic-functions)
@@ -319,7 +333,7 @@ target_compile_definitions(vdbake_cli_light PRIVATE VDBAKE_OPENVDB_MODULE="${VDB
 # OpenVDB, OpenEXR, PNG or TBB is linked (tests/cli_startup.sh checks that list, recipe and set
 # never load any of it).
 set(VDBAKE_LIGHT_LIBRARIES vdbake_util vdbake_noise vdbake_field vdbake_recipe vdbake_scene_light vdbake_io_light
-  vdbake_cli_light)
+  vdbake_job_light vdbake_cli_light)
 add_executable(vdbake src/cli/main.cpp)
 foreach(lib IN LISTS VDBAKE_LIGHT_LIBRARIES)
   target_sources(vdbake PRIVATE $<TARGET_OBJECTS:${lib}>)

@@ -45,6 +45,13 @@ target_link_libraries(bake_tests PRIVATE vdbake_io vdbake_scene GTest::gtest_mai
 target_compile_definitions(bake_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(bake_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# The bake request's one declaration: spec round trip, part and merge argv from the table.
+# Light (no OpenVDB): compiles in seconds.
+add_executable(job_tests job_test.cpp)
+target_compile_options(job_tests PRIVATE ${VDBAKE_WARNINGS})
+target_link_libraries(job_tests PRIVATE vdbake_job_light GTest::gtest_main)
+gtest_discover_tests(job_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
 # vdbake tradeoff: the measurement and plot, and the command end to end.
 add_executable(tradeoff_tests tradeoff_test.cpp)
 target_compile_options(tradeoff_tests PRIVATE ${VDBAKE_WARNINGS})
@@ -137,6 +144,11 @@ set_tests_properties(cli_parts_merge PROPERTIES TIMEOUT 300)
 add_test(NAME cli_farm_settings COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_farm_settings.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR}/recipes)
 set_tests_properties(cli_farm_settings PROPERTIES TIMEOUT 300 LABELS cli)
+# The Slurm files farm writes, with a stand-in scontrol (no cluster): the array limit read from
+# the cluster, --max-parallel over every array, #SBATCH --output paths quoted or refused.
+add_test(NAME cli_farm_scripts COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_farm_scripts.sh $<TARGET_FILE:vdbake>
+  ${CMAKE_SOURCE_DIR}/recipes)
+set_tests_properties(cli_farm_scripts PROPERTIES TIMEOUT 120 LABELS cli)
 
 # vdbake farm on a real single-node Slurm started by the test (root; skips where Slurm is missing).
 add_test(NAME slurm_farm COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm_farm.sh $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR}/recipes)

@@ -24,6 +24,21 @@ assert p["octaves"]["type"] == "float" and p["octaves"]["min"] == 0 and p["octav
 assert "soft_min" in p["octaves"] and "soft_max" in p["octaves"]
 assert p["basis"]["type"] == "choice" and "perlin" in p["basis"]["choices"]
 assert kinds["expr"]["params"][0]["required"] is True
+# The bake options, from their one declaration (src/job/bake_request.cpp): the add-on's quality
+# menu and bake flags. Exactly these keys, a type of the six, choices only on a choice.
+opts = {o["name"]: o for o in d["bake_options"]}
+for o in d["bake_options"]:
+    assert list(o) == ["name", "flag", "type", "default", "choices", "help"], o
+    assert o["type"] in ("bool", "int", "float", "string", "choice", "size"), o
+    assert o["flag"].startswith("--") and o["help"], o
+    assert (o["type"] == "choice") == bool(o["choices"]), o
+    assert o["default"] is None or o["type"] != "choice" or o["default"] in o["choices"], o
+assert opts["quality"] == {"name": "quality", "flag": "--quality", "type": "choice", "default": "preview",
+                           "choices": ["draft", "preview", "final", "reference"], "help": opts["quality"]["help"]}, opts["quality"]
+assert opts["half"]["type"] == "bool" and opts["half"]["default"] is False
+assert opts["max_memory"]["type"] == "size" and opts["max_memory"]["default"] is None
+assert opts["threads"]["type"] == "int" and opts["threads"]["default"] == 0
+assert opts["set"]["flag"] == "--set" and opts["out"]["default"] == "out"
 PY
 
 "$vdbake" recipe "$src/recipes/marble.toml" --json > "$work/recipe.json"

@@ -102,14 +102,24 @@ fog_recipe 1e3 1e-4 >fog_1e21.toml     # 1e7^3
 fog_recipe 3e5 1e-4 >fog_range.toml    # 3e9 voxels per axis: past the 32-bit index range
 fog_recipe 1 0.125 >small.toml         # 8^3 voxels: real bakes
 
-# ---- dry runs count, never allocate per leaf -----------------------------------------------------
+# ---- dry runs count, never allocate per leaf; and tell the truth about the memory refusal ---------
+
+# refused_dry_run_problem: a dry run of a bake too big for memory counts on stdout like any other,
+# then says in its last line (one error line on stderr) that bake refuses it, and exits 2 like it.
+refused_dry_run_problem() {
+  if [ "$STATUS" -ne 2 ]; then echo "exit $STATUS, expected 2 (bake refuses it): $ERR"
+  elif [ "$(printf '%s\n' "$ERR" | grep -c 'error:')" -ne 1 ]; then echo "expected one error line: $ERR"
+  elif ! printf '%s\n' "$ERR" | tail -n 1 | grep -Eq 'error: .*memory limit.*bake refuses it \(dry run: nothing baked\)$'; then
+    echo "the last line does not say bake refuses it: $ERR"
+  fi
+}
 
 run 30 bake ball_small.toml --dry-run
 small_count=$(printf '%s\n' "$OUT" | sed -n 's/.*the bounds leave exactly \([0-9]*\) of.*/\1/p')
 run 10 bake ball_1e15.toml --dry-run
 huge_count=$(printf '%s\n' "$OUT" | sed -n 's/.*the bounds leave exactly \([0-9]*\) of 1953125000000 leaves.*/\1/p')
-problem=""
-if [ "$STATUS" -ne 0 ]; then problem="exit $STATUS: $ERR"
+problem=$(refused_dry_run_problem)
+if [ -n "$problem" ]; then :
 elif [ -z "$small_count" ] || [ "$small_count" = 0 ] || [ "$huge_count" != "$small_count" ]; then
   problem="the 1e15-voxel ball should count exactly the 1024^3 ball's $small_count leaves: $OUT"
 elif awk -v t="$TOOK" 'BEGIN { exit !(t > 5) }'; then problem="took $TOOK s"; fi
@@ -117,12 +127,25 @@ report dry_run_sparse_1e15_voxels_counts_exactly "$problem"
 
 for size in 1e15 1e21; do
   run 10 bake fog_$size.toml --dry-run
-  problem=""
-  if [ "$STATUS" -ne 0 ]; then problem="exit $STATUS: $ERR"
+  problem=$(refused_dry_run_problem)
+  if [ -n "$problem" ]; then :
   elif ! printf '%s\n' "$OUT" | grep -q "(${size/e/e+}); the bounds leave at most"; then problem="no upper bound reported: $OUT"
   elif awk -v t="$TOOK" 'BEGIN { exit !(t > 5) }'; then problem="took $TOOK s"; fi
   report "dry_run_all_active_${size}_voxels_bounds_arithmetically" "$problem"
 done
+# A dry run that fits says nothing of memory and exits 0; under a small --max-memory, the same
+# recipe's dry run is refused like its bake (and with --parts, when its largest part is).
+run 30 bake ball_small.toml --dry-run --max-memory 1T
+problem=""
+if [ "$STATUS" -ne 0 ] || printf '%s\n' "$ERR" | grep -q 'error:'; then problem="exit $STATUS: $ERR"; fi
+report dry_run_that_fits_exits_0 "$problem"
+run 30 bake ball_small.toml --dry-run --max-memory 1M
+report dry_run_over_max_memory_refused "$(refused_dry_run_problem)"
+run 30 bake ball_small.toml --dry-run --parts 8 --max-memory 1M
+problem=$(refused_dry_run_problem)
+if [ -z "$problem" ] && ! printf '%s\n' "$OUT" | grep -q 'largest: part'; then problem="no parts dry run on stdout: $OUT"; fi
+report dry_run_parts_over_max_memory_refused "$problem"
+
 expect_error dry_run_past_the_index_range 2 'fog_range.toml:.*fit a VDB index' 10 bake fog_range.toml --dry-run
 mkdir -p huge_out
 expect_error huge_real_bake_refused_by_the_memory_check 2 'fog_1e15.toml:.*memory limit' 5 bake fog_1e15.toml -o huge_out

@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "field/param_json.h"
 #include "field/registry.h"
+#include "job/bake_request.h"
 #include "recipe/grid_types.h"
 #include "util/number_text.h"
 
@@ -75,8 +76,8 @@ void printGridTypes(bool markdown) {
   }
 }
 
-/// Every kind with its declarations and every grid type, for programs (the Blender add-on's
-/// property types).
+/// Every kind with its declarations, every grid type and every bake option, for programs (the
+/// Blender add-on's property types and bake menus).
 std::string listJson() {
   json::Writer w;
   w.beginObject().key("kinds").beginArray();
@@ -99,7 +100,9 @@ std::string listJson() {
     for (const auto& c : t.previewChannels) w.value(c);
     w.end().key("doc").value(t.doc).end();
   }
-  w.end().end();
+  w.end();
+  job::writeBakeOptionsJson(w);  // the add-on's bake menus and flags
+  w.end();
   return w.str();
 }
 
@@ -111,7 +114,15 @@ Command addListCommand(CLI::App& app) {
   auto asJson = std::make_shared<bool>(false);
   cmd->add_flag("--markdown", *markdown, "Print the list as Markdown (the README's reference)");
   cmd->add_flag("--json", *asJson, "Print the list as JSON (types, defaults, limits, slider ranges)")->excludes("--markdown");
-  return {cmd, [markdown, asJson]() {
+  auto bakeOptions = std::make_shared<bool>(false);
+  cmd->add_flag("--bake-options", *bakeOptions, "Print the bake options as a Markdown table (docs/cli.md's)")
+      ->excludes("--markdown")
+      ->excludes("--json");
+  return {cmd, [markdown, asJson, bakeOptions]() {
+    if (*bakeOptions) {
+      std::printf("%s", job::bakeOptionsMarkdown().c_str());
+      return kExitOk;
+    }
     if (*asJson) {
       std::printf("%s\n", listJson().c_str());
       return kExitOk;

@@ -11,6 +11,7 @@
 
 #include "bake/region.h"
 #include "bake/tradeoff.h"
+#include "cli/bake_request_options.h"
 #include "cli/commands.h"
 #include "io/atomic_file.h"
 #include "io/checked_streambuf.h"
@@ -22,11 +23,9 @@ namespace {
 
 struct TradeoffArgs {
   std::string recipe;
-  std::string outDir = "out";
-  std::vector<std::string> sets;
-  std::string region;
+  job::BakeRequest request;  ///< -o, --threads, --set: the bake options tradeoff takes (job/bake_request.h)
+  std::string region;        ///< its own: the default is a centred box, not the domain
   int referenceSamples = 6;
-  int threads = 0;
   bool replot = false;
 };
 
@@ -42,8 +41,8 @@ void writePlot(AtomicFile& file, const std::string& recipeName, const std::strin
 
 /// --replot: the points of an earlier run's CSV (rows with a plot index, in that order).
 int replot(const TradeoffArgs& args) {
-  const Recipe recipe = loadRecipe(args.recipe, args.sets);
-  const std::string stem = args.outDir + "/" + recipe.name + "_tradeoff";
+  const Recipe recipe = loadRecipe(args.recipe, args.request.list("set"));
+  const std::string stem = args.request.text("out") + "/" + recipe.name + "_tradeoff";
   std::ifstream csv(stem + ".csv");
   if (!csv) throw UsageError("--replot: no " + stem + ".csv (run vdbake tradeoff without --replot first)");
   std::string line, grid;
@@ -99,11 +98,11 @@ std::string fmtPsnr(double p) {
 }
 
 int runTradeoff(const TradeoffArgs& args) {
-  const Recipe recipe = loadRecipe(args.recipe, args.sets);
+  const Recipe recipe = loadRecipe(args.recipe, args.request.list("set"));
   TradeoffOptions options;
   options.region = regionOf(recipe, args.region);
   options.referenceSamples = args.referenceSamples;
-  options.threads = args.threads;
+  options.threads = args.request.integer("threads");
   const std::vector<TradeoffSetting> settings = defaultTradeoffSettings();
   std::printf("tradeoff of %s: %zu settings and a supersample-%d double-kernel reference\n", recipe.name.c_str(), settings.size(),
               args.referenceSamples);
@@ -150,8 +149,8 @@ int runTradeoff(const TradeoffArgs& args) {
     std::printf("double against float kernels (%s sampling, %s): rmse %.3e, max |difference| %.3e\n", g.setting.c_str(),
                 g.grid.c_str(), g.rmse, g.maxAbs);
 
-  makeDirectories(args.outDir);
-  const std::string stem = args.outDir + "/" + recipe.name + "_tradeoff";
+  makeDirectories(args.request.text("out"));
+  const std::string stem = args.request.text("out") + "/" + recipe.name + "_tradeoff";
   {
     // The CSV and the plot are replaced together (one checked write layer, one set).
     OutputSet set;
@@ -186,15 +185,13 @@ Command addTradeoffCommand(CLI::App& app) {
   auto args = std::make_shared<TradeoffArgs>();
   auto* cmd = app.add_subcommand("tradeoff", "Measure time per voxel against error for each quality setting");
   cmd->add_option("recipe", args->recipe, "Recipe file (TOML)")->required();
-  cmd->add_option("-o,--out", args->outDir, "Output directory")->capture_default_str();
-  cmd->add_option("--set", args->sets, "Override a recipe value: --set fields.turb.octaves=4 (repeatable)");
+  addBakeRequestOptions(*cmd, args->request, job::kTradeoff);
   cmd->add_option("--region", args->region,
                   "Measure only the world box x0,y0,z0,x1,y1,z1 (default: the domain, or a centred 64^3 box of a "
                   "domain over 96^3)");
   cmd->add_option("--reference-samples", args->referenceSamples, "Supersample K of the reference (also bakes K-2)")
       ->capture_default_str()
       ->check(CLI::Range(1, 8));
-  cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 4096));
   cmd->add_flag("--replot", args->replot, "Redraw OUTDIR/NAME_tradeoff.svg from the CSV of an earlier run; measures nothing");
   return {cmd, [args]() { return args->replot ? replot(*args) : runTradeoff(*args); }};
 }

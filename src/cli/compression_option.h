@@ -1,17 +1,16 @@
-// `--compression auto|blosc|none`, the same option on bake, merge and farm (io/vdb_compression.h).
+// `vdbake merge --compression`: the bake option of the same name, declared in job/bake_request.cpp
+// (bake and farm take it from that table directly), so a merge writes what a bake would.
 #pragma once
 
 #include <string>
 
 #include <CLI/CLI.hpp>
 
-#include "io/vdb_compression.h"
+#include "io/compression_kind.h"
 
 namespace vdbake::cli {
 
 /// Adds the option to `cmd`, storing its name in `value` (empty when not given: auto).
 void addCompressionOption(CLI::App& cmd, std::string& value);
-/// The compression an option value names; empty is auto.
-VdbCompression compressionOf(const std::string& value);
 
 }  // namespace vdbake::cli

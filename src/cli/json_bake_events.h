@@ -5,9 +5,12 @@
 #include <cstdio>
 #include <mutex>
 
-#include "cli/bake_events.h"
+#include "job/bake_events.h"
 
 namespace vdbake::cli {
+
+using job::BakeEvents;
+using job::BakeStart;
 
 class JsonBakeEvents final : public BakeEvents {
  public:

@@ -15,6 +15,7 @@
 #include "cli/openvdb_module.h"
 #include "cli/standby.h"
 #include "io/temp_registry.h"
+#include "job/request_error.h"
 #include "noise/noise.h"
 #include "recipe/recipe.h"
 #include "scene/scene_kinds.h"
@@ -116,6 +117,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "error: %s\n", e.what());
       return kExitBadInput;
     } catch (const UsageError& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return kExitBadInput;
+    } catch (const vdbake::job::RequestError& e) {
       std::fprintf(stderr, "error: %s\n", e.what());
       return kExitBadInput;
     } catch (const std::bad_alloc&) {

@@ -6,9 +6,12 @@
 #include <memory>
 #include <string>
 
-#include "cli/bake_events.h"
+#include "job/bake_events.h"
 
 namespace vdbake::cli {
+
+using job::BakeEvents;
+using job::BakeStart;
 
 class TextBakeEvents final : public BakeEvents {
  public:

@@ -60,24 +60,6 @@ void sample(const openvdb::GridBase& grid, SampleBytes& bytes) {
 
 }  // namespace
 
-const char* compressionName(VdbCompression c) {
-  switch (c) {
-    case VdbCompression::kAuto: return "auto";
-    case VdbCompression::kBlosc: return "blosc";
-    case VdbCompression::kNone: return "none";
-  }
-  return "auto";
-}
-
-bool parseCompression(const std::string& text, VdbCompression& out) {
-  for (VdbCompression c : {VdbCompression::kAuto, VdbCompression::kBlosc, VdbCompression::kNone})
-    if (text == compressionName(c)) {
-      out = c;
-      return true;
-    }
-  return false;
-}
-
 uint32_t archiveCompression(const openvdb::GridPtrVec& grids, VdbCompression c) {
   namespace io = openvdb::io;
   const uint32_t mask = io::COMPRESS_ACTIVE_MASK;

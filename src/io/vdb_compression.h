@@ -13,14 +13,9 @@
 
 #include <openvdb/openvdb.h>
 
+#include "io/compression_kind.h"
+
 namespace vdbake {
-
-enum class VdbCompression { kAuto, kBlosc, kNone };
-
-/// "auto", "blosc", "none".
-const char* compressionName(VdbCompression c);
-/// The inverse of compressionName; false for any other text.
-bool parseCompression(const std::string& text, VdbCompression& out);
 
 /// Under `auto`, Blosc is kept when a sample of the leaves shrinks to at most this share.
 constexpr double kBloscMaxShare = 0.9;

@@ -1,6 +1,6 @@
-#include "cli/bake_events.h"
+#include "job/bake_events.h"
 
-namespace vdbake::cli {
+namespace vdbake::job {
 
 void BakeEventList::start(const BakeStart& start) {
   for (BakeEvents* c : mConsumers) c->start(start);
@@ -32,4 +32,4 @@ ProgressSink* BakeEventList::progressSink() const {
   return nullptr;
 }
 
-}  // namespace vdbake::cli
+}  // namespace vdbake::job

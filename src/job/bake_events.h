@@ -13,7 +13,7 @@
 #include "io/bake_output.h"
 #include "recipe/recipe.h"
 
-namespace vdbake::cli {
+namespace vdbake::job {
 
 /// What a bake is about to do, once its settings are resolved and before the first frame.
 struct BakeStart {
@@ -58,4 +58,4 @@ class BakeEventList {
   std::vector<BakeEvents*> mConsumers;
 };
 
-}  // namespace vdbake::cli
+}  // namespace vdbake::job

@@ -1,12 +1,12 @@
-#include "cli/bake_accuracy.h"
+#include "job/bake_accuracy.h"
 
 #include <cstdio>
 #include <stdexcept>
 
-#include "cli/commands.h"
+#include "job/request_error.h"
 #include "io/probe_cache.h"
 
-namespace vdbake::cli {
+namespace vdbake::job {
 
 std::string BakeAccuracy::expectedError() const { return expectedErrorText(resolution ? &*resolution : nullptr); }
 
@@ -24,10 +24,10 @@ BakeAccuracy resolveBakeAccuracy(const Recipe& recipe, const std::vector<int64_t
     try {
       targets = parseErrorTargets(asked.targetError);
     } catch (const std::invalid_argument& e) {
-      throw UsageError(source + ": " + e.what());
+      throw RequestError(source + ": " + e.what());
     }
     if (!recipe.samplingLocation.empty())
-      throw UsageError(source + " and " + recipe.samplingLocation +
+      throw RequestError(source + " and " + recipe.samplingLocation +
                        " both choose the sampling; drop one (--target-error picks supersampling and band limit itself)");
   } else if (recipe.targetError > 0) {
     source = recipe.targetErrorLocation + ": [quality] target_error";
@@ -36,9 +36,9 @@ BakeAccuracy resolveBakeAccuracy(const Recipe& recipe, const std::vector<int64_t
     return out;
   }
   if (!asked.quality.empty())
-    throw UsageError(source + " and --quality " + asked.quality + " both choose the sampling; use one");
+    throw RequestError(source + " and --quality " + asked.quality + " both choose the sampling; use one");
   if (!asked.precision.empty())
-    throw UsageError(source + " and --precision " + asked.precision + " both choose the sampling; use one");
+    throw RequestError(source + " and --precision " + asked.precision + " both choose the sampling; use one");
   ResolveOptions options;
   options.threads = request.threads;
   options.cacheDir = request.outDir;
@@ -50,4 +50,4 @@ BakeAccuracy resolveBakeAccuracy(const Recipe& recipe, const std::vector<int64_t
   return out;
 }
 
-}  // namespace vdbake::cli
+}  // namespace vdbake::job

@@ -7,10 +7,10 @@
 
 #include "recipe/recipe.h"
 
-namespace vdbake::cli {
+namespace vdbake::job {
 
 /// The frames to bake: the recipe's, or the --frames subset of them ("12" or "10-20"); {0} for
-/// an unanimated recipe. UsageError for a bad or out-of-range argument.
+/// an unanimated recipe. RequestError for a bad or out-of-range argument.
 std::vector<int64_t> framesToBake(const Recipe& recipe, const std::string& arg);
 
-}  // namespace vdbake::cli
+}  // namespace vdbake::job

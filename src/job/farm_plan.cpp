@@ -1,4 +1,4 @@
-#include "cli/farm_plan.h"
+#include "job/farm_plan.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,14 +6,14 @@
 #include <sstream>
 
 #include "bake/memory_estimate.h"
-#include "cli/bake_accuracy.h"
-#include "cli/bake_parts.h"
-#include "cli/commands.h"
-#include "cli/frames.h"
+#include "job/bake_accuracy.h"
+#include "job/bake_parts.h"
+#include "job/request_error.h"
+#include "job/frames.h"
 #include "io/bake_output.h"
 #include "util/json.h"
 
-namespace vdbake::cli {
+namespace vdbake::job {
 namespace {
 
 /// A task's memory: the worst-case estimate plus what the process needs besides its grids
@@ -30,87 +30,36 @@ std::vector<std::string> frameArgs(const FarmPlan& plan, int64_t frame) {
 
 }  // namespace
 
-std::vector<std::string> FarmSpec::bakeOptions() const {
-  std::vector<std::string> a;
-  for (const auto& s : sets) {
-    a.push_back("--set");
-    a.push_back(s);
-  }
-  if (half) a.push_back("--half");
-  if (!compression.empty()) a.insert(a.end(), {"--compression", compression});
-  if (!quality.empty()) a.insert(a.end(), {"--quality", quality});
-  if (!precision.empty()) a.insert(a.end(), {"--precision", precision});
-  if (!sampling.empty()) a.insert(a.end(), {"--sampling", sampling});
-  if (!maxMemory.empty()) a.insert(a.end(), {"--max-memory", maxMemory});
-  if (noCull) a.push_back("--no-cull");
-  return a;
-}
-
-std::string FarmSpec::serialise() const {
-  std::ostringstream o;
-  o << "vdbake=" << vdbake << "\nrecipe=" << recipe << "\nout=" << outDir << "\nparts=" << parts << "\nframes=" << frames
-    << "\npartition=" << partition << "\nmax_parallel=" << maxParallel << "\ncpus_per_task=" << cpusPerTask
-    << "\nhalf=" << half << "\ncompression=" << compression << "\nquality=" << quality << "\nprecision=" << precision
-    << "\nsampling=" << sampling << "\ntarget_error=" << targetError << "\nmax_memory=" << maxMemory << "\nno_cull=" << noCull << "\n";
-  for (const auto& s : sets) o << "set=" << s << "\n";
-  return o.str();
-}
-
-FarmSpec FarmSpec::parse(const std::string& text) {
-  FarmSpec s;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    const size_t eq = line.find('=');
-    if (eq == std::string::npos) continue;
-    const std::string k = line.substr(0, eq), v = line.substr(eq + 1);
-    if (k == "vdbake") s.vdbake = v;
-    else if (k == "recipe") s.recipe = v;
-    else if (k == "out") s.outDir = v;
-    else if (k == "parts") s.parts = std::stoi(v);
-    else if (k == "frames") s.frames = v;
-    else if (k == "partition") s.partition = v;
-    else if (k == "max_parallel") s.maxParallel = std::stoi(v);
-    else if (k == "cpus_per_task") s.cpusPerTask = std::stoi(v);
-    else if (k == "half") s.half = v == "1";
-    else if (k == "compression") s.compression = v;
-    else if (k == "quality") s.quality = v;
-    else if (k == "precision") s.precision = v;
-    else if (k == "sampling") s.sampling = v;
-    else if (k == "target_error") s.targetError = v;
-    else if (k == "max_memory") s.maxMemory = v;
-    else if (k == "no_cull") s.noCull = v == "1";
-    else if (k == "set") s.sets.push_back(v);
-  }
-  s.jobDir = (std::filesystem::path(s.outDir) / "farm").string();
-  return s;
-}
+const char* taskKindName(TaskKind kind) { return kind == TaskKind::kPart ? "part" : "merge"; }
 
 FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
   FarmPlan plan;
   plan.partition = *partitionFor(recipe, spec.parts, false);
-  plan.frames = framesToBake(recipe, spec.frames);
+  plan.frames = framesToBake(recipe, spec.request.text("frames"));
   plan.animated = recipe.animation.enabled;
   // The settings every part bakes with, as its bake resolves them from the options it is given
   // (so a task's key here is the key its output will carry).
-  const BakeSettings settings = requestedSettings(recipe, spec.half || recipe.half, {spec.quality, spec.precision, spec.sampling, ""});
+  const BakeRequest& r = spec.request;
+  const BakeSettings settings =
+      requestedSettings(recipe, r.flag("half") || recipe.half, {r.text("quality"), r.text("precision"), r.text("sampling"), ""});
   const std::string wholeKey = settings.wholeKey(recipe);
-  const std::vector<std::string> options = spec.bakeOptions();
+  const std::vector<std::string> options = spec.partOptions();
   // A merge holds the output and one part. The worst case (every voxel active) is what makes a
   // sparse frame too big for one node, so the merge asks for the bounds pass's bound instead:
   // the frame's leaves that can hold an active voxel, twice (output, and a part within it).
   const Quality& quality = settings.quality;
   const auto bytesPerLeaf = static_cast<uint64_t>(bakeBytesPerLeaf(recipe));
   for (int64_t frame : plan.frames) {
-    const LeafPlan bound = planLeaves(recipe, bakeTimeOf(recipe, frame, quality), !spec.noCull, VoxelRange::whole(recipe.domain));
+    const LeafPlan bound = planLeaves(recipe, bakeTimeOf(recipe, frame, quality), !r.flag("no_cull"), VoxelRange::whole(recipe.domain));
     FarmTask merge;
-    merge.kind = "merge";
+    merge.kind = TaskKind::kMerge;
     merge.frame = frame;
     merge.id = "merge_" + std::to_string(frame);
     merge.key = wholeKey;
     for (int i = 1; i <= plan.partition.count; ++i) {
       const PartChoice part = choosePart(plan.partition, i);
       FarmTask t;
-      t.kind = "part";
+      t.kind = TaskKind::kPart;
       t.frame = frame;
       t.part = i;
       t.id = "part_" + std::to_string(frame) + "_" + std::to_string(i);
@@ -130,7 +79,8 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
       plan.tasks.push_back(std::move(t));
     }
     merge.command = {spec.vdbake, "merge"};
-    if (!spec.compression.empty()) merge.command.insert(merge.command.end(), {"--compression", spec.compression});
+    const std::vector<std::string> mergeOptions = spec.mergeOptions();
+    merge.command.insert(merge.command.end(), mergeOptions.begin(), mergeOptions.end());
     const OutputPaths out = outputPaths(recipe, spec.outDir, frame);
     merge.command.insert(merge.command.end(), {"-o", out.vdb});
     merge.command.insert(merge.command.end(), merge.inputs.begin(), merge.inputs.end());
@@ -145,7 +95,7 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
 }
 
 bool taskDone(const Recipe& recipe, const FarmTask& task, const FarmSpec& spec, const FarmPlan& plan) {
-  if (task.kind == "merge") return outputsUpToDate(outputPaths(recipe, spec.outDir, task.frame), task.key);
+  if (task.kind == TaskKind::kMerge) return outputsUpToDate(outputPaths(recipe, spec.outDir, task.frame), task.key);
   OutputPaths p = outputPaths(recipe, spec.outDir, task.frame, partSuffix(task.part, plan.partition.count));
   p.previews.clear();
   return outputsUpToDate(p, task.key);
@@ -164,17 +114,17 @@ std::string farmPlanJson(const FarmPlan& plan, const FarmSpec& spec) {
   for (int64_t f : plan.frames) w.value(f);
   w.end();
   // A target error is resolved once, here: its choice is in every part's command (--sampling).
-  if (spec.targetError.empty()) w.key("target_error").null();
-  else w.key("target_error").value(spec.targetError);
-  if (spec.sampling.empty()) w.key("sampling").null();
-  else w.key("sampling").value(spec.sampling);
+  for (const char* name : {"target_error", "sampling"}) {
+    if (spec.request.text(name).empty()) w.key(name).null();
+    else w.key(name).value(spec.request.text(name));
+  }
   w.key("tasks").beginArray();
   for (const FarmTask& t : plan.tasks) {
     w.beginObject();
     w.key("id").value(t.id);
-    w.key("kind").value(t.kind);
+    w.key("kind").value(taskKindName(t.kind));
     w.key("frame").value(t.frame);
-    if (t.kind == "part") w.key("part").value(t.part);
+    if (t.kind == TaskKind::kPart) w.key("part").value(t.part);
     const auto list = [&w](const char* name, const std::vector<std::string>& items) {
       w.key(name).beginArray();
       for (const auto& s : items) w.value(s);
@@ -204,4 +154,4 @@ std::string shellQuote(const std::string& s) {
   return q + "'";
 }
 
-}  // namespace vdbake::cli
+}  // namespace vdbake::job

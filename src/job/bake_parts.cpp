@@ -1,26 +1,26 @@
-#include "cli/bake_parts.h"
+#include "job/bake_parts.h"
 
 #include <cstdio>
 
 #include "bake/memory_estimate.h"
-#include "cli/commands.h"
+#include "job/request_error.h"
 #include "io/bake_output.h"
 #include "io/part_meta.h"
 
-namespace vdbake::cli {
+namespace vdbake::job {
 
 std::optional<Partition> partitionFor(const Recipe& recipe, int count, bool hasRegion) {
   if (count == 0) return std::nullopt;
-  if (hasRegion) throw UsageError("--parts cannot be combined with --region (a part is already a box of the domain)");
+  if (hasRegion) throw RequestError("--parts cannot be combined with --region (a part is already a box of the domain)");
   std::string why;
   std::optional<Partition> p = partitionDomain(recipe.domain, count, &why);
-  if (!p) throw UsageError("--parts " + std::to_string(count) + ": " + why);
+  if (!p) throw RequestError("--parts " + std::to_string(count) + ": " + why);
   return p;
 }
 
 PartChoice choosePart(const Partition& partition, int index) {
   if (index < 1 || index > partition.count)
-    throw UsageError("--part " + std::to_string(index) + ": parts are numbered 1 to " + std::to_string(partition.count));
+    throw RequestError("--part " + std::to_string(index) + ": parts are numbered 1 to " + std::to_string(partition.count));
   PartChoice c;
   c.partition = partition;
   c.index = index;
@@ -48,6 +48,17 @@ std::string describePartition(const Partition& p) {
          std::to_string(p.splits[2]) + ", aligned to " + std::to_string(p.alignment) + " voxels";
 }
 
+VoxelRange largestPart(const Recipe& recipe, const Partition& partition) {
+  size_t largest = 0;
+  uint64_t largestBytes = 0;
+  for (size_t i = 0; i < partition.parts.size(); ++i)
+    if (const uint64_t bytes = estimateBakeBytes(recipe, partition.parts[i]); bytes > largestBytes) {
+      largestBytes = bytes;
+      largest = i;
+    }
+  return partition.parts[largest];
+}
+
 void printPartsDryRun(const Recipe& recipe, const Partition& partition, const BakeTime& when, bool cull) {
   std::printf("dry run of %s in %s\n", recipe.name.c_str(), describePartition(partition).c_str());
   size_t largest = 0;
@@ -72,4 +83,4 @@ void printPartsDryRun(const Recipe& recipe, const Partition& partition, const Ba
               formatBytes(static_cast<double>(estimateBakeBytes(recipe))).c_str());
 }
 
-}  // namespace vdbake::cli
+}  // namespace vdbake::job

@@ -12,7 +12,7 @@
 #include "bake/target_error.h"
 #include "io/bake_output.h"
 
-namespace vdbake::cli {
+namespace vdbake::job {
 
 struct AccuracyRequest {
   std::string outDir;       ///< where the probe sidecar lives
@@ -29,10 +29,10 @@ struct BakeAccuracy {
 
 /// With a target error (settings->asked.targetError, else the recipe's [quality] target_error;
 /// none after --sampling, which is its resolution), refuses explicit sampling levers beside it
-/// (UsageError / RecipeError naming both), resolves the target for `frames`, prints the choice and
+/// (RequestError / RecipeError naming both), resolves the target for `frames`, prints the choice and
 /// sets settings->quality and settings->target (so the key names the target) to it. Without
 /// one, leaves `settings` alone.
 BakeAccuracy resolveBakeAccuracy(const Recipe& recipe, const std::vector<int64_t>& frames, const AccuracyRequest& request,
                                  BakeSettings* settings);
 
-}  // namespace vdbake::cli
+}  // namespace vdbake::job

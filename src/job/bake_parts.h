@@ -10,7 +10,7 @@
 #include "bake/partition.h"
 #include "recipe/recipe.h"
 
-namespace vdbake::cli {
+namespace vdbake::job {
 
 struct PartChoice {
   Partition partition;
@@ -19,11 +19,11 @@ struct PartChoice {
   std::string suffix;  ///< ".part03of04"
 };
 
-/// The partition for `--parts count` (null when count is 0). Throws UsageError for a count the
+/// The partition for `--parts count` (null when count is 0). Throws RequestError for a count the
 /// domain cannot take, or with --region.
 std::optional<Partition> partitionFor(const Recipe& recipe, int count, bool hasRegion);
 
-/// Part `index` of `partition` (UsageError unless 1 <= index <= N).
+/// Part `index` of `partition` (RequestError unless 1 <= index <= N).
 PartChoice choosePart(const Partition& partition, int index);
 
 /// The metadata a part's file carries beside the bake's own: N, I, its box, the single bake's key.
@@ -33,7 +33,10 @@ openvdb::MetaMap partMetadata(const PartChoice& part, const std::string& wholeKe
 /// leaves of it, then the largest part.
 void printPartsDryRun(const Recipe& recipe, const Partition& partition, const BakeTime& when, bool cull);
 
+/// The part of `partition` with the largest worst-case memory estimate (the first of equals).
+VoxelRange largestPart(const Recipe& recipe, const Partition& partition);
+
 /// The partition in words, as merged files record it.
 std::string describePartition(const Partition& partition);
 
-}  // namespace vdbake::cli
+}  // namespace vdbake::job

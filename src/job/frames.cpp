@@ -1,16 +1,16 @@
-#include "cli/frames.h"
+#include "job/frames.h"
 
 #include <cstdio>
 
-#include "cli/commands.h"
+#include "job/request_error.h"
 
-namespace vdbake::cli {
+namespace vdbake::job {
 
 /// The frames to bake: the recipe's, or the --frames subset of them ("12" or "10-20").
 std::vector<int64_t> framesToBake(const Recipe& recipe, const std::string& arg) {
   const Animation& a = recipe.animation;
   if (!a.enabled) {
-    if (!arg.empty()) throw UsageError("--frames " + arg + ": " + recipe.path + " has no [animation]");
+    if (!arg.empty()) throw RequestError("--frames " + arg + ": " + recipe.path + " has no [animation]");
     return {0};
   }
   int64_t first = a.first, last = a.last;
@@ -19,9 +19,9 @@ std::vector<int64_t> framesToBake(const Recipe& recipe, const std::string& arg) 
     char tail = 0;
     const int n = std::sscanf(arg.c_str(), "%lld-%lld%c", &lo, &hi, &tail);
     if (n == 1 && arg.find('-') == std::string::npos) hi = lo;
-    else if (n != 2) throw UsageError("--frames " + arg + ": expected a frame (12) or a range (10-20)");
+    else if (n != 2) throw RequestError("--frames " + arg + ": expected a frame (12) or a range (10-20)");
     if (lo > hi || lo < a.first || hi > a.last)
-      throw UsageError("--frames " + arg + ": the recipe's frames are " + std::to_string(a.first) + "-" +
+      throw RequestError("--frames " + arg + ": the recipe's frames are " + std::to_string(a.first) + "-" +
                        std::to_string(a.last));
     first = lo;
     last = hi;
@@ -31,4 +31,4 @@ std::vector<int64_t> framesToBake(const Recipe& recipe, const std::string& arg) 
   return frames;
 }
 
-}  // namespace vdbake::cli
+}  // namespace vdbake::job
