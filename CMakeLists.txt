@@ -235,6 +235,9 @@ vdbake_room(bake
   src/bake/region.cpp
   src/bake/partition.cpp
   src/bake/baker.cpp
+  src/bake/adaptive.cpp
+  src/bake/box_error.cpp
+  src/bake/verify_error.cpp
   src/bake/bake_settings.cpp
   src/bake/memory_estimate.cpp
   src/bake/progress.cpp

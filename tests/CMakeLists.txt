@@ -93,6 +93,11 @@ set_tests_properties(docs_nodes_current PROPERTIES LABELS cli)
 # ctest test; scripts/bench and docs/bench.md use it.
 if(VDBAKE_BENCH)
   find_package(benchmark REQUIRED)
+  # The measurements behind docs/accuracy.md (scripts/accuracy_targets, scripts/fit_cost_model):
+  # they time bakes, so no ctest test runs them.
+  add_executable(accuracy_bench bench/accuracy_bench.cpp)
+  target_compile_options(accuracy_bench PRIVATE ${VDBAKE_WARNINGS})
+  target_link_libraries(accuracy_bench PRIVATE vdbake_io vdbake_scene)
   add_executable(bench_nodes bench/bench_nodes.cpp)
   target_compile_options(bench_nodes PRIVATE ${VDBAKE_WARNINGS})
   target_compile_definitions(bench_nodes PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -177,6 +182,13 @@ set_tests_properties(blender_addon_live PROPERTIES TIMEOUT 300 LABELS blender SK
 
 # Accuracy on demand (bake --target-error): whole-domain checks of the chosen settings on the
 # bundled recipes at 64^3. Heavy: outside the sanitizer run.
+# Adaptive sampling and the probe's power law (bake/adaptive.h, bake/target_error.h): small bakes.
+add_executable(adaptive_tests adaptive_test.cpp)
+target_compile_options(adaptive_tests PRIVATE ${VDBAKE_WARNINGS})
+target_link_libraries(adaptive_tests PRIVATE vdbake_io vdbake_scene GTest::gtest_main)
+target_compile_definitions(adaptive_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(adaptive_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
 add_executable(target_error_tests target_error_test.cpp)
 target_compile_options(target_error_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(target_error_tests PRIVATE vdbake_io vdbake_scene GTest::gtest_main)

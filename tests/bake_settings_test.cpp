@@ -54,6 +54,9 @@ TEST(BakeSettings, KeyTextKeepsTheFormerSpelling) {
   s.asked.sampling.clear();
   s.target = "density=0.01";
   EXPECT_EQ(s.keyText(), " quality  precision  target density=0.01");
+  // A farm part's --sampling beside the target it resolves: the single bake's key.
+  s.asked.sampling = "ss3-band";
+  EXPECT_EQ(s.keyText(), " quality  precision  target density=0.01");
 }
 
 TEST(BakeSettings, KeysOfScopesAreBuiltFromTheSettings) {
@@ -105,7 +108,8 @@ TEST(BakeSettings, RequestedSettingsResolveTheLeversOrRefuseThemTogether) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(refusal({"", "", "ss2", "0.01"}), "--sampling ss2 and --target-error 0.01 both choose the sampling; use one");
+  // Beside --target-error, --sampling is a farm part's copy of the farm's resolution.
+  EXPECT_EQ(requestedSettings(r, false, {"", "", "ss3", "0.01"}).quality.supersample, 3);
   EXPECT_EQ(refusal({"final", "", "ss2", ""}), "--sampling ss2 and --quality final both choose the sampling; use one");
   EXPECT_EQ(refusal({"best", "", "", ""}), "--quality best: presets are draft, preview, final, reference");
   EXPECT_EQ(refusal({"", "triple", "", ""}), "--precision triple: expected float or double");

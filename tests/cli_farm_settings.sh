@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # `vdbake farm` resolves every setting once, when it writes the job set, and passes it to every
 # task: a --target-error (flag or recipe) is probed once and each part gets the chosen sampling
-# (`bake --sampling`) instead of --target-error, so no part probes and all parts of a frame bake
-# the same quality; --max-memory and --compression reach every task. Checked on the plan JSON, then by
-# running the planned commands (no Slurm needed) and comparing with a single --target-error bake.
+# beside the target (`bake --sampling S --target-error E`: it reads the farm's probe results from
+# OUTDIR and never probes), so all parts of a frame bake the same quality and carry the single
+# bake's accuracy metadata and key; --max-memory and --compression reach every task. Checked on
+# the plan JSON, then by running the planned commands (no Slurm needed) and comparing the merged
+# frame with a single --target-error bake, voxels and metadata key by key.
 #   tests/cli_farm_settings.sh VDBAKE RECIPES_DIR
 set -euo pipefail
 source "$(dirname "$0")/cli_checks.sh" "$@"  # $vdbake, $recipes, scratch $t, fail, refuse
@@ -37,34 +39,48 @@ while IFS=$'\t' read -r -a argv; do
   kind="${argv[0]}"
   argv=("${argv[@]:1}")
   line="${argv[*]}"
-  [[ "$line" == *--target-error* ]] && fail "a $kind task still carries --target-error: $line"
   [[ "$kind" == part ]] || continue
   parts=$((parts + 1))
-  [[ "$line" == *"--sampling $sampling"* ]] || fail "part task without --sampling $sampling: $line"
+  [[ "$line" == *"--sampling $sampling --target-error density=0.01"* ]] \
+    || fail "part task without --sampling $sampling --target-error density=0.01: $line"
   [[ "$line" == *"--max-memory 3G"* ]] || fail "part task without --max-memory 3G: $line"
 done < <(tail -n +2 "$t/commands")
 [[ $parts -eq 4 ]] || fail "the plan has $parts part tasks, expected 4"
 grep -q "^sampling=$sampling$" "$out/farm/spec" || fail "the job set's spec lacks sampling=$sampling"
 grep -q -- "--sampling' '$sampling'" "$out/farm/part.sbatch" || fail "part.sbatch does not pass --sampling $sampling"
 
-# Run the planned tasks as a farm would: no part probes (it prints no choice and writes no
-# sidecar of its own), and the merged frame equals a single bake that resolves the target itself.
-rm -f "$out"/*.probe
+# Run the planned tasks as a farm would: no part probes (it prints no choice and leaves the farm's
+# sidecar as it was), and the merged frame equals a single bake that resolves the target itself.
+sidecar_sum="$(md5sum "$out/marble.probe")" || fail "farm wrote no probe sidecar into OUTDIR"
 while IFS=$'\t' read -r -a argv; do
   kind="${argv[0]}"
   argv=("${argv[@]:1}")
   "${argv[@]}" >"$t/task.log" 2>&1 || { fail "$kind task failed: ${argv[*]}"; cat "$t/task.log"; }
-  grep -qi "target error\|probe" "$t/task.log" && fail "a $kind task probed: $(cat "$t/task.log")"
+  grep -qi "chose\|took" "$t/task.log" && fail "a $kind task probed: $(cat "$t/task.log")"
 done < <(tail -n +2 "$t/commands")
-ls "$out"/*.probe >/dev/null 2>&1 && fail "a part task wrote a probe sidecar (it probed)"
+[[ "$(md5sum "$out/marble.probe")" == "$sidecar_sum" ]] || fail "a part task rewrote the probe sidecar (it probed)"
 "$vdbake" bake "$recipes/marble.toml" -o "$t/single" "${small[@]}" --target-error "$target" >"$t/single.log" 2>&1 \
   || { fail "single bake --target-error"; cat "$t/single.log"; }
 grep -q "chose $sampling " "$t/single.log" || fail "the single bake chose otherwise than the farm ($sampling): $(grep chose "$t/single.log")"
 "$vdbake" compare "$t/single/marble.vdb" "$out/marble.vdb" >/dev/null \
   || fail "the farm's merged frame differs from the single --target-error bake"
+# The merged frame's metadata, key by key, is the single bake's (the merge adds the partition).
+metadata() { "$vdbake" info "$1" | sed -n '/^metadata:/,/^recipe:/p' | grep '^  ' | grep -v '^  vdbake:part_count = \|^  vdbake:partition = '; }
+metadata "$t/single/marble.vdb" >"$t/single.meta"
+metadata "$out/marble.vdb" >"$t/merged.meta"
+for key in vdbake:bake_key vdbake:target_error vdbake:target_choice vdbake:target_probe vdbake:expected_error; do
+  grep -q "^  $key = " "$t/single.meta" || fail "the single bake has no $key"
+done
+diff -u "$t/single.meta" "$t/merged.meta" >"$t/meta.diff" || { fail "the merged frame's metadata differs from the single bake's"; cat "$t/meta.diff"; }
+"$vdbake" bake "$recipes/marble.toml" -o "$out" "${small[@]}" --target-error "$target" >"$t/again.log" 2>&1 \
+  || { fail "bake --target-error over the farm's output"; cat "$t/again.log"; }
+grep -q "up to date" "$t/again.log" || fail "bake after the farm does not find the merged frame up to date: $(cat "$t/again.log")"
+# A part without its farm's probe results refuses (exit 2) rather than probe or guess.
+refuse "a part without the farm's sidecar" "does not hold the farm's probe results" \
+  "$vdbake" bake "$recipes/marble.toml" -o "$t/nosidecar" "${small[@]}" --parts 4 --part 1 --sampling "$sampling" --target-error "$target"
 "$vdbake" farm status "$out" >"$t/status" 2>&1 || fail "farm status"
 grep -q "1 of 1 frames merged" "$t/status" || fail "farm status does not find the frame merged: $(cat "$t/status")"
-echo "ok   farm --target-error $target: resolved once to $sampling, passed to 4 parts with --max-memory, merged = single bake"
+echo "ok   farm --target-error $target: resolved once to $sampling, passed to 4 parts with --max-memory, merged = single bake (voxels, metadata, up to date)"
 
 # --- the recipe's own [quality] target_error: resolved by farm too; parts do not probe it ---
 { cat "$recipes/marble.toml"; printf '\n[quality]\ntarget_error = %s\n' "$target"; } >"$t/marble_te.toml"
@@ -76,7 +92,7 @@ read -r sampling2 _ <"$t/commands2"
 IFS=$'\t' read -r -a argv < <(sed -n 2p "$t/commands2")
 argv=("${argv[@]:1}")
 "${argv[@]}" >"$t/task2.log" 2>&1 || { fail "part of the recipe-target farm"; cat "$t/task2.log"; }
-grep -qi "target error\|probe" "$t/task2.log" && fail "a part probed the recipe's target_error: $(cat "$t/task2.log")"
+grep -qi "chose\|took" "$t/task2.log" && fail "a part probed the recipe's target_error: $(cat "$t/task2.log")"
 echo "ok   a recipe's target_error: resolved by farm to $sampling2, its parts do not probe"
 
 # --- --compression: farm passes it to every part and to the merge, which writes the frame with it ---
@@ -128,9 +144,7 @@ m="$recipes/marble.toml"
 refuse "farm --max-memory junk" "expected a size" "$vdbake" farm "$m" --plan json --parts 2 -o "$t/x" --max-memory lots
 refuse "farm --target-error with --quality" "both choose the sampling" \
   "$vdbake" farm "$m" --plan json --parts 2 -o "$t/x" --target-error "$target" --quality final
-refuse "bake --sampling of no candidate" "expected one of" "$vdbake" bake "$m" -o "$t/x" --sampling ss3
-refuse "bake --sampling with --target-error" "both choose the sampling" \
-  "$vdbake" bake "$m" -o "$t/x" --sampling ss2 --target-error "$target"
+refuse "bake --sampling of no candidate" "expected one of" "$vdbake" bake "$m" -o "$t/x" --sampling ss6
 refuse "bake --sampling with --quality" "both choose the sampling" "$vdbake" bake "$m" -o "$t/x" --sampling ss2 --quality final
 # CLI11's own refusal: its line and its "Run with --help" hint.
 status=0

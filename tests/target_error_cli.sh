@@ -2,6 +2,8 @@
 # bake --target-error end to end on marble at 32^3: the choice is printed and stored in the .vdb,
 # the summary states the expected error (and "not measured" without a target), a re-bake reads
 # the probe sidecar, a dry run reports without baking, and conflicts / unreachable targets exit 2.
+# --verify measures the choice on other boxes: it passes on marble, and fails (exit 1, the files
+# kept, their metadata saying so) a bake whose probe boxes miss where the texture is rough.
 set -eu
 VDBAKE=$1
 RECIPES=$2
@@ -57,4 +59,38 @@ grep -q "chose ss" "$OUT/rt.log"
 expect2 "target_error.* and --quality draft both choose" bake "$OUT/te.toml" --set domain.resolution=32 --quality draft -o "$OUT/x"
 { cat "$OUT/te.toml"; printf 'band_limit = true\n'; } >"$OUT/both.toml"
 expect2 "target_error chooses the sampling" bake "$OUT/both.toml" --set domain.resolution=32 -o "$OUT/x"
+
+# --verify: measured beside the estimate, in the summary and the metadata.
+"$VDBAKE" bake "$R" --set domain.resolution=32 --target-error 0.01 --verify -o "$OUT/v" >"$OUT/v.log" \
+  || { cat "$OUT/v.log"; echo "--verify failed on marble"; exit 1; }
+grep -q "expected error: density RMSE <= .*; measured density RMSE .* <= 0.01 (verify" "$OUT/v.log" \
+  || { cat "$OUT/v.log"; echo "summary lacks the measured error"; exit 1; }
+"$VDBAKE" info "$OUT/v/marble.vdb" >"$OUT/vinfo.log"
+grep -q "vdbake:measured_error = density RMSE" "$OUT/vinfo.log" && grep -q "vdbake:verify = passed" "$OUT/vinfo.log" \
+  && grep -q "vdbake:expected_error = density RMSE <=" "$OUT/vinfo.log" || { cat "$OUT/vinfo.log"; echo "info lacks both errors"; exit 1; }
+expect2 "--verify needs --target-error" bake "$R" --set domain.resolution=32 --verify -o "$OUT/x"
+# Too tight: a fine sine only in the blocks the probe's Morton spread skips (64^3: 64 blocks of
+# 16^3, the probe takes those at (0, 0, 1) mod 2, verification those at (1, 1, 0) mod 2), a linear
+# ramp elsewhere, so the probe finds one sample a voxel exact and verification does not.
+cat >"$OUT/tight.toml" <<'EOF2'
+[domain]
+min = [-1, -1, -1]
+max = [1, 1, 1]
+resolution = 64
+[fields.f]
+type = "expr"
+expr = "(x + 1) % 1 >= 0.5 && (y + 1) % 1 >= 0.5 && (z + 1) % 1 < 0.5 ? 0.5 + 0.3 * sin(80 * x) * sin(80 * y) * sin(80 * z) : 0.5 + 0.01 * x"
+[grids.density]
+field = "f"
+EOF2
+set +e
+"$VDBAKE" bake "$OUT/tight.toml" --target-error 1e-3 --verify -o "$OUT/tight" >"$OUT/tight.log" 2>"$OUT/tight.err"
+rc=$?
+set -e
+[ "$rc" -eq 1 ] || { cat "$OUT/tight.log" "$OUT/tight.err"; echo "--verify of a too tight target: exit $rc, not 1"; exit 1; }
+[ "$(wc -l <"$OUT/tight.err")" -eq 1 ] && grep -q "^error: --verify: density RMSE measured .* exceeds the target 0.001" "$OUT/tight.err" \
+  || { cat "$OUT/tight.err"; echo "--verify failure is not one line naming the target"; exit 1; }
+"$VDBAKE" info "$OUT/tight/tight.vdb" >"$OUT/tinfo.log" || { echo "the failed bake's file is gone"; exit 1; }
+grep -q "vdbake:verify = failed: --verify: density RMSE measured" "$OUT/tinfo.log" \
+  || { cat "$OUT/tinfo.log"; echo "the failed bake's metadata does not say so"; exit 1; }
 echo ok

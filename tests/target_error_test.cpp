@@ -72,7 +72,6 @@ TEST_P(TargetErrorPromise, ChosenSettingMeetsTargetOnWholeDomain) {
   refQ.preset = "custom";
   refQ.supersample = kReferenceSamples;
   const BakeResult reference = bakeAt(recipe, refQ);
-  const std::vector<TargetCandidate> candidates = targetCandidates(recipe);
   std::map<std::string, double> measured;  // by candidate
   int chosen = 0;
   double lowestMet = HUGE_VAL, highestMet = 0;
@@ -96,8 +95,13 @@ TEST_P(TargetErrorPromise, ChosenSettingMeetsTargetOnWholeDomain) {
     EXPECT_LE(measured[choice.candidate], e) << GetParam() << ": " << choice.candidate << " promised " << choice.grids[0].bound;
     EXPECT_LE(choice.grids[0].bound, e);
     // Every cheaper candidate missed the target on the probe.
-    for (size_t c = 0; c < candidates.size() && candidates[c].name != choice.candidate; ++c)
-      EXPECT_GT(figures.candidates[c].grids[density].rmse * kSafetyMargin, e) << GetParam() << ": " << candidates[c].name;
+    double chosenCost = 0;
+    for (const auto& c : figures.candidates)
+      if (c.name == choice.candidate) chosenCost = c.voxelCost;
+    for (const auto& c : figures.candidates)
+      if (c.voxelCost < chosenCost) {
+        EXPECT_GT(c.grids[density].rmse * kSafetyMargin, e) << GetParam() << ": " << c.name;
+      }
   }
   EXPECT_GE(chosen, 3) << GetParam() << ": too few reachable targets to test";
   EXPECT_GE(highestMet / lowestMet, 9.9) << GetParam() << ": the reachable targets span less than a decade";
@@ -109,12 +113,14 @@ INSTANTIATE_TEST_SUITE_P(Bundled, TargetErrorPromise, ::testing::Values("marble"
 TEST(TargetError, CandidatesAreRankedByTheCostModelAndCheapestFirst) {
   const Recipe recipe = loadRecipe(VDBAKE_SOURCE_DIR "/recipes/marble.toml", {"domain.resolution=32"});
   const auto c = targetCandidates(recipe);
-  ASSERT_EQ(c.size(), 6u);
-  for (size_t i = 1; i < c.size(); ++i) EXPECT_LE(c[i - 1].voxelCost, c[i].voxelCost) << c[i].name;
+  // Uniform k = 1..5, band limited and not, cheapest first; then the adaptive ladder.
+  ASSERT_EQ(c.size(), 10u + 2 * std::size(kAdaptiveTolerances));
+  for (size_t i = 1; i < 10; ++i) EXPECT_LE(c[i - 1].voxelCost, c[i].voxelCost) << c[i].name;
   EXPECT_EQ(c.front().name, "ss1-band");
-  EXPECT_EQ(c.back().name, "ss4");
-  // Samples x octaves: 4^3 samples of every octave cost 64 times one sample of every octave.
-  EXPECT_DOUBLE_EQ(c.back().voxelCost, 64 * voxelCost(recipe, c[1].quality));
+  EXPECT_EQ(c[9].name, "ss5");
+  for (size_t i = 10; i < c.size(); ++i) EXPECT_GT(c[i].quality.adaptiveTolerance, 0.0) << c[i].name;
+  // Samples x octaves: 5^3 samples of every octave cost 125 times one sample of every octave.
+  EXPECT_DOUBLE_EQ(c[9].voxelCost, 125 * voxelCost(recipe, c[1].quality));
 }
 
 TEST(TargetError, ParsesTargets) {

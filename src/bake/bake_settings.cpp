@@ -1,5 +1,6 @@
 #include "bake/bake_settings.h"
 
+#include "bake/adaptive.h"
 #include "bake/region.h"
 #include "bake/target_error.h"
 #include "recipe/hash.h"
@@ -7,9 +8,11 @@
 namespace vdbake {
 
 std::string BakeSettings::keyText() const {
-  // An empty --sampling and no target add nothing, so keys made before either existed stay.
+  // An empty --sampling and no target add nothing, so keys made before either existed stay. A
+  // target names the sampling it resolved to: a farm part's --sampling beside it (the farm's
+  // resolution) keys as the single bake does.
   return " quality " + asked.quality + " precision " + asked.precision +
-         (asked.sampling.empty() ? "" : " sampling " + asked.sampling) + (target.empty() ? "" : " target " + target);
+         (asked.sampling.empty() || !target.empty() ? "" : " sampling " + asked.sampling) + (target.empty() ? "" : " target " + target);
 }
 
 std::string BakeSettings::wholeKey(const Recipe& recipe) const { return bakeKey(recipe, half, "all" + keyText()); }
@@ -28,12 +31,20 @@ std::string bakeKey(const Recipe& recipe, bool half, const std::string& scope) {
 }
 
 Quality samplingQuality(const Recipe& recipe, const std::string& name) {
+  Quality adaptive;
+  try {
+    if (parseAdaptiveName(name, &adaptive)) return adaptive;
+  } catch (const std::invalid_argument& e) {
+    throw SettingsError(e.what());
+  }
   std::string names;
   for (const TargetCandidate& c : targetCandidates(recipe)) {
+    if (c.quality.adaptiveTolerance > 0) continue;
     if (c.name == name) return c.quality;
     names += (names.empty() ? "" : ", ") + c.name;
   }
-  throw SettingsError("--sampling " + name + ": expected one of " + names + " (what --target-error chooses from)");
+  throw SettingsError("--sampling " + name + ": expected one of " + names +
+                      ", adaptive[-band][@TOL] (what --target-error chooses from)");
 }
 
 BakeSettings requestedSettings(const Recipe& recipe, bool half, const SamplingRequest& asked) {
@@ -48,9 +59,9 @@ BakeSettings requestedSettings(const Recipe& recipe, bool half, const SamplingRe
     throw SettingsError("--precision " + asked.precision + ": expected float or double");
   }
   if (!asked.sampling.empty()) {
+    // Beside --target-error, --sampling is a farm part's: the farm's resolution of that target
+    // (cli/bake_accuracy.h reads and checks it).
     const std::string flag = "--sampling " + asked.sampling;
-    if (!asked.targetError.empty())
-      throw SettingsError(flag + " and --target-error " + asked.targetError + " both choose the sampling; use one");
     if (!asked.quality.empty()) throw SettingsError(flag + " and --quality " + asked.quality + " both choose the sampling; use one");
     if (!asked.precision.empty())
       throw SettingsError(flag + " and --precision " + asked.precision + " both choose the sampling; use one");

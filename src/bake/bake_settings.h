@@ -42,15 +42,16 @@ struct SettingsError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The quality of --target-error's candidate `name` (ss1, ss1-band, ss2, ... ss4-band: float
-/// kernels, k^3 samples, band limit or not), exactly as a resolution would choose it. Throws
-/// SettingsError naming the candidates for another name.
+/// The quality of --target-error's candidate `name` (ss1, ss1-band, ss2, ... ss5-band: float
+/// kernels, k^3 samples, band limit or not; adaptive[-band][@TOL]: bake/adaptive.h), exactly as
+/// a resolution would choose it. Throws SettingsError naming the candidates for another name.
 Quality samplingQuality(const Recipe& recipe, const std::string& name);
 
 /// The settings `asked` for (bake's or a farm spec's levers): the recipe's quality under the
 /// --quality preset and --precision, or, with --sampling, the candidate's quality (refusing
-/// --target-error, --quality and --precision beside it: SettingsError naming both). A target
-/// error is resolved after (cli/bake_accuracy.h, resolveBakeAccuracy).
+/// --quality and --precision beside it: SettingsError naming both; beside --target-error it is
+/// a farm part's copy of the farm's resolution). A target error is resolved after
+/// (cli/bake_accuracy.h, resolveBakeAccuracy).
 BakeSettings requestedSettings(const Recipe& recipe, bool half, const SamplingRequest& asked);
 
 /// Identifies what a bake produces: recipe, overrides, options (half, the scope of the domain

@@ -13,6 +13,7 @@
 #include <memory>
 #include <openvdb/tools/Prune.h>
 
+#include "bake/adaptive.h"
 #include "bake/culling.h"
 #include "bake/progress.h"
 #include "field/program.h"
@@ -58,6 +59,8 @@ struct LeafScratch {
   field::BlockPositions positions;
   field::BlockPositions subPositions;  ///< supersampling: one sub-sample of every voxel
   std::vector<double> average;         ///< supersampling: per channel, the mean of the sub-samples
+  std::vector<double> thresholded;     ///< adaptive pilot: channels as the grids keep them (below threshold: 0)
+  std::array<uint64_t, kAdaptiveMaxLevel + 1> leavesAtLevel{};  ///< adaptive: leaves per samples-per-axis
 };
 
 /// Leaves by (grid, leaf index): slot g * leafCount + i, null where grid g has nothing active.
@@ -86,19 +89,30 @@ class Baker {
     const auto start = std::chrono::steady_clock::now();
     mRange = options.region ? *options.region : VoxelRange::whole(mDomain);
     mQuality = options.quality ? *options.quality : mRecipe.quality;
+    mRecordRoughness = options.recordRoughness;
     const BakeTime when = bakeTimeOf(mRecipe, mFrame, mQuality);
     mLoopPeriod = when.loopPeriod;
-    mNow = {when.time, when.bandLimitSpacing, mQuality.precision};
-    mEarlier = mNow;
-    mEarlier.time = when.time - mLoopPeriod;
     if (mLoopPeriod > 0) mLoopFade = (when.time - mRecipe.animation.timeOf(mRecipe.animation.first)) / mLoopPeriod;
-    const LeafPlan plan = planLeaves(mRecipe, when, options.cull, mRange);
+    // What a leaf sampled k per axis is evaluated with (its band limit depends on k when band limited).
+    const int most = std::max(mQuality.supersample, kAdaptiveMaxLevel);
+    mNow.resize(most + 1);
+    mEarlier.resize(most + 1);
+    for (int k = 1; k <= most; ++k) {
+      Quality q = mQuality;
+      q.supersample = k;
+      const BakeTime at = bakeTimeOf(mRecipe, mFrame, q);
+      mNow[k] = {at.time, at.bandLimitSpacing, mQuality.precision};
+      mEarlier[k] = mNow[k];
+      mEarlier[k].time = at.time - mLoopPeriod;
+    }
+    const LeafPlan plan = adaptive() ? adaptivePlan(options.cull) : planLeaves(mRecipe, when, options.cull, mRange);
     const auto planned = std::chrono::steady_clock::now();
     const uint64_t leaves = plan.leaves.size();
     if (options.progress) options.progress->setTotal(leaves);
     LeafSlots slots;
     slots.scalar.resize(leaves * mRecipe.grids.size());
     slots.color.resize(leaves * mRecipe.grids.size());
+    if (mRecordRoughness) mRoughness.assign(leaves, 0.0);
     std::atomic<uint64_t> nonFinite{0};
     tbb::enumerable_thread_specific<LeafScratch> scratch;
     auto body = [&](const tbb::blocked_range<uint64_t>& range) {
@@ -119,6 +133,8 @@ class Baker {
     const auto evaluated = std::chrono::steady_clock::now();
     const uint64_t activeLeafCount = activeLeaves(slots, leaves, plan.tiles);  // before assemble() takes the slots
     BakeResult result = assemble(slots, leaves, plan.tiles, options);
+    if (mRecordRoughness)
+      for (uint64_t i = 0; i < leaves; ++i) result.leafRoughness.push_back({plan.leaves[i], mRoughness[i]});
     const auto end = std::chrono::steady_clock::now();
     result.stats.seconds = std::chrono::duration<double>(end - start).count();
     result.stats.planSeconds = std::chrono::duration<double>(planned - start).count();
@@ -128,6 +144,15 @@ class Baker {
     for (int a = 0; a < 3; ++a)
       result.stats.domainVoxels *= static_cast<uint64_t>(std::max<int64_t>(0, mRange.hi[a] - mRange.lo[a] + 1));
     result.stats.voxelsEvaluated = leaves * kBlockSize;
+    for (const LeafScratch& s : scratch)
+      for (int k = 1; k <= kAdaptiveMaxLevel; ++k) result.stats.leavesAtLevel[k] += s.leavesAtLevel[k];
+    const uint64_t k = static_cast<uint64_t>(mQuality.supersample);
+    result.stats.samplesEvaluated = leaves * kBlockSize * k * k * k;
+    if (adaptive()) {
+      result.stats.samplesEvaluated = 0;
+      for (uint64_t level = 1; level <= kAdaptiveMaxLevel; ++level)  // above one sample, the pilot's too
+        result.stats.samplesEvaluated += result.stats.leavesAtLevel[level] * kBlockSize * (level * level * level + (level > 1));
+    }
     result.stats.leavesEvaluated = leaves;
     result.stats.cull = plan.stats;
     result.stats.cull.leavesActive = activeLeafCount;
@@ -139,9 +164,8 @@ class Baker {
  private:
   /// The field buffers each grid samples (vector grids: three), cross-faded over the loop
   /// period for seamless loops. Channel c of grid g is at scratch.values[mChannelStart[g] + c].
-  void sampleChannels(const field::BlockPositions& pos, LeafScratch& scratch) const {
-    const int k = mQuality.supersample;
-    if (k <= 1) return sampleAt(pos, scratch);
+  void sampleChannels(const field::BlockPositions& pos, int k, LeafScratch& scratch) const {
+    if (k <= 1) return sampleAt(pos, k, scratch);
     // k^3 stratified samples at the centres of the voxel's sub-cells, averaged per channel.
     const size_t channels = mChannelField.size();
     scratch.average.assign(channels * kBlockSize, 0.0);
@@ -157,21 +181,21 @@ class Baker {
             sub.y[i] = pos.y[i] + o[1];
             sub.z[i] = pos.z[i] + o[2];
           }
-          sampleAt(sub, scratch);
+          sampleAt(sub, k, scratch);
           for (size_t c = 0; c < channels; ++c)
             for (size_t i = 0; i < kBlockSize; ++i) scratch.average[c * kBlockSize + i] += weight * scratch.values[c][i];
         }
     for (size_t c = 0; c < channels; ++c) scratch.values[c] = &scratch.average[c * kBlockSize];
   }
 
-  /// One sample per voxel at `pos` (cross-faded over the loop for seamless loops).
-  void sampleAt(const field::BlockPositions& pos, LeafScratch& scratch) const {
+  /// One sample per voxel at `pos`, as sampled k per axis (cross-faded over the loop for seamless loops).
+  void sampleAt(const field::BlockPositions& pos, int k, LeafScratch& scratch) const {
     std::vector<const double*>& values = scratch.values;
     values.resize(mChannelField.size());
-    const double* const* now = mRecipe.program->evaluate(pos, mNow, scratch.now);
+    const double* const* now = mRecipe.program->evaluate(pos, mNow[k], scratch.now);
     for (size_t c = 0; c < mChannelField.size(); ++c) values[c] = now[mChannelField[c]];
     if (mLoopPeriod <= 0) return;
-    const double* const* earlier = mRecipe.program->evaluate(pos, mEarlier, scratch.earlier);
+    const double* const* earlier = mRecipe.program->evaluate(pos, mEarlier[k], scratch.earlier);
     scratch.blended.resize(mChannelField.size() * kBlockSize);
     for (size_t c = 0; c < mChannelField.size(); ++c) {
       const int f = mChannelField[c];
@@ -247,7 +271,17 @@ class Baker {
     field::BlockPositions& pos = scratch.positions;
     LeafMask inside;
     leafPositions(origin, pos, inside);
-    sampleChannels(pos, scratch);
+    if (adaptive() || mRecordRoughness) {
+      // The pilot: one sample per voxel; the leaf's roughness picks its sampling (bake/adaptive.h).
+      sampleChannels(pos, 1, scratch);
+      const double roughness = pilotRoughness(scratch);
+      if (mRecordRoughness) mRoughness[slot] = roughness;
+      const int level = adaptive() ? adaptiveLevel(roughness, mQuality.adaptiveTolerance) : mQuality.supersample;
+      if (adaptive()) ++scratch.leavesAtLevel[level];
+      if (level > 1) sampleChannels(pos, level, scratch);
+    } else {
+      sampleChannels(pos, mQuality.supersample, scratch);
+    }
 
     std::vector<LeafMask>& active = scratch.active;
     active.resize(mRecipe.grids.size());
@@ -288,6 +322,43 @@ class Baker {
       leaf->setValueMask(mask);
       slots.color[g * slotCount + slot] = std::move(leaf);
     }
+  }
+
+  bool adaptive() const { return mQuality.adaptiveTolerance > 0; }
+
+  /// The leaves of every level's plan (their band limits bound different octaves), without tiles:
+  /// a node one level's plan makes a tile may hold another level's leaves. Sorted: slot order.
+  LeafPlan adaptivePlan(bool cull) const {
+    LeafPlan out;
+    for (int k : kAdaptiveLevels) {
+      Quality q = mQuality;
+      q.supersample = k;
+      BakeTime at = bakeTimeOf(mRecipe, mFrame, q);
+      at.reach = 0.5 * mDomain.voxelSize;  // the pilot and every level's samples lie within the voxel
+      at.tiles = false;
+      LeafPlan p = planLeaves(mRecipe, at, cull, mRange);
+      if (out.leaves.empty()) out.stats = p.stats;
+      out.leaves.insert(out.leaves.end(), p.leaves.begin(), p.leaves.end());
+    }
+    std::sort(out.leaves.begin(), out.leaves.end());
+    out.leaves.erase(std::unique(out.leaves.begin(), out.leaves.end()), out.leaves.end());
+    return out;
+  }
+
+  /// The pilot's roughness of the leaf in scratch.values: its channels as the grids keep them
+  /// (a thresholded grid's voxels below the threshold are 0, as the error counts them).
+  double pilotRoughness(LeafScratch& scratch) const {
+    std::vector<const double*> channels(scratch.values.begin(), scratch.values.end());
+    scratch.thresholded.resize(channels.size() * kBlockSize);
+    for (size_t g = 0; g < mRecipe.grids.size(); ++g) {
+      const GridSpec& spec = mRecipe.grids[g];
+      if (!spec.hasThreshold) continue;
+      const size_t c = mChannelStart[g];
+      double* out = &scratch.thresholded[c * kBlockSize];
+      for (size_t i = 0; i < kBlockSize; ++i) out[i] = channels[c][i] >= spec.threshold ? channels[c][i] : 0.0;
+      channels[c] = out;
+    }
+    return leafRoughness(channels);
   }
 
   /// Leaves where some grid has an active voxel: the evaluated ones that kept a leaf (a slot is
@@ -377,7 +448,10 @@ class Baker {
   std::vector<size_t> mChannelStart;  ///< first channel of each grid
   /// What every block of this frame is evaluated with: its time, band limit and precision, and
   /// for seamless loops the same one loop period earlier.
-  field::EvalSettings mNow, mEarlier;
+  /// Indexed by samples per axis k (the band limit depends on it).
+  std::vector<field::EvalSettings> mNow, mEarlier;
+  bool mRecordRoughness = false;
+  mutable std::vector<double> mRoughness;  ///< per slot, when recorded (each slot written by one thread)
   double mLoopPeriod = 0;  ///< > 0 for seamless loops
   double mLoopFade = 0;    ///< weight of the earlier period, (t - t_first) / period
 };

@@ -2,7 +2,10 @@
 // sparse OpenVDB grids from the leaf buffers.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <utility>
+#include <vector>
 #include <optional>
 #include <openvdb/openvdb.h>
 
@@ -23,6 +26,9 @@ struct BakeOptions {
   /// Speed/accuracy levers; default: the recipe's [quality].
   std::optional<Quality> quality;
   Progress* progress = nullptr;
+  /// Record every evaluated leaf's pilot roughness (bake/adaptive.h) in BakeResult::leafRoughness:
+  /// the accuracy probe scores adaptive settings from it. Costs a one-sample pass when k > 1.
+  bool recordRoughness = false;
 };
 
 struct BakeStats {
@@ -35,11 +41,16 @@ struct BakeStats {
   uint64_t leavesEvaluated = 0;
   CullStats cull;                ///< what the bounds pass skipped
   uint64_t nonFinite = 0;        ///< NaN/Inf field values (or beyond float) replaced by 0 (policy: never in a grid)
+  uint64_t samplesEvaluated = 0; ///< program samples in all (k^3 per voxel; adaptive: per leaf, pilot included)
+  /// Adaptive sampling: evaluated leaves by samples per axis (index 1, 2, 4).
+  std::array<uint64_t, 5> leavesAtLevel{};
 };
 
 struct BakeResult {
   openvdb::GridPtrVec grids;  ///< in recipe order, named, classed and transformed
   BakeStats stats;
+  /// With BakeOptions::recordRoughness: (domain leaf index, pilot roughness) of every evaluated leaf.
+  std::vector<std::pair<uint64_t, double>> leafRoughness;
 };
 
 /// Bakes every grid of `recipe`. Deterministic: the voxels do not depend on the thread count.

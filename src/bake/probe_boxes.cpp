@@ -44,6 +44,19 @@ std::vector<Block> nonEmptyBlocks(const Recipe& recipe, int64_t frame, const std
   return out;
 }
 
+/// Whether block `blk` (edge^3 voxels) of `frame` meets a box of `avoid` at that frame.
+bool meets(const Block& blk, int edge, int64_t frame, const ProbePlan* avoid) {
+  if (!avoid) return false;
+  for (const ProbeBox& b : avoid->boxes) {
+    if (b.frame != frame) continue;
+    bool overlap = true;
+    for (int a = 0; a < 3; ++a)
+      overlap = overlap && blk.b[a] * edge <= b.range.hi[a] && b.range.lo[a] <= blk.b[a] * edge + edge - 1;
+    if (overlap) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<int64_t> probeFrames(const std::vector<int64_t>& frames) {
@@ -52,7 +65,7 @@ std::vector<int64_t> probeFrames(const std::vector<int64_t>& frames) {
 }
 
 ProbePlan planProbes(const Recipe& recipe, const std::vector<int64_t>& frames, const std::vector<Quality>& plannedWith,
-                     uint64_t maxVoxels) {
+                     uint64_t maxVoxels, const ProbePlan* avoid) {
   ProbePlan plan;
   plan.frames = probeFrames(frames);
   const uint64_t nFrames = std::max<uint64_t>(1, plan.frames.size());
@@ -63,15 +76,20 @@ ProbePlan planProbes(const Recipe& recipe, const std::vector<int64_t>& frames, c
     perFrame = static_cast<int>(std::clamp<uint64_t>(maxVoxels / (nFrames * 8 * 8 * 8), kMinProbeBoxes, kMaxSmallBoxes));
   }
   for (int64_t frame : plan.frames) {
-    const std::vector<Block> blocks = nonEmptyBlocks(recipe, frame, plannedWith, plan.edge);
+    std::vector<Block> blocks = nonEmptyBlocks(recipe, frame, plannedWith, plan.edge);
     plan.nonEmptyBlocks.push_back(blocks.size());
+    // Boxes stand for every non-empty block, those `avoid` holds too.
+    const double standFor = static_cast<double>(blocks.size());
+    blocks.erase(std::remove_if(blocks.begin(), blocks.end(),
+                                [&](const Block& blk) { return meets(blk, plan.edge, frame, avoid); }),
+                 blocks.end());
     const size_t n = std::min(blocks.size(), static_cast<size_t>(perFrame));
     for (size_t i = 0; i < n; ++i) {
       // The centre of the i-th of n equal stretches of the Morton order.
       const Block& blk = blocks[(2 * i + 1) * blocks.size() / (2 * n)];
       ProbeBox box;
       box.frame = frame;
-      box.weight = static_cast<double>(blocks.size()) / static_cast<double>(n);
+      box.weight = standFor / static_cast<double>(n);
       uint64_t voxels = 1;
       for (int a = 0; a < 3; ++a) {
         box.range.lo[a] = blk.b[a] * plan.edge;

@@ -39,8 +39,10 @@ std::vector<int64_t> probeFrames(const std::vector<int64_t>& frames);
 /// Plans the probe of `recipe` at `frames` (probeFrames picks from them). A block counts as
 /// non-empty when the culled plan of any quality in `plannedWith` keeps a leaf in it (outside,
 /// every one of those bakes is empty: no error there). At most `maxVoxels` voxels in all, unless
-/// even kMinProbeBoxes boxes of 8^3 per frame exceed it (then those, `shrunk` set).
+/// even kMinProbeBoxes boxes of 8^3 per frame exceed it (then those, `shrunk` set). With `avoid`
+/// (verification: bake/verify_error.h), no box meets one of its boxes; the boxes still stand for
+/// every non-empty block (fewer boxes when fewer blocks are left).
 ProbePlan planProbes(const Recipe& recipe, const std::vector<int64_t>& frames, const std::vector<Quality>& plannedWith,
-                     uint64_t maxVoxels);
+                     uint64_t maxVoxels, const ProbePlan* avoid = nullptr);
 
 }  // namespace vdbake

@@ -4,11 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
-#include <thread>
 
 #include <openvdb/openvdb.h>
 
+#include "bake/adaptive.h"
 #include "bake/baker.h"
 #include "bake/cost_model.h"
 #include "util/number_text.h"
@@ -28,102 +29,76 @@ Quality sampled(int k, bool band, noise::Precision precision) {
 
 Quality referenceQuality(int k) { return sampled(k, false, noise::Precision::kDouble); }
 
-/// Per grid of one box: squared error sums per channel, and threshold flips.
-struct BoxError {
-  std::vector<std::array<double, 3>> sse;  ///< per recipe grid
-  std::vector<uint64_t> flips;
-};
-
-template <typename GridT>
-void accumulate(const GridT& ref, const GridT* test, const VoxelRange& r, std::array<double, 3>* sse, uint64_t* flips) {
-  using V = typename GridT::ValueType;
-  auto ra = ref.getConstAccessor();
-  std::unique_ptr<typename GridT::ConstAccessor> ta;
-  if (test) ta = std::make_unique<typename GridT::ConstAccessor>(test->getConstAccessor());
-  for (int64_t z = r.lo[2]; z <= r.hi[2]; ++z)
-    for (int64_t y = r.lo[1]; y <= r.hi[1]; ++y)
-      for (int64_t x = r.lo[0]; x <= r.hi[0]; ++x) {
-        const openvdb::Coord c(static_cast<int>(x), static_cast<int>(y), static_cast<int>(z));
-        V rv = openvdb::zeroVal<V>(), tv = openvdb::zeroVal<V>();
-        const bool ron = ra.probeValue(c, rv);
-        const bool ton = ta && ta->probeValue(c, tv);
-        if (!ron) rv = openvdb::zeroVal<V>();
-        if (!ton) tv = openvdb::zeroVal<V>();
-        if constexpr (std::is_same_v<V, float>) {
-          const double d = static_cast<double>(tv) - static_cast<double>(rv);
-          (*sse)[0] += d * d;
-        } else {
-          for (int a = 0; a < 3; ++a) {
-            const double d = static_cast<double>(tv[a]) - static_cast<double>(rv[a]);
-            (*sse)[a] += d * d;
-          }
-        }
-        *flips += ron != ton;
-      }
-}
-
-BoxError compareBox(const Recipe& recipe, const BakeResult& ref, const BakeResult& test, const VoxelRange& r) {
-  BoxError e;
-  e.sse.assign(recipe.grids.size(), {0.0, 0.0, 0.0});
-  e.flips.assign(recipe.grids.size(), 0);
-  for (size_t g = 0; g < recipe.grids.size() && g < ref.grids.size(); ++g) {
-    if (auto f = openvdb::gridConstPtrCast<openvdb::FloatGrid>(ref.grids[g])) {
-      accumulate(*f, openvdb::gridConstPtrCast<openvdb::FloatGrid>(test.grids[g]).get(), r, &e.sse[g], &e.flips[g]);
-    } else if (auto v = openvdb::gridConstPtrCast<openvdb::Vec3SGrid>(ref.grids[g])) {
-      accumulate(*v, openvdb::gridConstPtrCast<openvdb::Vec3SGrid>(test.grids[g]).get(), r, &e.sse[g], &e.flips[g]);
-    }
-    if (!recipe.grids[g].hasThreshold) e.flips[g] = 0;  // no threshold: activity is not a decision
-  }
-  return e;
-}
-
-/// Settings baked on every box: the reference, the convergence reference, then the candidates.
-std::vector<Quality> probeSettings(const std::vector<TargetCandidate>& candidates) {
+/// Settings baked on every box: the reference, the convergence reference, then kMeasuredSamples
+/// band limited and not (measuredIndex).
+std::vector<Quality> probeSettings() {
   std::vector<Quality> s = {referenceQuality(kReferenceSamples), referenceQuality(kConvergenceSamples)};
-  for (const auto& c : candidates) s.push_back(c.quality);
+  for (int k : kMeasuredSamples)
+    for (bool band : {true, false}) s.push_back(sampled(k, band, noise::Precision::kFloat));
   return s;
 }
 
-/// Errors of settings 1.. against setting 0 on one box.
-std::vector<BoxError> measureBox(const Recipe& recipe, const ProbeBox& box, const std::vector<Quality>& settings) {
+/// Index in probeSettings() of the measured uniform sampling (k, band).
+size_t measuredIndex(int k, bool band) {
+  size_t i = 2;
+  for (int m : kMeasuredSamples) {
+    if (m == k) return i + (band ? 0 : 1);
+    i += 2;
+  }
+  throw std::logic_error("samples per axis " + std::to_string(k) + " are not measured by the probe");
+}
+
+/// One box's measurements: per setting after the reference (probeSettings index - 1), per leaf;
+/// and the one-sample bakes' pilot roughness of each leaf they evaluated, by band limit.
+struct BoxMeasure {
+  std::vector<std::vector<BoxError>> perSetting;
+  std::map<uint64_t, double> roughness[2];  ///< [0] every octave, [1] band limited
+};
+
+BoxMeasure measureBox(const Recipe& recipe, const ProbeBox& box, const std::vector<Quality>& settings) {
   BakeOptions o;
   o.threads = 1;  // boxes run in parallel instead: one box is a handful of leaves
   o.frame = box.frame;
   o.region = box.range;
   o.quality = settings[0];
   const BakeResult ref = bake(recipe, o);
-  std::vector<BoxError> out;
+  BoxMeasure m;
   for (size_t s = 1; s < settings.size(); ++s) {
     o.quality = settings[s];
-    out.push_back(compareBox(recipe, ref, bake(recipe, o), box.range));
+    o.recordRoughness = settings[s].supersample == 1;
+    const BakeResult test = bake(recipe, o);
+    m.perSetting.push_back(compareBox(recipe, ref, test, box.range));
+    if (o.recordRoughness)
+      for (const auto& [leaf, r] : test.leafRoughness) m.roughness[settings[s].bandLimit ? 1 : 0][leaf] = r;
   }
-  return out;
+  return m;
 }
 
-/// Whole-domain figures of one setting from the boxes' errors: per frame, the SSE scaled by the
-/// box weights over the domain's voxels; the worst frame.
-std::vector<GridFigure> figuresOf(const Recipe& recipe, const ProbePlan& plan, const std::vector<std::vector<BoxError>>& perBox,
-                                  size_t setting) {
-  std::vector<GridFigure> out;
-  const double voxels = static_cast<double>(recipe.domain.voxelCount());
-  for (size_t g = 0; g < recipe.grids.size(); ++g) {
-    GridFigure f;
-    f.grid = recipe.grids[g].name;
-    for (int64_t frame : plan.frames) {
-      std::array<double, 3> sse = {0, 0, 0};
-      double flips = 0;
-      for (size_t b = 0; b < plan.boxes.size(); ++b) {
-        if (plan.boxes[b].frame != frame) continue;
-        const BoxError& e = perBox[b][setting];
-        for (int a = 0; a < 3; ++a) sse[a] += plan.boxes[b].weight * e.sse[g][a];
-        flips += plan.boxes[b].weight * static_cast<double>(e.flips[g]);
-      }
-      f.rmse = std::max(f.rmse, std::sqrt(*std::max_element(sse.begin(), sse.end()) / voxels));
-      f.flips = std::max(f.flips, flips);
+/// An adaptive candidate on the probe: each leaf's error is that of the uniform sampling its pilot
+/// chose (bake/adaptive.h: the leaf is exactly that bake there); its cost the box-weighted mean of
+/// the leaves' (pilot + chosen level).
+CandidateFigures adaptiveFigures(const Recipe& recipe, const ProbePlan& plan, const std::vector<BoxMeasure>& boxes,
+                                 const TargetCandidate& c) {
+  const bool band = c.quality.bandLimit;
+  const double tolerance = c.quality.adaptiveTolerance;
+  std::vector<BoxError> perBox;
+  double cost = 0, weight = 0;
+  for (size_t b = 0; b < boxes.size(); ++b) {
+    BoxError sum(recipe.grids.size());
+    const auto leaves = leavesOf(recipe, plan.boxes[b].range);
+    for (size_t l = 0; l < leaves.size(); ++l) {
+      const auto& rough = boxes[b].roughness[band ? 1 : 0];
+      const auto it = rough.find(leaves[l].first);
+      const int level = adaptiveLevel(it == rough.end() ? 0.0 : it->second, tolerance);
+      sum.add(boxes[b].perSetting[measuredIndex(level, band) - 1][l]);
+      cost += plan.boxes[b].weight * (voxelCost(recipe, sampled(level, band, noise::Precision::kFloat)) +
+                                      (level > 1 ? voxelCost(recipe, sampled(1, band, noise::Precision::kFloat)) : 0.0));
+      weight += plan.boxes[b].weight;
     }
-    out.push_back(f);
+    perBox.push_back(std::move(sum));
   }
-  return out;
+  CandidateFigures f{c.name, figuresOf(recipe, plan, perBox), weight > 0 ? cost / weight : c.voxelCost, "per leaf"};
+  return f;
 }
 
 std::string fmt(double v, const char* format = "%.3g") {
@@ -163,7 +138,7 @@ std::vector<ErrorTarget> parseErrorTargets(const std::string& text) {
 
 std::vector<TargetCandidate> targetCandidates(const Recipe& recipe) {
   std::vector<TargetCandidate> out;
-  for (int k : {1, 2, 4})
+  for (int k = 1; k <= 5; ++k)
     for (bool band : {true, false}) {
       TargetCandidate c;
       c.name = "ss" + std::to_string(k) + (band ? "-band" : "");
@@ -173,13 +148,27 @@ std::vector<TargetCandidate> targetCandidates(const Recipe& recipe) {
     }
   std::stable_sort(out.begin(), out.end(),
                    [](const TargetCandidate& a, const TargetCandidate& b) { return a.voxelCost < b.voxelCost; });
+  for (double tolerance : kAdaptiveTolerances)
+    for (bool band : {true, false}) {
+      TargetCandidate c;
+      c.name = adaptiveName(tolerance, band);
+      c.quality = adaptiveQuality(tolerance, band);
+      c.voxelCost = voxelCost(recipe, sampled(kAdaptiveMaxLevel, band, noise::Precision::kFloat));
+      out.push_back(c);
+    }
   return out;
+}
+
+double powerLawEstimate(int k, double e2, double e4) {
+  if (!(e4 < e2)) return k < 4 ? e2 : e4;
+  const double p = e4 > 0 ? std::clamp(std::log2(e2 / e4), 0.0, 2.0) : 2.0;
+  return k < 4 ? e2 * std::pow(2.0 / k, p) : e4 * std::pow(4.0 / k, p);
 }
 
 ProbeFigures measureProbes(const Recipe& recipe, const std::vector<int64_t>& frames, int threads) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<TargetCandidate> candidates = targetCandidates(recipe);
-  const std::vector<Quality> settings = probeSettings(candidates);
+  const std::vector<Quality> settings = probeSettings();
   double perVoxel = 0;
   for (const Quality& q : settings) perVoxel += voxelCost(recipe, q);
   ProbeFigures f;
@@ -190,37 +179,55 @@ ProbeFigures measureProbes(const Recipe& recipe, const std::vector<int64_t>& fra
                        kProbeFloorSeconds * kModelUnitsPerSecond);
   const uint64_t maxVoxels = perVoxel > 0 ? static_cast<uint64_t>(f.capCost / perVoxel) : UINT64_MAX;
   // Non-empty: kept by the reference's plan (widest sampling reach, every octave) or a band-limited
-  // candidate's (their bounds describe fewer octaves).
+  // setting's (their bounds describe fewer octaves).
   std::vector<Quality> plannedWith = {settings[0]};
-  for (const auto& c : candidates)
-    if (c.quality.bandLimit) plannedWith.push_back(c.quality);
+  for (const Quality& q : settings)
+    if (q.bandLimit) plannedWith.push_back(q);
   f.plan = planProbes(recipe, frames, plannedWith, maxVoxels);
   f.modelledCost = perVoxel * static_cast<double>(f.plan.voxels);
 
-  // Boxes in parallel, each bake single-threaded; results land by box index, so the sums below
-  // run in one order whatever the thread count.
-  std::vector<std::vector<BoxError>> perBox(f.plan.boxes.size());
-  const unsigned workers = std::max(1u, std::min<unsigned>(threads > 0 ? static_cast<unsigned>(threads)
-                                                                        : std::max(1u, std::thread::hardware_concurrency()),
-                                                           static_cast<unsigned>(std::max<size_t>(1, perBox.size()))));
-  std::vector<std::exception_ptr> errors(workers);
-  std::vector<std::thread> pool;
-  for (unsigned w = 0; w < workers; ++w)
-    pool.emplace_back([&, w] {
-      try {
-        for (size_t b = w; b < perBox.size(); b += workers) perBox[b] = measureBox(recipe, f.plan.boxes[b], settings);
-      } catch (...) {
-        errors[w] = std::current_exception();
-      }
-    });
-  for (auto& t : pool) t.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  // Boxes in parallel, each bake single-threaded (one box is a handful of leaves).
+  std::vector<BoxMeasure> perBox(f.plan.boxes.size());
+  forEachBox(perBox.size(), threads, [&](size_t b) { perBox[b] = measureBox(recipe, f.plan.boxes[b], settings); });
 
-  f.referenceGap = figuresOf(recipe, f.plan, perBox, 0);
-  for (size_t c = 0; c < candidates.size(); ++c) f.candidates.push_back({candidates[c].name, figuresOf(recipe, f.plan, perBox, c + 1)});
+  const auto settingFigures = [&](size_t s) {
+    std::vector<BoxError> boxes;
+    for (const BoxMeasure& m : perBox) boxes.push_back(total(m.perSetting[s - 1], recipe.grids.size()));
+    return figuresOf(recipe, f.plan, boxes);
+  };
+  f.referenceGap = settingFigures(1);
+  std::map<std::pair<int, bool>, std::vector<GridFigure>> measured;
+  for (int k : kMeasuredSamples)
+    for (bool band : {true, false}) measured[{k, band}] = settingFigures(measuredIndex(k, band));
+  for (const TargetCandidate& c : candidates) {
+    const int k = c.quality.supersample;
+    const bool band = c.quality.bandLimit;
+    if (c.quality.adaptiveTolerance > 0) {
+      f.candidates.push_back(adaptiveFigures(recipe, f.plan, perBox, c));
+    } else if (measured.count({k, band})) {
+      f.candidates.push_back({c.name, measured[{k, band}], c.voxelCost, "measured"});
+    } else {
+      std::vector<GridFigure> grids = measured[{2, band}];
+      const std::vector<GridFigure>& at4 = measured[{4, band}];
+      for (size_t g = 0; g < grids.size(); ++g) {
+        grids[g].rmse = powerLawEstimate(k, grids[g].rmse, at4[g].rmse);
+        grids[g].flips = powerLawEstimate(k, grids[g].flips, at4[g].flips);
+      }
+      f.candidates.push_back({c.name, grids, c.voxelCost, "power law"});
+    }
+  }
   f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return f;
+}
+
+/// Candidates cheapest first in the cost model (ties: targetCandidates order).
+static std::vector<size_t> byCost(const ProbeFigures& figures) {
+  std::vector<size_t> order(figures.candidates.size());
+  for (size_t c = 0; c < order.size(); ++c) order[c] = c;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return figures.candidates[a].voxelCost < figures.candidates[b].voxelCost;
+  });
+  return order;
 }
 
 TargetChoice chooseCandidate(const Recipe& recipe, const ProbeFigures& figures, const std::vector<ErrorTarget>& targets) {
@@ -251,7 +258,7 @@ TargetChoice chooseCandidate(const Recipe& recipe, const ProbeFigures& figures, 
                         " is below what the probe can certify (its 4^3 and 6^3 double references differ by " + fmt(gap) +
                         " RMS); the smallest reachable error is " + fmt(smallest[i]) + " (" + smallestBy[i] + ")");
   }
-  for (size_t c = 0; c < figures.candidates.size(); ++c) {
+  for (size_t c : byCost(figures)) {
     bool meets = true;
     for (size_t i = 0; i < targets.size(); ++i)
       meets = meets && figures.candidates[c].grids[grids[i]].rmse * kSafetyMargin <= targets[i].rmse;
@@ -287,10 +294,13 @@ std::string formatTargets(const std::vector<ErrorTarget>& targets) {
   return s;
 }
 
-std::string describeResolution(const TargetResolution& r) {
+std::string describeResolution(const TargetResolution& r, bool run) {
   const ProbeFigures& f = r.figures;
-  std::string s = "target error " + formatTargets(r.targets) + ": chose " + r.choice.candidate + " (" +
-                  std::to_string(r.choice.quality.supersample) + "^3 samples, " +
+  std::string samples = std::to_string(r.choice.quality.supersample) + "^3 samples";
+  for (const auto& c : f.candidates)
+    if (c.name == r.choice.candidate && r.choice.quality.adaptiveTolerance > 0)
+      samples = "adaptive: 1, 2 or 4 samples per axis by leaf, modelled cost " + fmt(c.voxelCost) + " a voxel on the probe";
+  std::string s = "target error " + formatTargets(r.targets) + ": chose " + r.choice.candidate + " (" + samples + ", " +
                   (r.choice.quality.bandLimit ? "band limited" : "every octave") + ", float kernels)\n";
   for (const auto& g : r.choice.grids)
     s += "  " + g.grid + ": probe estimate " + fmt(g.estimate) + " RMS x safety margin " + fmt(kSafetyMargin) + " = " +
@@ -298,14 +308,15 @@ std::string describeResolution(const TargetResolution& r) {
   s += "  probe: " + std::to_string(f.plan.boxes.size()) + " boxes of " + std::to_string(f.plan.edge) + "^3 at " +
        std::to_string(f.plan.frames.size()) + " frame(s), " + std::to_string(f.plan.voxels) + " voxels, modelled cost " +
        fmt(f.modelledCost / kModelUnitsPerSecond, "%.2f") + " core-s (cap " + fmt(f.capCost / kModelUnitsPerSecond, "%.2f") +
-       " core-s), " + (f.fromCache ? std::string("read from the sidecar") : "took " + fmt(f.seconds, "%.2f") + " s") + "\n";
+       " core-s)" + (!run ? std::string() : f.fromCache ? ", read from the sidecar" : ", took " + fmt(f.seconds, "%.2f") + " s") + "\n";
   if (f.plan.shrunk)
     s += "  the budget bound: boxes of " + std::to_string(f.plan.edge) + "^3 instead of 16^3, " +
          std::to_string(f.plan.boxes.size() / std::max<size_t>(1, f.plan.frames.size())) + " per frame\n";
-  s += "  candidates (cheapest first), estimated RMS of";
+  s += "  candidates (cheapest first; ss3, ss5 on the power law through ss2 and ss4; adaptive scored per leaf), estimated RMS of";
   for (const auto& t : r.targets) s += " " + t.grid;
   s += ":";
-  for (const auto& c : f.candidates) {
+  for (size_t i : byCost(f)) {
+    const CandidateFigures& c = f.candidates[i];
     s += " " + c.name;
     for (const auto& t : r.targets)
       for (const auto& g : c.grids)
@@ -331,7 +342,7 @@ std::vector<std::pair<std::string, std::string>> resolutionMetadata(const Target
   if (!r) return m;
   m.push_back({"vdbake:target_error", formatTargets(r->targets)});
   m.push_back({"vdbake:target_choice", r->choice.candidate});
-  m.push_back({"vdbake:target_probe", describeResolution(*r)});
+  m.push_back({"vdbake:target_probe", describeResolution(*r, false)});
   return m;
 }
 

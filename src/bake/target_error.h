@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "bake/box_error.h"
 #include "bake/probe_boxes.h"
 #include "recipe/recipe.h"
 
@@ -40,29 +41,41 @@ constexpr int kReferenceSamples = 6;
 constexpr int kConvergenceSamples = 4;
 
 struct TargetCandidate {
-  std::string name;  ///< "ss1", "ss1-band", "ss2", ... (k^3 samples, band limit or every octave)
+  std::string name;  ///< "ss1", "ss1-band", ... "ss5" (k^3 samples, band limit or every octave), "adaptive@0.001", ...
   Quality quality;   ///< float kernels; preset "custom"
-  double voxelCost = 0;
+  double voxelCost = 0;  ///< in the cost model; adaptive: its most (4^3 samples), the probe measures its own
 };
 
-/// Float kernels x supersample {1, 2, 4} x band limit {on, off}, cheapest first in the cost
-/// model (ties: fewer samples, then band limited first).
+/// The samples per axis the probe bakes on its boxes; ss3 and ss5 are placed on the power law
+/// through them (powerLawEstimate), adaptive settings scored from their per-leaf errors.
+constexpr int kMeasuredSamples[] = {1, 2, 4};
+/// The tolerances of the adaptive candidates (bake/adaptive.h), loosest first.
+constexpr double kAdaptiveTolerances[] = {1e-1, 5e-2, 2e-2, 1e-2, 5e-3, 2e-3, 1e-3, 5e-4, 2e-4, 1e-4, 5e-5, 2e-5};
+
+/// Float kernels x supersample 1..5 x band limit {on, off}, cheapest first in the cost model
+/// (ties: fewer samples, then band limited first), then adaptive sampling at each of
+/// kAdaptiveTolerances, band limited and not (their cost is the probe's).
 std::vector<TargetCandidate> targetCandidates(const Recipe& recipe);
 
-struct GridFigure {
-  std::string grid;
-  double rmse = 0;   ///< whole-domain estimate, the worst probed frame
-  double flips = 0;  ///< voxels expected to cross the grid's threshold (gained + lost), worst frame; 0 without one
-};
+/// Error at k = 3 or 5 samples per axis from the errors measured at 2 and 4: the error falls
+/// monotonically with k as k^-p, p = log2(e2 / e4) clamped to [0, 2] (2: the midpoint rule's
+/// order on a smooth field, the fastest stratified sampling converges), so ss3 lies on the
+/// log-log line between them and ss5 one step beyond ss4. Without a fall (e4 >= e2): e2 for 3, e4 for 5.
+double powerLawEstimate(int k, double e2, double e4);
+
 
 struct CandidateFigures {
   std::string name;
   std::vector<GridFigure> grids;  ///< recipe grid order
+  double voxelCost = 0;           ///< cost model units per evaluated voxel (adaptive: its probed mix of levels)
+  /// How the figures were made: "measured" (baked on the boxes), "power law" (ss3, ss5:
+  /// powerLawEstimate), "per leaf" (adaptive: each probed leaf's error at the level its pilot chose).
+  std::string source = "measured";
 };
 
 struct ProbeFigures {
   ProbePlan plan;
-  std::vector<CandidateFigures> candidates;  ///< targetCandidates order
+  std::vector<CandidateFigures> candidates;  ///< targetCandidates order (the choice ranks them by voxelCost)
   std::vector<GridFigure> referenceGap;      ///< 4^3 against 6^3 double, per grid
   double modelledCost = 0;                   ///< of the probe, cost-model units
   double capCost = 0;                        ///< the budget it was planned under
@@ -71,7 +84,9 @@ struct ProbeFigures {
 };
 
 /// Plans the probe under the budget (kProbeShare / kProbeFloorSeconds) and bakes the reference,
-/// the convergence reference and every candidate on its boxes. `threads` 0: all cores.
+/// the convergence reference and kMeasuredSamples (band limited and not) on its boxes: the
+/// same settings, so the same cost, as before ss3, ss5 and adaptive sampling were candidates.
+/// `threads` 0: all cores.
 ProbeFigures measureProbes(const Recipe& recipe, const std::vector<int64_t>& frames, int threads);
 
 struct GridChoice {
@@ -88,7 +103,7 @@ struct TargetChoice {
   std::vector<GridChoice> grids;  ///< one per target
 };
 
-/// The cheapest candidate meeting every target. Throws RecipeError (bad input: exit 2) naming
+/// The cheapest candidate (by CandidateFigures::voxelCost) meeting every target. Throws RecipeError (bad input: exit 2) naming
 /// the smallest reachable error when a target lies below the reference's convergence gap or no
 /// candidate meets it, or when a target names a grid the recipe does not have.
 TargetChoice chooseCandidate(const Recipe& recipe, const ProbeFigures& figures, const std::vector<ErrorTarget>& targets);
@@ -108,7 +123,9 @@ void checkTargetGrids(const Recipe& recipe, const std::vector<ErrorTarget>& targ
 std::string formatTargets(const std::vector<ErrorTarget>& targets);
 
 /// The report: choice, probe figures, expected flips, the probe's cost (lines, no trailing newline).
-std::string describeResolution(const TargetResolution& r);
+/// Without `run`, not how long the probe took nor whether the sidecar held it: what the .vdb
+/// stores, the same for the single bake and for farm parts reading its sidecar.
+std::string describeResolution(const TargetResolution& r, bool run = true);
 
 /// A bake summary's "expected error": the promised bound per target, or "not measured".
 std::string expectedErrorText(const TargetResolution* r);

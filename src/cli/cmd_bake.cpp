@@ -48,8 +48,9 @@ struct BakeArgs {
   std::string region;
   std::string quality;
   std::string precision;  ///< "float" | "double", overriding the preset's
+  bool verify = false;      ///< --verify: measure the error of the choice, fail above the target
   std::string targetError;  ///< --target-error: E or grid=E,... (bake/target_error.h)
-  std::string sampling;     ///< --sampling: a target's resolved choice (ss1 ... ss4-band), from `farm`
+  std::string sampling;     ///< --sampling: a target's resolved choice (ss1 ... ss5-band, adaptive...), from `farm`
   int parts = 0;          ///< farm: the domain split into this many parts (0: whole)
   int part = 0;           ///< farm: the part to bake, 1-based
 };
@@ -101,7 +102,8 @@ int runBake(const BakeArgs& args, BakeEventList& events, std::FILE* out) {
   const std::vector<int64_t> frames = framesToBake(recipe, args.frames);
   BakeSettings settings =
       requestedSettings(recipe, args.half || recipe.half, {args.quality, args.precision, args.sampling, args.targetError});
-  const BakeAccuracy accuracy = resolveBakeAccuracy(recipe, frames, {args.outDir, args.threads, args.dryRun, out}, &settings);
+  const BakeAccuracy accuracy =
+      resolveBakeAccuracy(recipe, frames, {args.outDir, args.threads, args.dryRun, args.verify, out}, &settings);
   const bool half = settings.half;
   const Quality& quality = settings.quality;
   // Farm parts: a box of the domain, its own file and memory estimate, no previews (the merge
@@ -188,6 +190,11 @@ int runBake(const BakeArgs& args, BakeEventList& events, std::FILE* out) {
   }
   writer.finish();
   events.summary(baked, upToDate, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  if (accuracy.verification && !accuracy.verification->passed) {
+    // The files stay, their metadata saying the verification failed.
+    std::fprintf(stderr, "error: %s\n", accuracy.verification->failure.c_str());
+    return kExitRuntime;
+  }
   return kExitOk;
 }
 
@@ -218,6 +225,9 @@ Command addBakeCommand(CLI::App& app) {
   cmd->add_option("--set", args->sets, "Override a recipe value: --set fields.turb.octaves=4 (repeatable)");
   cmd->add_flag("--half", args->half, "Store float grids as half floats (half the file; Cycles renders half anyway)");
   addCompressionOption(*cmd, args->compression);
+  cmd->add_flag("--verify", args->verify,
+                "With a target error: measure the chosen setting's error on boxes disjoint from the probe's (same cost cap) "
+                "into the summary and metadata; above the target: exit 1, the files stay");
   cmd->add_flag("--force", args->force, "Bake even when the outputs are up to date");
   cmd->add_flag("--stats", args->stats, "Report how much the bounds pass culled at each level");
   cmd->add_flag("--dry-run", args->dryRun, "Count active voxels, memory and file size from the bounds alone (any domain size, no per-leaf memory); bake nothing");
@@ -233,7 +243,7 @@ Command addBakeCommand(CLI::App& app) {
   cmd->add_option("--target-error", args->targetError,
                   "Cheapest sampling whose density RMSE is <= E (probed first): E, or grid=E,... for other grids");
   cmd->add_option("--sampling", args->sampling,
-                  "A --target-error choice given explicitly (ss1, ss1-band, ss2, ss2-band, ss4, ss4-band); farm tasks get it");
+                  "A sampling given explicitly, as --target-error chooses it: ssK or ssK-band (k^3 samples a voxel, K = 1..5), adaptive[-band][@TOL] (docs/accuracy.md); farm tasks get it");
   cmd->add_option("--region", args->region, "Bake only the world box x0,y0,z0,x1,y1,z1 (same voxels as the full bake there) into NAME.region.vdb");
   cmd->add_option("--parts", args->parts, "Farm: split the domain into N leaf-aligned parts (with --part, or --dry-run)")
       ->check(CLI::Range(1, 100000));

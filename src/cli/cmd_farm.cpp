@@ -296,7 +296,7 @@ int runFarm(const FarmArgs& args) {
   // itself, and all parts of a frame use the same one. The probe's sidecar lands in OUTDIR.
   BakeSettings settings = requestedSettings(original, false, {args.quality, args.precision, "", args.targetError});
   const BakeAccuracy accuracy = resolveBakeAccuracy(original, framesToBake(original, args.frames),
-                                                    {spec.outDir, 0, false, args.plan == "json" ? stderr : stdout}, &settings);
+                                                    {spec.outDir, 0, false, false, args.plan == "json" ? stderr : stdout}, &settings);
   if (accuracy.resolution) {
     spec.sampling = accuracy.resolution->choice.candidate;
     spec.targetError = formatTargets(accuracy.resolution->targets);

@@ -41,6 +41,8 @@ std::vector<std::string> FarmSpec::bakeOptions() const {
   if (!quality.empty()) a.insert(a.end(), {"--quality", quality});
   if (!precision.empty()) a.insert(a.end(), {"--precision", precision});
   if (!sampling.empty()) a.insert(a.end(), {"--sampling", sampling});
+  // With the target it resolves: the part reads the farm's probe results and keys as the single bake.
+  if (!sampling.empty() && !targetError.empty()) a.insert(a.end(), {"--target-error", targetError});
   if (!maxMemory.empty()) a.insert(a.end(), {"--max-memory", maxMemory});
   if (noCull) a.push_back("--no-cull");
   return a;
@@ -92,7 +94,9 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
   plan.animated = recipe.animation.enabled;
   // The settings every part bakes with, as its bake resolves them from the options it is given
   // (so a task's key here is the key its output will carry).
-  const BakeSettings settings = requestedSettings(recipe, spec.half || recipe.half, {spec.quality, spec.precision, spec.sampling, ""});
+  BakeSettings settings =
+      requestedSettings(recipe, spec.half || recipe.half, {spec.quality, spec.precision, spec.sampling, spec.targetError});
+  if (!spec.sampling.empty()) settings.target = spec.targetError;  // the farm's resolution: keyed by its target
   const std::string wholeKey = settings.wholeKey(recipe);
   const std::vector<std::string> options = spec.bakeOptions();
   // A merge holds the output and one part. The worst case (every voxel active) is what makes a

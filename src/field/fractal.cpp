@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "field/kernel_costs.h"
 #include "field/octave_schedule.h"
 #include "noise/precision.h"
 #include "noise/worley.h"
@@ -266,20 +267,21 @@ FractalSpec bandLimitedSpec(FractalKind kind, const FractalSpec& spec, double sp
 
 double basisCost(const FractalSpec& s) {
   // Relative kernel work per sample: lattice points touched and the arithmetic per point.
-  if (s.cellular != CellularBasis::kNone) return 3.0;  // 27 cells searched
+  // The constants are fitted from measured times (field/kernel_costs.h).
+  if (s.cellular != CellularBasis::kNone) return kernel_cost::kWorleyOctave;  // 27 cells searched
   switch (s.basis) {
-    case noise::Basis::kValueCell: return 0.3;
-    case noise::Basis::kValueLinear: return 0.6;
-    case noise::Basis::kValueCubic: return 2.5;  // 64 lattice values
-    case noise::Basis::kPerlin: return 1.0;
-    case noise::Basis::kSimplex: return 1.2;
+    case noise::Basis::kValueCell: return kernel_cost::kValueCell;
+    case noise::Basis::kValueLinear: return kernel_cost::kValueLinear;
+    case noise::Basis::kValueCubic: return kernel_cost::kValueCubic;  // 64 lattice values
+    case noise::Basis::kPerlin: return kernel_cost::kPerlin;
+    case noise::Basis::kSimplex: return kernel_cost::kSimplex;
   }
-  return 1.0;
+  return kernel_cost::kPerlin;
 }
 
 double fractalSampleCost(FractalKind kind, const FractalSpec& spec, double spacing) {
   const double octaves = std::ceil(bandLimitedSpec(kind, spec, spacing).octaves);
-  return std::max(1.0, octaves) * basisCost(spec) * (spec.evolve != 0 ? 2.0 : 1.0);  // 4D: 16 corners, not 8
+  return std::max(1.0, octaves) * basisCost(spec) * (spec.evolve != 0 ? kernel_cost::kEvolve4D : 1.0);  // 4D: 16 corners, not 8
 }
 
 void evaluateFractal(FractalKind kind, const FractalSpec& specIn, const BlockPositions& p, const EvalSettings& e,

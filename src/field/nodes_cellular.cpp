@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "field/kernel_costs.h"
 #include "field/fractal.h"
 #include "field/octave_schedule.h"
 #include "field/param_groups.h"
@@ -37,7 +38,7 @@ class WorleyNode final : public FieldNode {
   double cost(double) const override { return kWorleyCost; }
 
  private:
-  static constexpr double kWorleyCost = 3.0;  // 27 cells searched (fractal.cpp's basisCost)
+  static constexpr double kWorleyCost = kernel_cost::kWorley;  // 27 cells searched (field/kernel_costs.h)
   WorleyParams mParams;
   noise::NoiseTransform mTransform;
 };
@@ -74,7 +75,9 @@ class WorleyFractalNode final : public FieldNode {
     for (int o = 0; o < schedule.count(); ++o) sum = sum + Interval{r.lo, r.hi} * (mScale * schedule.fbmWeight(o));
     return sum;
   }
-  double cost(double) const override { return 3.0 * OctaveSchedule(mOctaveSpec).count(); }  // no band limit: every octave
+  double cost(double) const override {  // no band limit: every octave
+    return kernel_cost::kWorleyOctave * OctaveSchedule(mOctaveSpec).count();
+  }
 
  private:
   FractalSpec mOctaveSpec;  ///< frequency, shift, seed, octaves, lacunarity and gain of the octaves

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "field/kernel_costs.h"
 #include "field/fractal.h"
 #include "field/param_groups.h"
 #include "field/octave_schedule.h"
@@ -28,7 +29,7 @@ double gradientBound(const FractalSpec& s, int axis) {
 constexpr uint32_t kPotentialSeedStep = 0x3c6ef372u;
 
 /// An fBm with its analytic gradient against the value alone, in the cost model.
-constexpr double kGradientCost = 1.5;
+constexpr double kGradientCost = kernel_cost::kGradient;  // field/kernel_costs.h
 
 /// d fBm / d axis in world units, from the kernels' analytic gradients.
 class GradientNode final : public FieldNode {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <functional>
 
+#include "field/kernel_costs.h"
+
 namespace vdbake::field {
 
 namespace {
@@ -157,7 +159,7 @@ std::vector<Interval> boundsInOrder(const std::vector<FieldNodePtr>& nodes, cons
 }  // namespace
 
 double Program::sampleCost(double bandLimitSpacing) const {
-  double sum = 0.0;
+  double sum = kernel_cost::kSampleOverhead;  // a sample's positions, buffers and grid values
   for (int i : mOrder) sum += mNodes[i]->cost(bandLimitSpacing);
   return sum;
 }
@@ -175,3 +177,4 @@ Interval Program::fieldBounds(int root, const BoundsContext& box) const {
 }
 
 }  // namespace vdbake::field
+

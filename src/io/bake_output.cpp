@@ -61,7 +61,10 @@ openvdb::MetaMap bakeFileMetadata(const Recipe& recipe, const std::string& key, 
   m.insertMeta(meta::kDomainMax, openvdb::Vec3DMetadata(openvdb::Vec3d(d.max[0], d.max[1], d.max[2])));
   m.insertMeta(meta::kVoxelSize, openvdb::DoubleMetadata(d.voxelSize));
   m.insertMeta(meta::kQuality,
-               openvdb::StringMetadata("preset " + q.preset + ", " + std::to_string(q.supersample) + "^3 samples per voxel, " +
+               openvdb::StringMetadata("preset " + q.preset + ", " +
+                                       (q.adaptiveTolerance > 0 ? "adaptive 1, 2 or 4 samples per axis by leaf at tolerance " +
+                                                                      formatNumber(q.adaptiveTolerance) + ", "
+                                                                : std::to_string(q.supersample) + "^3 samples per voxel, ") +
                                        (q.bandLimit ? "band limited at " + formatNumber(q.bandScale) + " sample spacing"
                                                     : std::string("every octave")) +
                                        ", " + std::string(noise::precisionName(q.precision)) + " kernels"));

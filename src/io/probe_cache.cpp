@@ -1,5 +1,7 @@
 #include "io/probe_cache.h"
 
+#include <algorithm>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -46,6 +48,25 @@ std::string probeCachePath(const Recipe& recipe, const std::string& dir) {
   return (std::filesystem::path(dir) / (recipe.name + ".probe")).string();
 }
 
+std::vector<int64_t> probedFramesOf(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, tag;
+  if (!std::getline(in, line) || line != kMagic || !std::getline(in, line) || !(in >> tag) || tag != "plan") return {};
+  int edge = 0;
+  size_t frames = 0, boxes = 0;
+  uint64_t voxels = 0;
+  int shrunk = 0;
+  if (!(in >> edge >> frames >> boxes >> voxels >> shrunk) || frames > 3) return {};
+  std::vector<int64_t> out;
+  for (size_t i = 0; i < frames; ++i) {
+    int64_t frame = 0;
+    uint64_t blocks = 0;
+    if (!(in >> frame >> blocks)) return {};
+    out.push_back(frame);
+  }
+  return out;
+}
+
 bool readProbeCache(const std::string& path, const std::string& key, const Recipe& recipe, ProbeFigures* figures) {
   std::ifstream in(path);
   if (!in) return false;
@@ -77,13 +98,18 @@ bool readProbeCache(const std::string& path, const std::string& key, const Recip
       }
     } else if (tag == "cost") {
       if (!readDouble(in, &f.modelledCost) || !readDouble(in, &f.capCost) || !readDouble(in, &f.seconds)) return false;
+    } else if (tag == "cand") {  // before its figures: the candidate's cost and how its figures were made
+      CandidateFigures c;
+      if (!(in >> c.name) || !readDouble(in, &c.voxelCost) || !(in >> c.source)) return false;
+      std::replace(c.source.begin(), c.source.end(), '_', ' ');
+      f.candidates.push_back(c);
     } else if (tag == "gap" || tag == "est") {
       std::string name;
       GridFigure g;
       if (!(in >> name >> g.grid) || !readDouble(in, &g.rmse) || !readDouble(in, &g.flips)) return false;
       std::vector<GridFigure>* into = &f.referenceGap;
       if (tag == "est") {
-        if (f.candidates.empty() || f.candidates.back().name != name) f.candidates.push_back({name, {}});
+        if (f.candidates.empty() || f.candidates.back().name != name) return false;
         into = &f.candidates.back().grids;
       }
       into->push_back(g);
@@ -117,7 +143,12 @@ void writeProbeCache(const std::string& path, const std::string& key, const Prob
             << b.range.hi[1] << ' ' << b.range.hi[2] << ' ' << hex(b.weight) << '\n';
       out << "cost " << hex(f.modelledCost) << ' ' << hex(f.capCost) << ' ' << hex(f.seconds) << '\n';
       writeFigures(out, "gap", "reference", f.referenceGap);
-      for (const auto& c : f.candidates) writeFigures(out, "est", c.name, c.grids);
+      for (const auto& c : f.candidates) {
+        std::string source = c.source;
+        std::replace(source.begin(), source.end(), ' ', '_');
+        out << "cand " << c.name << ' ' << hex(c.voxelCost) << ' ' << source << '\n';
+        writeFigures(out, "est", c.name, c.grids);
+      }
       out.flush();
       if (!out) throw std::runtime_error("cannot write " + file.tempPath());
     }
@@ -136,6 +167,11 @@ TargetResolution resolveTargetError(const Recipe& recipe, const std::vector<int6
   const std::string sidecar = options.cacheDir.empty() ? std::string() : probeCachePath(recipe, options.cacheDir);
   if (!sidecar.empty() && readProbeCache(sidecar, key, recipe, &r.figures)) {
     r.figures.fromCache = true;
+  } else if (options.requireCache) {
+    throw RecipeError("--target-error " + formatTargets(targets) + ": " +
+                      (sidecar.empty() ? std::string("no output directory") : sidecar) +
+                      " does not hold the farm's probe results for this recipe and target (missing, or of another "
+                      "bake); write the job set again with vdbake farm");
   } else {
     r.figures = measureProbes(recipe, frames, options.threads);
     if (!sidecar.empty() && options.writeCache) writeProbeCache(sidecar, key, r.figures);

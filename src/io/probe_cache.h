@@ -16,6 +16,9 @@ struct ResolveOptions {
   /// Where the sidecar of probe results lives (`NAME.probe` inside); empty: none.
   std::string cacheDir;
   bool writeCache = true;  ///< false: read the sidecar only (a dry run writes nothing)
+  /// Never probe: a sidecar that does not hold this resolution is a RecipeError (a farm part
+  /// reading its farm's resolution).
+  bool requireCache = false;
 };
 
 /// Resolves `targets` for the frames `frames` of `recipe` to one Quality: reads the sidecar
@@ -29,6 +32,9 @@ TargetResolution resolveTargetError(const Recipe& recipe, const std::vector<int6
 std::string probeCacheKey(const Recipe& recipe, const std::vector<int64_t>& probedFrames, const std::string& targets);
 
 std::string probeCachePath(const Recipe& recipe, const std::string& dir);
+
+/// The frames the sidecar at `path` was probed at (its plan); empty when it does not parse.
+std::vector<int64_t> probedFramesOf(const std::string& path);
 
 /// Fills `figures` from the sidecar when it holds `key` and the recipe's grids; false otherwise.
 bool readProbeCache(const std::string& path, const std::string& key, const Recipe& recipe, ProbeFigures* figures);

@@ -70,6 +70,10 @@ struct Quality {
   double bandScale = 1.0;    ///< band limit at this many sample spacings (draft: 2, one octave less)
   /// Noise kernels: float SIMD, or the double reference kernels (reference preset; ~10x slower).
   noise::Precision precision = noise::Precision::kFloat;
+  /// > 0: adaptive sampling (bake/adaptive.h): each leaf takes 1, 2 or 4 samples per axis, as a
+  /// one-sample pilot of the leaf says it needs for this RMS tolerance; supersample is then the
+  /// most (4), what culling's reach and the static cost model assume. 0: every voxel k^3.
+  double adaptiveTolerance = 0;
 };
 
 /// Presets, fastest first: draft (band limited at twice the voxel spacing), preview (one point

@@ -1,0 +1,45 @@
+// Adaptive sampling: samples per leaf where the field varies. Every leaf is first evaluated
+// with one sample per voxel (the pilot); the pilot's discrete Laplacian, /24 per voxel, is the
+// midpoint rule's error of a cell average (avg - f(centre) = h^2/24 Laplacian + O(h^4)), so its
+// RMS over the leaf estimates the leaf's error at one sample, and k samples per axis divide it by
+// k^2. The leaf takes the fewest of kAdaptiveLevels samples per axis whose estimate is within the
+// tolerance and is then exactly the uniform bake of that sampling there (the same code, the same
+// band limit), so a probe can score an adaptive setting from the uniform bakes' per-leaf errors.
+// A pure function of the leaf's pilot values: the same at any thread count, part split, machine.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "recipe/recipe.h"
+
+namespace vdbake {
+
+/// Samples per axis a leaf may take. Powers of two: their k^3 averages reproduce a float
+/// constant exactly, so culling's tiles stay valid at every level.
+constexpr int kAdaptiveLevels[] = {1, 2, 4};
+constexpr int kAdaptiveMaxLevel = 4;
+/// --sampling adaptive without @TOL.
+constexpr double kDefaultAdaptiveTolerance = 1e-3;
+
+/// The fewest samples per axis (of kAdaptiveLevels) whose estimated RMS, roughness / k^2, is <=
+/// tolerance; the most when none is.
+int adaptiveLevel(double roughness, double tolerance);
+
+/// The pilot's roughness of one leaf: the largest over `channels` (each 512 values, leaf order
+/// x-major, z fastest) of the RMS of |discrete Laplacian| / 24; at the leaf's faces the second
+/// difference is taken one voxel inside (the leaf alone decides, not its neighbours).
+double leafRoughness(const std::vector<const double*>& channels);
+
+/// The quality of adaptive sampling at `tolerance` (float kernels, band limit or not).
+Quality adaptiveQuality(double tolerance, bool bandLimit);
+
+/// "adaptive@0.001", "adaptive-band@0.003": the --sampling name of an adaptive quality.
+std::string adaptiveName(double tolerance, bool bandLimit);
+
+/// Parses "adaptive[-band][@TOL]" into *quality; false when `name` is not of that form. Throws
+/// std::invalid_argument (one line) for a TOL that is not a positive number.
+bool parseAdaptiveName(const std::string& name, Quality* quality);
+
+}  // namespace vdbake
