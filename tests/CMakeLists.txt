@@ -4,7 +4,7 @@ include(GoogleTest)
 # Labels choose suites (ctest -L / -LE): `unit` the gtest binaries, `cli` the binary end to end,
 # `blender` renders through Blender, `slurm` needs a Slurm cluster (the farm tests), `heavy` is
 # slow (minutes under the sanitizers). The sanitizer run in .ci/run leaves out blender, slurm
-# and heavy: see README's "Tests and CI" for its budget.
+# and heavy: see "Tests and CI" in docs/internals.md for its budget.
 
 # Unit tests of the kernels, recipe and expr layers (no OpenVDB: fast to compile).
 add_executable(core_tests
@@ -84,10 +84,16 @@ set_tests_properties(blender_render_marble PROPERTIES TIMEOUT 900 LABELS blender
 add_test(NAME layers COMMAND ${CMAKE_SOURCE_DIR}/scripts/check_layers ${CMAKE_SOURCE_DIR}/src)
 set_tests_properties(layers PROPERTIES LABELS lint)
 
-# docs/nodes.md is generated from the registry; it must not go stale.
+# The node reference in docs/recipes.md is generated from the registry; it must not go stale
+# (`build/vdbake list --markdown | scripts/doc_region docs/recipes.md nodes --update` rewrites it).
 add_test(NAME docs_nodes_current COMMAND sh -c
-  "$<TARGET_FILE:vdbake> list --markdown | diff -u ${CMAKE_SOURCE_DIR}/docs/nodes.md -")
+  "$<TARGET_FILE:vdbake> list --markdown | ${CMAKE_SOURCE_DIR}/scripts/doc_region ${CMAKE_SOURCE_DIR}/docs/recipes.md nodes")
 set_tests_properties(docs_nodes_current PROPERTIES LABELS cli)
+
+# README.md and docs/**/*.md: every relative link and #anchor resolves, no page names a machine's
+# own folders (scripts/check_docs; no build needed, well under a second).
+add_test(NAME docs_links COMMAND ${CMAKE_SOURCE_DIR}/scripts/check_docs ${CMAKE_SOURCE_DIR})
+set_tests_properties(docs_links PROPERTIES LABELS lint)
 
 # Benchmarks (Google Benchmark): every node kind per SIMD target, and the bake pipeline. Not a
 # ctest test; scripts/bench and docs/bench.md use it.
@@ -137,11 +143,15 @@ gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 add_test(NAME cli_parts_merge COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_parts_merge.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR}/recipes)
 set_tests_properties(cli_parts_merge PROPERTIES TIMEOUT 300)
+# vdbake compare answers as diff does: 0 same, 1 differ, 2 trouble (missing, damaged, bad usage).
+add_test(NAME cli_compare COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_compare.sh $<TARGET_FILE:vdbake>
+  ${CMAKE_SOURCE_DIR}/recipes)
+set_tests_properties(cli_compare PROPERTIES TIMEOUT 120 LABELS cli)
 # farm resolves every setting once: --target-error probed once and passed to each part as
 # --sampling (no part probes; merged = a single --target-error bake), --max-memory in every task.
 add_test(NAME cli_farm_settings COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_farm_settings.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR}/recipes)
-set_tests_properties(cli_farm_settings PROPERTIES TIMEOUT 300 LABELS cli)
+set_tests_properties(cli_farm_settings PROPERTIES TIMEOUT 300 LABELS cli SKIP_RETURN_CODE 77)
 
 # vdbake farm on a real single-node Slurm started by the test (root; skips where Slurm is missing).
 add_test(NAME slurm_farm COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm_farm.sh $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR}/recipes)
