@@ -33,7 +33,7 @@ out="$t/farm"
 grep -q "chose" "$t/farm.err" || fail "farm did not report the target's choice: $(cat "$t/farm.err")"
 commands "$t/plan.json" >"$t/commands"
 read -r sampling recorded <"$t/commands"
-[[ "$sampling" == ss* ]] || fail "the plan records no resolved sampling ($sampling)"
+[[ "$sampling" == ss* || "$sampling" == adaptive* ]] || fail "the plan records no resolved sampling ($sampling)"
 [[ "$recorded" == "density=0.01" ]] || fail "the plan records target $recorded, expected density=0.01"
 parts=0
 while IFS=$'\t' read -r -a argv; do
@@ -65,8 +65,12 @@ done < <(tail -n +2 "$t/commands")
 grep -q "chose $sampling " "$t/single.log" || fail "the single bake chose otherwise than the farm ($sampling): $(grep chose "$t/single.log")"
 "$vdbake" compare "$t/single/marble.vdb" "$out/marble.vdb" >/dev/null \
   || fail "the farm's merged frame differs from the single --target-error bake"
-# The merged frame's metadata, key by key, is the single bake's (the merge adds the partition).
-metadata() { "$vdbake" info "$1" | sed -n '/^metadata:/,/^recipe:/p' | grep '^  ' | grep -v '^  vdbake:part_count = \|^  vdbake:partition = '; }
+# The merged frame's metadata, key by key, is the single bake's (the merge adds the partition;
+# the recipe path is the farm's snapshot of the recipe, same text and hash).
+metadata() {
+  "$vdbake" info "$1" | sed -n '/^metadata:/,/^recipe:/p' | grep '^  ' |
+    grep -v '^  vdbake:part_count = \|^  vdbake:partition = \|^  vdbake:recipe_path = '
+}
 metadata "$t/single/marble.vdb" >"$t/single.meta"
 metadata "$out/marble.vdb" >"$t/merged.meta"
 for key in vdbake:bake_key vdbake:target_error vdbake:target_choice vdbake:target_probe vdbake:expected_error; do

@@ -14,7 +14,7 @@ R="$RECIPES/marble.toml"
 grep -q "expected error: not measured" "$OUT/plain.log" || { echo "plain bake does not say not measured"; exit 1; }
 
 "$VDBAKE" bake "$R" --set domain.resolution=32 --target-error 0.05 -o "$OUT/t" >"$OUT/t.log"
-grep -q "target error density=0.05: chose ss" "$OUT/t.log" || { cat "$OUT/t.log"; echo "no choice printed"; exit 1; }
+grep -q "target error density=0.05: chose " "$OUT/t.log" || { cat "$OUT/t.log"; echo "no choice printed"; exit 1; }
 grep -q "expected to cross the threshold" "$OUT/t.log"
 grep -q "probe: .* boxes of" "$OUT/t.log"
 grep -q "expected error: density RMSE <= " "$OUT/t.log" || { echo "summary lacks the expected error"; exit 1; }
@@ -31,7 +31,7 @@ grep -q "baked marble" "$OUT/t3.log" || { echo "a new target did not rebake"; ex
 
 # Dry run: the choice, no files.
 "$VDBAKE" bake "$R" --set domain.resolution=32 --target-error 0.05 --dry-run -o "$OUT/dry" >"$OUT/dry.log"
-grep -q "chose ss" "$OUT/dry.log" && grep -q "dry run of marble" "$OUT/dry.log"
+grep -q "chose " "$OUT/dry.log" && grep -q "dry run of marble" "$OUT/dry.log"
 [ ! -e "$OUT/dry/marble.vdb" ] || { echo "dry run baked"; exit 1; }
 
 expect2() {  # expect2 NEEDLE ARGS...: exit 2 and NEEDLE on stderr
@@ -55,7 +55,7 @@ expect2 "has no velocity grid" bake "$R" --set domain.resolution=32 --target-err
 # The recipe's own target_error, and its conflict with sampling keys.
 { cat "$R"; printf '\n[quality]\ntarget_error = 0.05\n'; } >"$OUT/te.toml"
 "$VDBAKE" bake "$OUT/te.toml" --set domain.resolution=32 -o "$OUT/rt" >"$OUT/rt.log"
-grep -q "chose ss" "$OUT/rt.log"
+grep -q "chose " "$OUT/rt.log"
 expect2 "target_error.* and --quality draft both choose" bake "$OUT/te.toml" --set domain.resolution=32 --quality draft -o "$OUT/x"
 { cat "$OUT/te.toml"; printf 'band_limit = true\n'; } >"$OUT/both.toml"
 expect2 "target_error chooses the sampling" bake "$OUT/both.toml" --set domain.resolution=32 -o "$OUT/x"

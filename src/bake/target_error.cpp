@@ -82,7 +82,7 @@ CandidateFigures adaptiveFigures(const Recipe& recipe, const ProbePlan& plan, co
   const bool band = c.quality.bandLimit;
   const double tolerance = c.quality.adaptiveTolerance;
   std::vector<BoxError> perBox;
-  double cost = 0, weight = 0;
+  std::map<int, double> weightAt;  // box weight of the probed leaves at each level
   for (size_t b = 0; b < boxes.size(); ++b) {
     BoxError sum(recipe.grids.size());
     const auto leaves = leavesOf(recipe, plan.boxes[b].range);
@@ -91,14 +91,25 @@ CandidateFigures adaptiveFigures(const Recipe& recipe, const ProbePlan& plan, co
       const auto it = rough.find(leaves[l].first);
       const int level = adaptiveLevel(it == rough.end() ? 0.0 : it->second, tolerance);
       sum.add(boxes[b].perSetting[measuredIndex(level, band) - 1][l]);
-      cost += plan.boxes[b].weight * (voxelCost(recipe, sampled(level, band, noise::Precision::kFloat)) +
-                                      (level > 1 ? voxelCost(recipe, sampled(1, band, noise::Precision::kFloat)) : 0.0));
-      weight += plan.boxes[b].weight;
+      weightAt[level] += plan.boxes[b].weight;
     }
     perBox.push_back(std::move(sum));
   }
-  CandidateFigures f{c.name, figuresOf(recipe, plan, perBox), weight > 0 ? cost / weight : c.voxelCost, "per leaf"};
-  return f;
+  // One level: exactly that uniform sampling's cost plus the pilot's, so ties with it stay ties.
+  const auto levelCost = [&](int level) {
+    return voxelCost(recipe, sampled(level, band, noise::Precision::kFloat)) +
+           (level > 1 ? voxelCost(recipe, sampled(1, band, noise::Precision::kFloat)) : 0.0);
+  };
+  double cost = weightAt.empty() ? c.voxelCost : 0, weight = 0;
+  if (weightAt.size() == 1) cost = levelCost(weightAt.begin()->first);
+  if (weightAt.size() > 1) {
+    for (const auto& [level, w] : weightAt) {
+      cost += w * levelCost(level);
+      weight += w;
+    }
+    cost /= weight;
+  }
+  return CandidateFigures{c.name, figuresOf(recipe, plan, perBox), cost, "per leaf"};
 }
 
 std::string fmt(double v, const char* format = "%.3g") {

@@ -8,24 +8,24 @@
 namespace vdbake::field::kernel_cost {
 
 /// a sample's work besides its kernels (positions, buffers, grid values)
-constexpr double kSampleOverhead = 0.000;
+constexpr double kSampleOverhead = 2.506;
 /// one 3D Perlin octave: the unit
 constexpr double kPerlin = 1.000;
 /// one 3D simplex octave
-constexpr double kSimplex = 1.200;
+constexpr double kSimplex = 1.647;
 /// one value-noise octave, nearest cell
-constexpr double kValueCell = 0.300;
+constexpr double kValueCell = 1.053;
 /// trilinear value noise
-constexpr double kValueLinear = 0.600;
+constexpr double kValueLinear = 1.562;
 /// tricubic value noise (64 lattice values)
-constexpr double kValueCubic = 2.500;
+constexpr double kValueCubic = 6.272;
 /// one Worley F1/F2 search (27 cells)
-constexpr double kWorley = 3.000;
+constexpr double kWorley = 7.846;
 /// one octave of worley_fractal or a worley_f1 basis
-constexpr double kWorleyOctave = 3.000;
+constexpr double kWorleyOctave = 9.756;
 /// factor of a 4D (evolving) lattice against its 3D one
-constexpr double kEvolve4D = 2.000;
+constexpr double kEvolve4D = 4.516;
 /// factor of an fBm with its analytic gradient against the value alone
-constexpr double kGradient = 1.500;
+constexpr double kGradient = 4.143;
 
 }  // namespace vdbake::field::kernel_cost

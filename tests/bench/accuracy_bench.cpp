@@ -142,7 +142,13 @@ int targets(int res, int rounds, const std::vector<double>& es, const std::vecto
 
 int costs(int res, int rounds, const std::vector<std::string>& recipes) {
   std::vector<Recipe> rs;
-  for (const std::string& path : recipes) rs.push_back(loadRecipe(path, {"domain.resolution=" + std::to_string(res)}));
+  std::vector<std::string> paths;
+  for (const std::string& path : recipes) try {
+      rs.push_back(loadRecipe(path, {"domain.resolution=" + std::to_string(res)}));
+      paths.push_back(path);
+    } catch (const std::exception& e) {  // e.g. a mesh recipe: the scene kinds are the CLI's
+      std::printf("# skipped %s: %s\n", path.c_str(), e.what());
+    }
   Quality q;
   q.preset = "custom";
   std::vector<std::vector<double>> ns(rs.size());
@@ -152,7 +158,7 @@ int costs(int res, int rounds, const std::vector<std::string>& recipes) {
       ns[i].push_back(1e9 * b.stats.seconds / static_cast<double>(std::max<uint64_t>(1, b.stats.voxelsEvaluated)));
     }
   for (size_t i = 0; i < rs.size(); ++i)
-    std::printf("cost\t%s\t%s\t%.4f\t%.2f\n", recipes[i].c_str(), rs[i].name.c_str(), voxelCost(rs[i], q), median(ns[i]));
+    std::printf("cost\t%s\t%s\t%.4f\t%.2f\n", paths[i].c_str(), rs[i].name.c_str(), voxelCost(rs[i], q), median(ns[i]));
   return 0;
 }
 
