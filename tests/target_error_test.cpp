@@ -140,9 +140,11 @@ TEST(TargetError, UnreachableTargetIsRefusedWithTheSmallestReachableError) {
   openvdb::initialize();
   const Recipe recipe = loadRecipe(VDBAKE_SOURCE_DIR "/recipes/marble.toml", {"domain.resolution=32"});
   const ProbeFigures figures = measureProbes(recipe, {0}, 0);
-  ASSERT_GT(figures.referenceGap[0].rmse, 0.0);
+  size_t density = 0;  // grids are in recipe order, not density first
+  while (recipe.grids[density].name != "density") ++density;
+  ASSERT_GT(figures.referenceGap[density].rmse, 0.0);
   try {
-    chooseCandidate(recipe, figures, {ErrorTarget{"density", figures.referenceGap[0].rmse * 0.5}});
+    chooseCandidate(recipe, figures, {ErrorTarget{"density", figures.referenceGap[density].rmse * 0.5}});
     FAIL() << "a target below the reference's convergence was accepted";
   } catch (const RecipeError& e) {
     EXPECT_NE(std::string(e.what()).find("smallest reachable error"), std::string::npos) << e.what();
