@@ -65,7 +65,7 @@ TEST(BakeRequest, HeldDefaultsAreNotPassedOn) {
   const BakeRequest r;
   EXPECT_EQ(r.text("out"), "out");
   EXPECT_EQ(r.text("progress"), "text");
-  EXPECT_TRUE(r.arguments({Forward::kNone, Forward::kParts, Forward::kPartsAndMerge, Forward::kPlan, Forward::kResolved}).empty());
+  EXPECT_TRUE(r.arguments({Forward::kNone, Forward::kParts, Forward::kPartsAndMerge, Forward::kPlan}).empty());
 }
 
 TEST(FarmSpec, RoundTripsEveryOptionFarmKeeps) {

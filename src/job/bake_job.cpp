@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -62,7 +63,7 @@ void runBake(const RecipeInput& input, const BakeRequest& r, BakeEventList& even
   BakeSettings settings =
       requestedSettings(recipe, r.flag("half") || recipe.half,
                         {r.text("quality"), r.text("precision"), r.text("sampling"), r.text("target_error")});
-  const BakeAccuracy accuracy = resolveBakeAccuracy(recipe, frames, {outDir, r.integer("threads"), dryRun, out}, &settings);
+  const BakeAccuracy accuracy = resolveBakeAccuracy(recipe, frames, {outDir, r.integer("threads"), dryRun, r.flag("verify"), out}, &settings);
   const bool half = settings.half;
   const Quality& quality = settings.quality;
   // Farm parts: a box of the domain, its own file and memory estimate, no previews (the merge
@@ -154,6 +155,8 @@ void runBake(const RecipeInput& input, const BakeRequest& r, BakeEventList& even
   }
   writer.finish();
   events.summary(baked, upToDate, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  // --verify above the target: a runtime failure (exit 1); the files stay, their metadata saying so.
+  if (accuracy.verification && !accuracy.verification->passed) throw std::runtime_error(accuracy.verification->failure);
 }
 
 }  // namespace vdbake::job

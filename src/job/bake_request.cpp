@@ -51,6 +51,10 @@ std::vector<BakeOption> declare() {
       {"compression", "--compression", "", OptionType::kChoice, "auto", std::nullopt, compressionNames, 0, 0, false,
        "auto (default: Blosc where a sample of the leaves shrinks by 10% or more), blosc or none; the active mask always",
        KeyRole::kNone, kBake | kFarm, Forward::kPartsAndMerge, ""},
+      {"verify", "--verify", "", OptionType::kBool, "false", std::nullopt, none, 0, 0, false,
+       "With a target error: measure the chosen setting's error on boxes disjoint from the probe's (same cost cap) into "
+       "the summary and metadata; above the target: exit 1, the files stay",
+       KeyRole::kNone, kBake, Forward::kNone, ""},
       {"force", "--force", "", OptionType::kBool, "false", std::nullopt, none, 0, 0, false,
        "Bake even when the outputs are up to date", KeyRole::kNone, kBake, Forward::kNone, ""},
       {"stats", "--stats", "", OptionType::kBool, "false", std::nullopt, none, 0, 0, false,
@@ -72,9 +76,12 @@ std::vector<BakeOption> declare() {
        kBake | kFarm, Forward::kParts, ""},
       {"target_error", "--target-error", "", OptionType::kString, std::nullopt, std::nullopt, none, 0, 0, false,
        "Cheapest sampling whose density RMSE is <= E (probed first): E, or grid=E,... for other grids", KeyRole::kSampling,
-       kBake | kFarm, Forward::kResolved, "(resolved once, here: every part bakes the sampling it chooses)"},
+       kBake | kFarm, Forward::kParts,
+       "(resolved once, here: every part gets the choice as --sampling beside it and reads the farm's probe results, so "
+       "its key and accuracy metadata are the single bake's)"},
       {"sampling", "--sampling", "", OptionType::kString, std::nullopt, std::nullopt, none, 0, 0, false,
-       "A --target-error choice given explicitly (ss1, ss1-band, ss2, ss2-band, ss4, ss4-band); farm tasks get it",
+       "A sampling given explicitly, as --target-error chooses it: ssK or ssK-band (k^3 samples a voxel, K = 1..5), "
+       "adaptive[-band][@TOL] (docs/accuracy.md); farm tasks get it",
        KeyRole::kSampling, kBake, Forward::kParts, ""},
       {"region", "--region", "", OptionType::kString, std::nullopt, std::nullopt, none, 0, 0, false,
        "Bake only the world box x0,y0,z0,x1,y1,z1 (same voxels as the full bake there) into NAME.region.vdb",
@@ -260,7 +267,7 @@ std::string bakeOptionsMarkdown() {
   for (const BakeOption& o : bakeOptions()) {
     const std::string flag = std::string(*o.shortFlag ? std::string("`") + o.shortFlag + "`, " : "") + "`" + o.flag + "`";
     const bool parts = o.forward == Forward::kParts || o.forward == Forward::kPartsAndMerge || o.forward == Forward::kPlan;
-    const char* partsText = o.forward == Forward::kResolved ? "resolved" : o.forward == Forward::kPlan ? "per task" : parts ? "yes" : "no";
+    const char* partsText = o.forward == Forward::kPlan ? "per task" : parts ? "yes" : "no";
     s += "| " + flag + (o.repeatable ? " (repeatable)" : "") + " | " + optionTypeName(o.type) + " | " +
          (o.shownDefault ? "`" + *o.shownDefault + "`" : std::string("-")) + " | " +
          (o.choices ? joined(o.choices(), ", ") : std::string("-")) + " | " + keyRoleText(o.key) + " | " +

@@ -43,7 +43,6 @@ enum class Forward {
   kParts,          ///< passed as given to every part task
   kPartsAndMerge,  ///< passed to every part task and every merge
   kPlan,           ///< written per task by the plan (-o, --frames, --parts, --part, --threads)
-  kResolved,       ///< resolved once by farm; parts get the resolution (--target-error -> --sampling)
 };
 
 /// How an option enters the bake key (bake/bake_settings.h): keys of earlier bakes stay the same.

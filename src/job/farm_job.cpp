@@ -79,7 +79,7 @@ FarmJobSet writeFarmJobSet(const std::string& recipePath, FarmSpec spec, std::FI
   // itself, and all parts of a frame use the same one. The probe's sidecar lands in OUTDIR.
   BakeSettings settings = requestedSettings(original, false, {r.text("quality"), r.text("precision"), "", r.text("target_error")});
   const BakeAccuracy accuracy =
-      resolveBakeAccuracy(original, framesToBake(original, r.text("frames")), {spec.outDir, 0, false, report}, &settings);
+      resolveBakeAccuracy(original, framesToBake(original, r.text("frames")), {spec.outDir, 0, false, false, report}, &settings);
   if (accuracy.resolution) {
     spec.request.slot("sampling").text = accuracy.resolution->choice.candidate;
     spec.request.slot("target_error").text = formatTargets(accuracy.resolution->targets);

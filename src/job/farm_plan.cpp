@@ -40,8 +40,9 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
   // The settings every part bakes with, as its bake resolves them from the options it is given
   // (so a task's key here is the key its output will carry).
   const BakeRequest& r = spec.request;
-  const BakeSettings settings =
-      requestedSettings(recipe, r.flag("half") || recipe.half, {r.text("quality"), r.text("precision"), r.text("sampling"), ""});
+  BakeSettings settings = requestedSettings(recipe, r.flag("half") || recipe.half,
+                                            {r.text("quality"), r.text("precision"), r.text("sampling"), r.text("target_error")});
+  if (!r.text("sampling").empty()) settings.target = r.text("target_error");  // the farm's resolution: keyed by its target
   const std::string wholeKey = settings.wholeKey(recipe);
   const std::vector<std::string> options = spec.partOptions();
   // A merge holds the output and one part. The worst case (every voxel active) is what makes a
