@@ -6,6 +6,8 @@
 
 #include <hwy/targets.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -82,6 +84,63 @@ TEST(LeafGrid, BitIdenticalToTheGeneralPathOnEveryTarget) {
               << activeTarget() << " " << basisName(b) << " at " << origin << " periodic " << periodic;
         }
       }
+  }
+  hwy::SetSupportedTargetsForTest(0);
+}
+
+TEST(LeafGrid, PerlinLatticeFirstEqualsPerVoxelAtEveryCellSize) {
+  // The Perlin leaf path tabulates the corners of each distinct x lattice plane once (up to 7
+  // per leaf) and goes voxel by voxel beyond: spacings from a tiny part of a cell per leaf to 16
+  // cells (every slab corner its own plane) cross that switch, periods of 1-3 cells make any
+  // spacing share planes, and far origins (2^32, where the high key half carries, and 1e12)
+  // keep their keys exact. Each leaf must equal the general path bit for bit, on every target,
+  // and the double reference to float rounding.
+  const double spacings[] = {1e-4, 0.004, 0.013, 0.05, 0.11, 0.2, 0.26, 0.3, 0.34, 0.38, 0.42, 0.5, 0.66, 0.7, 1.0, 2.3};
+  const double origins[] = {0.0, -5.5, 4294967296.0, 4294967296.0 - 1.3, -4294967296.0 + 0.2, 1e12, -1e12};
+  for (int64_t target : hwy::SupportedAndGeneratedTargets()) {
+    hwy::SetSupportedTargetsForTest(target);
+    for (double origin : origins)
+      for (double spacing : spacings)
+        for (uint32_t period : {0u, 1u, 2u, 3u}) {
+          Leaf leaf(origin, spacing);
+          NoiseTransform xf;
+          xf.seed = 5 + period;
+          for (int a = 0; a < 3; ++a) {
+            xf.scale[a] = 1.0 + 0.25 * a;  // x: 8 * spacing cells per leaf
+            xf.offset[a] = -0.125 * a;
+            xf.period[a] = period == 0 ? 0 : period + static_cast<uint32_t>(a);
+          }
+          float fast[512], general[512];
+          evaluate(Basis::kPerlin, leaf.grid, xf, fast);
+          evaluate(Basis::kPerlin, leaf.x.data(), leaf.y.data(), leaf.z.data(), 512, xf, general);
+          ASSERT_EQ(0, std::memcmp(fast, general, sizeof fast))
+              << activeTarget() << " at " << origin << " spacing " << spacing << " period " << period;
+          if (target != hwy::SupportedAndGeneratedTargets().front()) continue;
+          double worst = 0;
+          for (size_t i = 0; i < 512; ++i)
+            worst = std::max(worst, std::fabs(fast[i] - evaluateReference(Basis::kPerlin, leaf.x[i], leaf.y[i],
+                                                                            leaf.z[i], xf)));
+          // 1e-4 as Noise.FarFromOriginAsSharpAsNearIt: the float fraction of a 1e12 coordinate.
+          EXPECT_LT(worst, std::fabs(origin) > 1e9 ? 1e-4 : 1e-5) << origin << " spacing " << spacing;
+        }
+  }
+  hwy::SetSupportedTargetsForTest(0);
+}
+
+TEST(LeafGrid, PerlinFractalAccumulateEqualsEvaluate) {
+  // accumulate() (the fBm octave loop's entry) weighs the same leaf values into a double sum.
+  Leaf leaf(4294967296.0 - 0.7, 0.09);
+  NoiseTransform xf;
+  xf.seed = 3;
+  for (int64_t target : hwy::SupportedAndGeneratedTargets()) {
+    hwy::SetSupportedTargetsForTest(target);
+    float raw[512];
+    evaluate(Basis::kPerlin, leaf.grid, xf, raw);
+    double sum[512];
+    for (size_t i = 0; i < 512; ++i) sum[i] = 0.25 * static_cast<double>(i);
+    accumulate(Basis::kPerlin, leaf.grid, xf, 0.375, sum);
+    for (size_t i = 0; i < 512; ++i)
+      ASSERT_EQ(0.25 * static_cast<double>(i) + 0.375 * static_cast<double>(raw[i]), sum[i]) << activeTarget() << " " << i;
   }
   hwy::SetSupportedTargetsForTest(0);
 }

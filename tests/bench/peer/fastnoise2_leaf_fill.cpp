@@ -3,7 +3,7 @@
 // scripts/bench_peer against a FastNoise2 build the user passes (never by CMake's default build:
 // the project does not depend on FastNoise2). docs/bench_peer.md explains the matching.
 //
-//   fastnoise2_leaf_fill --case fbm|simplex_fbm|worley --simd SSE41|AVX2|AVX512
+//   fastnoise2_leaf_fill --case fbm|simplex_fbm|worley|store --simd SSE41|AVX2|AVX512
 //                        --threads N --resolution RES --frequency F
 //                        [--octaves N --lacunarity L --gain G] [--jitter J] [--fresh-leaves 1]
 //
@@ -21,9 +21,13 @@
 //   time here (perf: clear_page_erms); `--fresh-leaves 1` makes the peer pay the same, one new
 //   2 KiB buffer per leaf, all kept until the end as a grid keeps its leaves. Threads take leaves
 //   from a shared counter in runs of 16, as a work-stealing pool would.
+// - `--case store` is the ceiling: no noise, each leaf's 512 floats only stored (a constant), into
+//   the same buffers (`--fresh-leaves 1`: first touch plus stores). No generator is made, so the
+//   figure is the same at every --simd.
 
 #include <FastNoise/FastNoise.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -151,9 +155,10 @@ struct Partial {
 int main(int argc, char** argv) {
   const Options o = parse(argc, argv);
   const FastSIMD::FeatureSet want = featureSet(o.simd);
-  FastNoise::SmartNode<> gen = makeGenerator(o, want);
-  if (!gen) usage(o.simd + ": not compiled into this FastNoise2 build");
-  if (gen->GetActiveFeatureSet() != want)
+  const bool storeOnly = o.kind == "store";
+  FastNoise::SmartNode<> gen = storeOnly ? FastNoise::SmartNode<>() : makeGenerator(o, want);
+  if (!storeOnly && !gen) usage(o.simd + ": not compiled into this FastNoise2 build");
+  if (!storeOnly && gen->GetActiveFeatureSet() != want)
     usage(o.simd + ": this CPU runs FastNoise2 at " + featureSetName(gen->GetActiveFeatureSet()) + " at most");
 
   const int perAxis = o.resolution / 8;
@@ -179,6 +184,14 @@ int main(int argc, char** argv) {
         const float x0 = (static_cast<float>(lx * 8) + 0.5f) * h;
         const float y0 = (static_cast<float>(ly * 8) + 0.5f) * h;
         const float z0 = (static_cast<float>(lz * 8) + 0.5f) * h;
+        if (storeOnly) {
+          // A value that changes per leaf, so the stores cannot be hoisted or merged away.
+          std::fill(buffer, buffer + 512, x0 + y0 + z0);
+          p.lo = std::min(p.lo, buffer[0]);
+          p.hi = std::max(p.hi, buffer[511]);
+          p.sum += buffer[leaf & 511];
+          continue;
+        }
         // Swapped: FastNoise2's x (fastest) is OpenVDB's z.
         const FastNoise::OutputMinMax r = gen->GenUniformGrid3D(buffer, z0, y0, x0, 8, 8, 8, h, h, h, 0);
         p.lo = std::min(p.lo, r.min);
@@ -204,7 +217,7 @@ int main(int argc, char** argv) {
   }
   const double voxels = static_cast<double>(leaves) * 512.0;
   std::printf("fastnoise2 case=%s simd=%s threads=%d fresh_leaves=%d leaves=%d seconds=%.6f mvox_per_s=%.3f checksum=%.6g min=%.4g max=%.4g\n",
-              o.kind.c_str(), featureSetName(gen->GetActiveFeatureSet()), o.threads, o.freshLeaves ? 1 : 0, leaves, seconds,
+              o.kind.c_str(), featureSetName(storeOnly ? want : gen->GetActiveFeatureSet()), o.threads, o.freshLeaves ? 1 : 0, leaves, seconds,
               voxels / seconds * 1e-6, total.sum, static_cast<double>(total.lo), static_cast<double>(total.hi));
   return 0;
 }
