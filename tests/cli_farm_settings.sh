@@ -42,8 +42,8 @@ while IFS=$'\t' read -r -a argv; do
   line="${argv[*]}"
   [[ "$kind" == part ]] || continue
   parts=$((parts + 1))
-  [[ "$line" == *"--sampling $sampling --target-error density=0.01"* ]] \
-    || fail "part task without --sampling $sampling --target-error density=0.01: $line"
+  [[ "$line" == *"--sampling $sampling"* && "$line" == *"--target-error density=0.01"* ]] \
+    || fail "part task without --sampling $sampling and --target-error density=0.01: $line"
   [[ "$line" == *"--max-memory 3G"* ]] || fail "part task without --max-memory 3G: $line"
 done < <(tail -n +2 "$t/commands")
 [[ $parts -eq 4 ]] || fail "the plan has $parts part tasks, expected 4"
