@@ -188,6 +188,7 @@ vdbake_room(recipe
   src/recipe/hash.cpp
   src/recipe/toml_depth.cpp
   src/recipe/recipe_json.cpp
+  src/recipe/render_look.cpp
   src/recipe/recipe_edit.cpp
 )
 target_link_libraries(vdbake_recipe PUBLIC tomlplusplus::tomlplusplus)

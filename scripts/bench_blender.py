@@ -11,6 +11,14 @@ the work (the Noise node's W, unused in 3D), which makes the depsgraph evaluate 
 
 Prints one line per evaluation, `bench_blender: eval SECONDS`, then
 `bench_blender: voxels=N repeats=R render_threads=T version=X grid=NAME`.
+
+With --zip ZIP --vdbake EXE --recipe TOML (also as the bpy module of scripts/blender-env:
+`python scripts/bench_blender.py -- ...`), the same process installs the add-on and times, in
+turns with each evaluation above, its operator end to end: `bpy.ops.vdbake.bake(recipe=TOML,
+resolution=N)` returns with the Volume object imported and its grids loaded (vdbake's start,
+bake, write, Blender's read). Both are timed from one Python call to a loaded volume; the
+node tree's time includes Blender making the grid from the field (Volume Cube), which is where
+it has its voxels. Prints `bench_blender: vdbake SECONDS` per repeat.
 """
 
 import argparse
@@ -27,6 +35,9 @@ def parse_args():
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--scale", type=float, default=4.0)
     ap.add_argument("--detail", type=float, default=7.0)
+    ap.add_argument("--zip", help="the add-on zip (scripts/blender-addon): also time its Bake operator")
+    ap.add_argument("--vdbake", help="the vdbake executable the add-on runs")
+    ap.add_argument("--recipe", help="the recipe the operator bakes (recipes/bench/fbm8.toml)")
     ap.add_argument("--texture", choices=["noise", "voronoi"], default="noise",
                     help="noise: Noise Texture fBm (Fac); voronoi: Voronoi Texture F1 distance")
     return ap.parse_args(argv)
@@ -93,12 +104,48 @@ def evaluated_grid_name():
     return None
 
 
+def install_addon(args):
+    """Installs the zip as this Blender installs it (tests/blender_harness.py); returns the
+    function that runs one bake through the operator and checks the volume is loaded."""
+    import os
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    sys.path.insert(0, os.path.join(root, "tests"))
+    import blender_harness as harness
+    name = harness.install(args.zip)
+    bpy.context.preferences.addons[name].preferences.executable = os.path.abspath(args.vdbake)
+    settings = bpy.context.scene.vdbake
+    import tempfile
+    work = tempfile.mkdtemp(prefix="bench_blender_")
+    import atexit
+    import shutil
+    atexit.register(shutil.rmtree, work, True)
+    count = [0]
+
+    def bake():
+        # A new folder each time: vdbake would skip a bake whose output is up to date.
+        count[0] += 1
+        settings.output_dir = os.path.join(work, str(count[0])) + os.sep
+        r = bpy.ops.vdbake.bake(recipe=os.path.abspath(args.recipe), quality="preview", resolution=args.resolution)
+        ob = bpy.context.view_layer.objects.active
+        ev = ob.evaluated_get(bpy.context.evaluated_depsgraph_get()).data if ob is not None else None
+        if r != {"FINISHED"} or ev is None or not len(ev.grids) or not ev.grids.load():
+            fail("the vdbake operator did not load a volume (%s: %s)" % (r, settings.last_error))
+        ob.hide_viewport = True  # the node tree's evaluation must not re-evaluate this object too
+        return ob
+    return bake
+
+
 def main():
     args = parse_args()
+    bake = install_addon(args) if args.zip else None
     obj, noise = build_scene(args)
     layer = bpy.context.view_layer
     times = []
     for r in range(args.repeats):
+        if bake is not None:
+            t0 = time.perf_counter()
+            bake()
+            print("bench_blender: vdbake %.6f" % (time.perf_counter() - t0), flush=True)
         noise.inputs["W"].default_value = 0.001 * (r + 1)  # unused in 3D: same work
         obj.update_tag(refresh={"DATA"})  # make the depsgraph evaluate the modifier again
         t0 = time.perf_counter()

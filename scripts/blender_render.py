@@ -116,6 +116,10 @@ def parse_args():
     p.add_argument("--smoke", type=float,
                    help="gray albedo used when the file has no `color` grid: default 0.8, "
                         "or 0.3 (sooty smoke) for a fire")
+    p.add_argument("--stats", metavar="JSON",
+                   help="write the picture's coverage (fraction of pixels off the background, as "
+                        "--check counts them) and mean pixel value (RGB, 0..1, whole frame) to JSON: "
+                        "tests/blender_versions.sh compares Blenders with them")
     p.add_argument("--check", action="store_true",
                    help="after rendering, fail unless the volume is visible and colored")
     seq = p.add_mutually_exclusive_group()
@@ -378,6 +382,24 @@ def setup_render(out_path, samples, resolution):
     scene.render.filepath = os.path.abspath(out_path)
 
 
+def frame_stats(path):
+    """{"coverage", "mean"} of a rendered PNG: the fraction of pixels off the background (the
+    corners' mean, PIXEL_DIFF as in check_image) and the mean of all R, G, B values."""
+    img = bpy.data.images.load(os.path.abspath(path))
+    w, h = img.size
+    ch = img.channels
+    px = img.pixels[:]
+    bpy.data.images.remove(img)
+    rgb = [px[i:i + 3] for i in range(0, w * h * ch, ch)]
+    k = max(2, w // 20)
+    corner = [rgb[y * w + x] for x0 in (0, w - k) for y0 in (0, h - k)
+              for x in range(x0, x0 + k) for y in range(y0, y0 + k)]
+    bg = [sum(c[i] for c in corner) / len(corner) for i in range(3)]
+    covered = sum(1 for c in rgb if max(abs(c[i] - bg[i]) for i in range(3)) > PIXEL_DIFF)
+    return {"coverage": covered / (w * h), "mean": sum(sum(c) for c in rgb) / (3 * w * h),
+            "blender": bpy.app.version_string}
+
+
 def check_image(path):
     img = bpy.data.images.load(os.path.abspath(path))
     w, h = img.size
@@ -537,6 +559,12 @@ def main():
     if not os.path.isfile(args.out):
         raise RuntimeError("render finished but %s was not written" % args.out)
 
+    if args.stats:
+        import json
+        stats = frame_stats(args.out)
+        print("blender_render: coverage %.3f, mean pixel %.4f" % (stats["coverage"], stats["mean"]))
+        with open(args.stats, "w") as f:
+            json.dump(stats, f)
     failures = []
     if args.check:
         failures += check_image(args.out)

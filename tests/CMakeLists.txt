@@ -73,6 +73,9 @@ add_test(NAME write_signals COMMAND ${CMAKE_SOURCE_DIR}/tests/write_signals.sh $
 set_tests_properties(write_signals PROPERTIES TIMEOUT 300 LABELS cli)
 add_test(NAME write_full_disk COMMAND ${CMAKE_SOURCE_DIR}/tests/write_full_disk.sh $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
 set_tests_properties(write_full_disk PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS cli)
+# The recipe's [render] table: defaults by look and by grids, values, --set, errors.
+add_test(NAME cli_render_look COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_render_look.sh $<TARGET_FILE:vdbake>)
+set_tests_properties(cli_render_look PROPERTIES TIMEOUT 60 LABELS cli)
 add_test(NAME cli_bundled_recipes COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_recipes.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR}/recipes)
 set_tests_properties(cli_bad_input cli_bundled_recipes PROPERTIES LABELS cli)
@@ -174,6 +177,29 @@ set_tests_properties(cli_startup PROPERTIES TIMEOUT 120 LABELS cli)
 add_test(NAME blender_addon COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_addon.sh
   $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
 set_tests_properties(blender_addon PROPERTIES TIMEOUT 600 LABELS blender)
+
+# The first render shows the look: each bundled recipe through the add-on (material from its
+# [render] table) in Cycles under one plain light, against its own slice (tests/blender_looks.py).
+add_test(NAME blender_looks COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_looks.sh
+  $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
+set_tests_properties(blender_looks PROPERTIES TIMEOUT 900 LABELS blender)
+
+# The same add-on tests in each Blender artists run (scripts/blender-env list: 4.2 LTS, 4.5 LTS,
+# 5.0, each its bpy module from the Python package registry, installed on first use into the
+# user cache), and Cycles renders of marble and the flame in each against 3.4's
+# (tests/blender_versions.sh). A version that cannot be installed fails its tests with one line.
+execute_process(COMMAND ${CMAKE_SOURCE_DIR}/scripts/blender-env list OUTPUT_VARIABLE blender_versions
+  OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+string(REPLACE "\n" ";" blender_versions "${blender_versions}")
+foreach(version IN LISTS blender_versions)
+  # The first test of a version may download its wheel (~500 MB): the timeouts leave room.
+  add_test(NAME blender_addon_${version} COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_addon.sh
+    $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR} ${version})
+  set_tests_properties(blender_addon_${version} PROPERTIES TIMEOUT 1800 LABELS blender)
+  add_test(NAME blender_versions_${version} COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_versions.sh
+    $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR} ${version})
+  set_tests_properties(blender_versions_${version} PROPERTIES TIMEOUT 1800 LABELS blender)
+endforeach()
 
 # The add-on's UI path in a windowed Blender under Xvfb (modal Bake, Live Preview into its own
 # folder, a newer edit cancelling a running preview); skips only where Xvfb cannot run.

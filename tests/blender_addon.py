@@ -1,16 +1,22 @@
-"""The Blender add-on end to end, in headless Blender (tests/blender_addon.sh runs it):
+"""The Blender add-on end to end, in headless Blender (tests/blender_addon.sh runs it), in
+Debian's 3.4 and in each `bpy` module of scripts/blender-env:
 
-    blender -b --factory-startup -noaudio --python-exit-code 1 -P tests/blender_addon.py -- \
-        --zip build/vdbake_blender.zip --vdbake build/vdbake --source . --work DIR
+    blender -b --factory-startup -noaudio --python-exit-code 1 -P tests/blender_addon.py -- ARGS
+    $(scripts/blender-env 4.5 | tail -n 1) tests/blender_addon.py -- ARGS
+    ARGS: --zip build/vdbake_blender.zip --vdbake build/vdbake --source . --work DIR
 
-Installs and enables the zip, bakes bundled recipes through bpy.ops.vdbake.bake, and checks
+Validates the manifest with the Blender's own extension code (4.2+), installs the zip as that
+Blender installs it (legacy add-on in 3.4, extension in 4.2+; tests/blender_harness.py), bakes bundled recipes through bpy.ops.vdbake.bake, and checks
 what a user gets: the object, its grids, the material's links and values, a sequence's frame
 mapping, a Cycles render showing the volume and its colour, a parameter edit that changes the
 file and the render, errors (bad value, broken recipe, missing executable) that keep the last
-good volume, a Text datablock recipe on stdin, and a cancelled bake that leaves no file."""
+good volume, a Text datablock recipe on stdin, the Quality menu (from `vdbake list --json`:
+Recipe passes no --quality, Target Error passes --target-error), a cancelled bake that leaves
+no file, and that the add-on's installed folder is byte for byte as installed at the end."""
 
 import argparse
 import hashlib
+import json
 import os
 import subprocess
 import sys
@@ -19,17 +25,22 @@ import traceback
 
 import bpy
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import blender_harness as harness  # noqa: E402
+
 FAILURES = []
+CHECKS = [0]
 
 
 def check(cond, what):
+    CHECKS[0] += 1
     print(("  ok   " if cond else "  FAIL ") + what)
     if not cond:
         FAILURES.append(what)
 
 
 def args():
-    argv = sys.argv[sys.argv.index("--") + 1:]
+    argv = harness.script_args()
     p = argparse.ArgumentParser()
     p.add_argument("--zip", required=True)
     p.add_argument("--vdbake", required=True)
@@ -53,6 +64,18 @@ def expect_error(fn, needle, what):
     return ""
 
 
+def grid_plane_values(vdb, grid_name, z):
+    """The active values of `grid_name` on the voxel plane through z, read with Debian's
+    pyopenvdb in Debian's Python (a subprocess: the bpy module's Python has no pyopenvdb, and
+    Blender's own OpenVDB must not share a process with Debian's)."""
+    code = ("import json, sys, pyopenvdb\n"
+            "g = pyopenvdb.read(sys.argv[1], sys.argv[2])\n"
+            "k = int(round(g.transform.worldToIndex((0.0, 0.0, float(sys.argv[3])))[2]))\n"
+            "print(json.dumps([v['value'] for v in g.citerOnValues() if v['min'][2] <= k <= v['max'][2]]))\n")
+    out = subprocess.run(["/usr/bin/python3", "-c", code, vdb, grid_name, str(z)], capture_output=True, text=True, check=True)
+    return json.loads(out.stdout)
+
+
 def render(path, samples=8, size=96):
     """Renders the scene's camera to `path`; returns the pixels."""
     import blender_render as br  # scripts/blender_render.py: the scene and checks tests already trust
@@ -64,17 +87,59 @@ def render(path, samples=8, size=96):
     return px
 
 
+def quality_menu(s, text, src, name):
+    """Recipe passes no --quality (a recipe with [quality] target_error bakes); a preset against
+    that recipe is refused; Target Error passes --target-error and needs its value."""
+    s.source = "TEXT"
+    s.overrides.clear()
+    targeted = bpy.data.texts.new("targeted.toml")
+    targeted.from_string('name = "targeted"\n[domain]\nmin = [-1, -1, -1]\nmax = [1, 1, 1]\nresolution = 24\n'
+                         '[quality]\ntarget_error = 0.05\n'
+                         '[fields.n]\ntype = "fbm"\nfrequency = 3.0\n[grids.density]\nfield = "n"\n')
+    s.text = targeted
+    items = [e[0] for e in harness.module(name, "ui")._quality_enum(s, bpy.context)]
+    check(items[0] == "RECIPE" and items[-1] == "TARGET_ERROR" and "draft" in items and "reference" in items,
+          "the Quality menu: Recipe, the presets, Target Error (%s)" % items)
+    s.quality = "RECIPE"
+    r = bpy.ops.vdbake.bake()
+    check(r == {"FINISHED"} and s.last_error == "", "Quality Recipe bakes a recipe with [quality] target_error (%r)"
+          % s.last_error)
+    s.quality = "preview"
+    expect_error(lambda: bpy.ops.vdbake.bake(), "both choose the sampling", "a preset against the recipe's target_error")
+    s.text = text  # the marble without a [quality] table
+    text.from_string(src)
+    s.quality = "TARGET_ERROR"
+    s.target_error = "0.05"
+    s.resolution = 24
+    r = bpy.ops.vdbake.bake()
+    check(r == {"FINISHED"} and s.last_error == "", "Quality Target Error 0.05 bakes (%r)" % s.last_error)
+    s.target_error = ""
+    expect_error(lambda: bpy.ops.vdbake.bake(), "give the error", "Target Error without a value")
+
+
 def main():
     a = args()
     sys.path.insert(0, os.path.join(a.source, "scripts"))
     import blender_render as br
 
-    # Install and enable the zip, as a user would (into the throw-away BLENDER_USER_SCRIPTS).
-    bpy.ops.preferences.addon_install(filepath=os.path.abspath(a.zip), overwrite=True)
-    bpy.ops.preferences.addon_enable(module="vdbake")
-    import vdbake  # noqa: F401  (installed by the line above)
-    check(hasattr(bpy.ops.vdbake, "bake"), "add-on installed from the zip and enabled")
-    prefs = bpy.context.preferences.addons["vdbake"].preferences
+    print("  Blender %s (%s)" % (bpy.app.version_string, "extension" if harness.EXTENSIONS else "legacy add-on"))
+    harness.reset_to_factory()
+    if harness.EXTENSIONS:
+        rc, out = harness.validate_manifest(os.path.abspath(a.zip))
+        check(rc == 0 and "Success" in out, "Blender's extension validate accepts the zip (exit %s: %s)"
+              % (rc, " | ".join(out.strip().splitlines())))
+    # Install and enable the zip, as a user would (into the throw-away user folders).
+    name = harness.install(a.zip)
+    addon = harness.module(name)
+    check(hasattr(bpy.ops.vdbake, "bake"), "add-on %s installed from the zip and enabled" % name)
+    check(addon.compat.ADDON == name, "preferences are keyed by the module's own name (%s)" % addon.compat.ADDON)
+    addon_dir = os.path.dirname(addon.__file__)
+    installed = harness.folder_digest(addon_dir)
+    check("blender_manifest.toml" in installed and "recipes/marble.toml" in installed,
+          "the installed folder holds the manifest and the bundled recipes (%d files)" % len(installed))
+    params = harness.module(name, "params")
+    runner = harness.module(name, "runner")
+    prefs = bpy.context.preferences.addons[name].preferences
     br.clear_scene()
     scene = bpy.context.scene
     s = scene.vdbake
@@ -109,7 +174,7 @@ def main():
     nodes = mat.node_tree.nodes
     pv = next(n for n in nodes if n.bl_idname == "ShaderNodeVolumePrincipled")
     check(pv.inputs["Density Attribute"].default_value == "density", "Principled Volume reads `density`")
-    check(abs(pv.inputs["Density"].default_value - 10.0) < 1e-6, "density x 10 for a solid")
+    check(abs(pv.inputs["Density"].default_value - 300.0) < 1e-6, "marble reads as a solid: density x 300 ([render] default)")
     links = {(l.from_node.bl_idname, l.from_node.attribute_name if l.from_node.bl_idname == "ShaderNodeAttribute" else "",
               l.to_socket.name) for l in mat.node_tree.links}
     check(("ShaderNodeAttribute", "color", "Color") in links, "an Attribute node `color` feeds Color")
@@ -128,7 +193,6 @@ def main():
 
     # A parameter edit: a typed property becomes an override; the re-bake changes file and render.
     r = bpy.ops.vdbake.load_params()
-    from vdbake import params
     idents = {e["key"]: i for i, e in params.PARAMS}
     check("fields.turb.frequency" in idents and "seed" in idents and "grids.density.threshold" in idents,
           "parameters loaded: field parameters, seed, grid threshold")
@@ -233,10 +297,7 @@ def main():
     img = next((i for i in bpy.data.images if hot and bpy.path.abspath(i.filepath) == hot[0]), None)
     px = list(img.pixels[:]) if img is not None else []
     y = px[0::4]
-    import pyopenvdb
-    grid = pyopenvdb.read(os.path.join(s.output_dir, "hot", "hot.vdb"), "temperature")
-    k = int(round(grid.transform.worldToIndex((0.0, 0.0, 0.04))[2]))
-    plane = [v["value"] for v in grid.citerOnValues() if v["min"][2] <= k <= v["max"][2]]
+    plane = grid_plane_values(os.path.join(s.output_dir, "hot", "hot.vdb"), "temperature", 0.04)
     check(r == {"FINISHED"} and img is not None and y and abs(max(y) - max(plane)) < 2e-3 and max(y) > 0.9,
           "a temperature slice shows its values in Blender (max %.4f, the grid's plane %.4f)"
           % (max(y) if y else 0.0, max(plane) if plane else 0.0))
@@ -284,8 +345,14 @@ def main():
                  "part 2 of 4 missing", "a part set with a part missing")
     scene.frame_set(1)
 
+    # The Quality menu comes from `vdbake list --json` (bake_options): Recipe, the presets, Target Error.
+    try:
+        quality_menu(s, text, src, name)
+    except (TypeError, RuntimeError, KeyError) as e:  # e.g. a vdbake without bake_options: fail, go on
+        check(False, "the Quality menu: %s: %s" % (type(e).__name__, e))
+    s.quality, s.resolution, s.source = "RECIPE", 0, "BUNDLED"
+
     # Cancel: SIGTERM leaves no file and no temporary behind.
-    from vdbake import runner
     cancel_dir = os.path.join(a.work, "cancel")
     job = runner.BakeJob(os.path.abspath(a.vdbake), [os.path.join(a.source, "recipes", "marble.toml"), "-o", cancel_dir,
                                                      "--set", "domain.resolution=400", "--threads", "1"]).start()
@@ -300,6 +367,8 @@ def main():
     check(job.done.is_set() and job.returncode != 0, "a cancelled bake stops (exit %s)" % job.returncode)
     check(left == [], "a cancelled bake leaves nothing in its folder (%s)" % left)
 
+    check(harness.folder_digest(addon_dir) == installed, "the add-on's installed folder is unchanged (no writes into it)")
+    print("blender_addon: %d checks in Blender %s" % (CHECKS[0], bpy.app.version_string))
     if FAILURES:
         print("blender_addon: %d check(s) failed" % len(FAILURES), file=sys.stderr)
         sys.exit(1)

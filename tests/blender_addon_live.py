@@ -10,7 +10,9 @@ for byte), swaps the new file into the same object, and the grids Blender loaded
 voxels; a newer edit cancels a preview bake still running, which leaves no file or temporary
 behind and never reaches the viewport. Preview bakes run in the standby vdbake started ahead
 (when Live Preview is switched on, and again after each preview bake exits); switching Live
-Preview off, changing the executable preference and disabling the add-on close it (exit 0)."""
+Preview off, changing the executable preference and disabling the add-on close it (exit 0).
+The Quality menu's Recipe bakes a recipe whose [quality] holds target_error; loading a file
+during a bake ends it and clears the running state (cancel() and the load_post handler)."""
 
 import argparse
 import hashlib
@@ -96,6 +98,51 @@ def steps():
     ob = bpy.data.objects.get("marble")
     check(ob is not None and os.path.isfile(final), "the final bake wrote marble/marble.vdb and made the object")
     check(bpy.path.abspath(ob.data.filepath) == final, "the object reads the final bake")
+    final_digest = digest(final)
+    final_mtime = os.stat(final).st_mtime_ns
+    path0, voxels0 = loaded_density(ob)
+
+    # The Quality menu's Recipe: a recipe whose [quality] holds target_error bakes from the Bake
+    # button (no --quality passed, which would conflict with it: exit 2 before the fix).
+    targeted = bpy.data.texts.new("targeted.toml")
+    targeted.from_string('name = "targeted"\n[domain]\nmin = [-1, -1, -1]\nmax = [1, 1, 1]\nresolution = 24\n'
+                         '[quality]\ntarget_error = 0.05\n'
+                         '[fields.n]\ntype = "fbm"\nfrequency = 3.0\n[grids.density]\nfield = "n"\n')
+    s.source, s.text, s.quality = "TEXT", targeted, "RECIPE"
+    with bpy.context.temp_override(window=window, screen=window.screen, area=area):
+        r = bpy.ops.vdbake.bake()
+    yield from wait_for(lambda: not ops.RUNNING, 60, "the Recipe-quality bake")
+    check(r == {"RUNNING_MODAL"} and s.last_error == "" and bpy.data.objects.get("targeted") is not None,
+          "Quality Recipe bakes a target_error recipe from the Bake button (%r)" % s.last_error)
+    s.source, s.quality = "BUNDLED", "draft"
+
+    # A file loaded during a bake: Blender ends the modal (cancel()) and load_post clears the
+    # running state and ends vdbake; before the fix every later Bake said "a bake is already
+    # running" until Blender restarted.
+    with bpy.context.temp_override(window=window, screen=window.screen, area=area):
+        r = bpy.ops.vdbake.bake(quality="draft", resolution=400)
+    check(r == {"RUNNING_MODAL"} and bool(ops.RUNNING), "a slow bake runs modal")
+    job = ops.RUNNING.get("job")
+    yield from wait_for(lambda: job is None or job.queue.qsize() > 0 or job.done.is_set(), 60, "the slow bake to start")
+    bpy.ops.wm.read_homefile(use_empty=True)
+    yield 0.2
+    check(not ops.RUNNING, "loading a file clears the running bake")
+    yield from wait_for(lambda: job is None or job.done.is_set(), 30, "vdbake to exit after the file load")
+    check(job is not None and job.cancelled and job.returncode not in (None, 0),
+          "the bake's vdbake ended with the file (exit %s)" % (job.returncode if job else None))
+    scene = bpy.context.scene
+    s = scene.vdbake
+    s.output_dir = out + os.sep
+    s.source, s.bundled = "BUNDLED", "marble"
+    window = bpy.context.window_manager.windows[0]
+    area = next(a for a in window.screen.areas if a.type in ("VIEW_3D", "PROPERTIES", "OUTLINER", "INFO")) \
+        if window.screen.areas else None
+    with bpy.context.temp_override(window=window, screen=window.screen, area=area):
+        r = bpy.ops.vdbake.bake(quality="draft", resolution=32)
+    check(r == {"RUNNING_MODAL"}, "a new bake starts after the file load (%s)" % r)
+    yield from wait_for(lambda: not ops.RUNNING, 60, "the bake after the file load")
+    ob = bpy.data.objects.get("marble")
+    check(ob is not None and s.last_error == "", "the bake after the file load imported marble (%r)" % s.last_error)
     final_digest = digest(final)
     final_mtime = os.stat(final).st_mtime_ns
     path0, voxels0 = loaded_density(ob)
@@ -222,7 +269,8 @@ def main():
               flush=True)
         os._exit(1 if FAILURES else 0)
 
-    bpy.app.timers.register(tick, first_interval=0.5)
+    # persistent: the steps load a file (wm.read_homefile), which drops non-persistent timers.
+    bpy.app.timers.register(tick, first_interval=0.5, persistent=True)
 
 
 main()

@@ -1,5 +1,5 @@
 """vdbake for Blender: bake procedural volumes from a panel or a script, import them with
-their material, and re-bake live while a parameter moves. README.md, "Blender add-on"."""
+their material, and re-bake live while a parameter moves. docs/blender.md."""
 
 bl_info = {
     "name": "vdbake",
@@ -20,11 +20,15 @@ def register():
     for cls in ops.CLASSES + ui.CLASSES:
         bpy.utils.register_class(cls)
     bpy.types.Scene.vdbake = bpy.props.PointerProperty(type=ui.VDBAKE_PG_settings)
+    bpy.app.handlers.load_post.append(ops.on_load_post)
     live.register()
 
 
 def unregister():
     live.unregister()
+    if ops.on_load_post in bpy.app.handlers.load_post:
+        bpy.app.handlers.load_post.remove(ops.on_load_post)
+    ops.abandon_running()
     params.unregister_recipe()
     del bpy.types.Scene.vdbake
     for cls in reversed(ops.CLASSES + ui.CLASSES):

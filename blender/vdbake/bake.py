@@ -2,6 +2,7 @@
 line, the recipe source (file, bundled, or a Text datablock on stdin), the output folder, and
 the import of the frames the bake reported."""
 
+import json
 import os
 import re
 import tempfile
@@ -9,7 +10,7 @@ import time
 
 import bpy
 
-from . import importer, runner
+from . import compat, importer, runner
 
 ADDON_DIR = os.path.dirname(__file__)
 BUNDLED_DIR = os.path.join(ADDON_DIR, "recipes")
@@ -17,8 +18,7 @@ LIVE_RESOLUTION_CAP = 128
 
 
 def executable():
-    prefs = bpy.context.preferences.addons[__package__].preferences
-    exe = runner.find_executable(prefs.executable)
+    exe = runner.find_executable(compat.preferences().executable)
     runner.check_executable(exe)
     return exe
 
@@ -88,8 +88,9 @@ def output_dir(settings, name, live=False):
     return os.path.join(output_root(settings), name + ("_live" if live else ""))
 
 
-def bake_args(source, out, quality, frames, resolution, overrides, live=False):
-    args = source.args() + ["-o", out, "--quality", quality]
+def bake_args(source, out, quality_flags, frames, resolution, overrides, live=False):
+    """quality_flags: from bake_options.bake_flags (none: the recipe's own [quality])."""
+    args = source.args() + ["-o", out] + list(quality_flags)
     if frames:
         args += ["--frames", frames]
     if resolution > 0:
@@ -99,6 +100,24 @@ def bake_args(source, out, quality, frames, resolution, overrides, live=False):
     if live:
         args += ["--no-previews", "--no-fsync"]  # a preview is replaced by the next one: durability buys nothing
     return args
+
+
+def render_with_overrides(render, overrides):
+    """The recipe's [render] (`recipe --json` reads the recipe without --set) with the bake's
+    `render.KEY=VALUE` overrides on top, as vdbake applied them (it has validated them by the
+    time the bake succeeded; a value that is no JSON number or string is left to it)."""
+    if not render:
+        return render
+    out = {k: dict(v) for k, v in render.items()}
+    for o in overrides:
+        key, _, text = o.partition("=")
+        name = key[len("render."):] if key.startswith("render.") else None
+        if name in out:
+            try:
+                out[name]["value"] = json.loads(text)
+            except ValueError:
+                pass
+    return out
 
 
 ERROR_LOCATION = re.compile(r"^(?P<file>.*?):(?P<line>\d+):(?P<col>\d+): ")
@@ -118,8 +137,9 @@ def record_error(settings, source, message):
 class Tracker:
     """Follows one BakeJob's events: progress for the panel, the frames for the import."""
 
-    def __init__(self, job, source, name, started=None):
+    def __init__(self, job, source, name, started=None, render=None):
         self.job, self.source, self.name = job, source, name
+        self.render = render  # the recipe's [render] (recipe --json), for the material
         self.frames = []  # (number, vdb, active voxels)
         self.frame_events = []
         self.error = None
@@ -173,7 +193,7 @@ def finish(context, tracker):
     # REPEAT only when the whole loop was baked: a loop's frame last + 1 is its frame first.
     anim = tracker.animation
     whole_loop = bool(anim and anim["loop"] and frames[0][0] == anim["first"] and frames[-1][0] == anim["last"])
-    ob = importer.import_bake(context, tracker.name, frames, whole_loop)
+    ob = importer.import_bake(context, tracker.name, frames, whole_loop, render=tracker.render)
     settings.last_error = ""
     settings.last_error_line = ""
     settings.status = "Baked %s: %d frame%s" % (tracker.name, len(frames), "" if len(frames) == 1 else "s")

@@ -7,14 +7,28 @@ import re
 
 import bpy
 
+from . import compat
+
 # Above this many active voxels the viewport draws the volume's bounding box only: drawing a
 # heavy volume makes every viewport redraw slow, and the render still shows all of it.
 BOUNDS_DISPLAY_VOXELS = 32_000_000
 
-# Material defaults, the ones scripts/blender_render.py measured and documents.
-KELVIN = 2500.0          # temperature grid value 1.0
-FLAME_STRENGTH = 20.0    # Blackbody Intensity = flame x this
-DENSITY = 10.0           # density grid x this per metre (fire: 1)
+# The look when the recipe's [render] is not known (a farm part set imported from its files):
+# the defaults of src/recipe/render_look.cpp by the grids alone (masks are not visible here).
+FALLBACK_LOOKS = {
+    "solid": dict(density=300.0, albedo=0.8, anisotropy=0.0, emission=0.0, kelvin=2500.0),
+    "gas": dict(density=10.0, albedo=0.9, anisotropy=0.0, emission=0.0, kelvin=2500.0),
+    "fire": dict(density=1.0, albedo=0.3, anisotropy=0.0, emission=20.0, kelvin=2500.0),
+}
+
+
+def look_values(render, grids):
+    """{look, density, albedo, anisotropy, emission, kelvin} from `recipe --json`'s render
+    table, or by the grids when there is none."""
+    if render:
+        return {k: v["value"] for k, v in render.items()}
+    look = "fire" if "flame" in grids or "temperature" in grids else "solid" if "color" in grids else "gas"
+    return dict(FALLBACK_LOOKS[look], look=look)
 
 
 def _path_for_blender(path):
@@ -35,11 +49,12 @@ def find_object(name):
     return None
 
 
-def import_bake(context, name, frames, loop, force_reload=True, select=True):
+def import_bake(context, name, frames, loop, force_reload=True, select=True, render=None):
     """frames: [(frame_number, vdb_path, active_voxels)] in frame order, from the bake's
     events; an unanimated recipe has one entry with frame number 0. `loop`: the frames are a
     whole looping recipe (REPEAT). `select`: make the object the active, only selected one
-    (a live preview leaves the user's selection alone). Returns the object."""
+    (a live preview leaves the user's selection alone). `render`: the recipe's [render] table
+    from `vdbake recipe --json`, which the material is built from. Returns the object."""
     ob = find_object(name)
     if ob is None:
         vol = bpy.data.volumes.new(name)
@@ -65,7 +80,7 @@ def import_bake(context, name, frames, loop, force_reload=True, select=True):
         vol.velocity_grid = "velocity"  # motion blur
     # Without one the name stays Blender's default ("velocity", no such grid: no motion blur);
     # setting "" would report "Could not find grid with name" in the status bar on every import.
-    ensure_material(ob, grids)
+    ensure_material(ob, grids, render)
     if not select:
         return ob
     for other in context.view_layer.objects.selected:
@@ -192,15 +207,18 @@ def load_grids(context, ob):
     cannot read the file."""
     context.view_layer.update()  # the evaluated copy must see the new path and frame mapping
     ev = ob.evaluated_get(context.evaluated_depsgraph_get()).data
-    if not ev.grids.load():
-        raise RuntimeError("Blender could not read %s: %s" % (ev.grids.frame_filepath, ev.grids.error_message))
+    ok, frame_file, error = compat.grids_load(ev)
+    if not ok:
+        raise RuntimeError("Blender could not read %s: %s" % (frame_file, error))
     return {g.name: g.data_type for g in ev.grids}
 
 
-def ensure_material(ob, grids):
-    """A Principled Volume driven by the grids; rebuilt only when the set of grids changed, so
-    a user's edits to the material survive re-bakes of the same recipe."""
-    key = ",".join(sorted(grids))
+def ensure_material(ob, grids, render=None):
+    """A Principled Volume driven by the grids and the recipe's look; rebuilt only when the
+    grids or the look changed, so a user's edits to the material survive re-bakes of the same
+    recipe."""
+    look = look_values(render, grids)
+    key = ",".join(sorted(grids)) + ";" + ",".join("%s=%s" % kv for kv in sorted(look.items()))
     mat = ob.data.materials[0] if ob.data.materials else None
     if mat is not None and mat.get("vdbake_grids") == key:
         return mat
@@ -208,37 +226,41 @@ def ensure_material(ob, grids):
         mat = bpy.data.materials.new("vdbake_" + ob.get("vdbake_recipe", ob.name))
         ob.data.materials.append(mat)
     mat["vdbake_grids"] = key
-    build_material(mat, grids)
+    mat["vdbake_look"] = look["look"]
+    build_material(mat, grids, look)
     return mat
 
 
-def build_material(mat, grids):
-    mat.use_nodes = True
+def build_material(mat, grids, look):
+    compat.set_use_nodes(mat)
     nt = mat.node_tree
     nt.nodes.clear()
     out = nt.nodes.new("ShaderNodeOutputMaterial")
     out.location = (300, 0)
     pv = nt.nodes.new("ShaderNodeVolumePrincipled")
     nt.links.new(pv.outputs["Volume"], out.inputs["Volume"])
-    fire = "flame" in grids or "temperature" in grids
-    pv.inputs["Density Attribute"].default_value = "density"
-    pv.inputs["Density"].default_value = 1.0 if fire else DENSITY
+    pv.name = "vdbake_volume"  # the panel's Look sub-panel edits this node
+    compat.socket(pv, "Density Attribute").default_value = "density"
+    compat.socket(pv, "Density").default_value = look["density"]
+    compat.socket(pv, "Anisotropy").default_value = look["anisotropy"]
     # Colour through an Attribute node: the Color Attribute socket would multiply the grid by
     # the Color input (0.5 gray) and halve it.
-    pv.inputs["Color Attribute"].default_value = ""
+    compat.socket(pv, "Color Attribute").default_value = ""
     if "color" in grids:
         attr = nt.nodes.new("ShaderNodeAttribute")
         attr.name = attr.label = "color"
         attr.location = (-400, 0)
         attr.attribute_type = "GEOMETRY"
         attr.attribute_name = "color"
-        nt.links.new(attr.outputs["Color"], pv.inputs["Color"])
+        nt.links.new(attr.outputs["Color"], compat.socket(pv, "Color"))
     else:
-        gray = 0.3 if fire else 0.8
-        pv.inputs["Color"].default_value = (gray, gray, gray, 1.0)
-    # Fire: blackbody emission, intensity from flame (or temperature), colour temperature from
-    # temperature (or flame) x KELVIN. docs/blender.md explains the numbers.
+        gray = look["albedo"]
+        compat.socket(pv, "Color").default_value = (gray, gray, gray, 1.0)
+    # Fire: blackbody emission, intensity from flame (or temperature) x emission, colour
+    # temperature from temperature (or flame) x kelvin. docs/blender.md explains the numbers.
     emit_by = "flame" if "flame" in grids else "temperature" if "temperature" in grids else None
+    if look["emission"] <= 0:
+        emit_by = None
     if emit_by:
         temp_by = "temperature" if "temperature" in grids else emit_by
         attr = nt.nodes.new("ShaderNodeAttribute")
@@ -250,11 +272,11 @@ def build_material(mat, grids):
         mul.name = "flame_strength"
         mul.location = (-200, -300)
         mul.operation = "MULTIPLY"
-        mul.inputs[1].default_value = FLAME_STRENGTH
+        mul.inputs[1].default_value = look["emission"]
         nt.links.new(attr.outputs["Fac"], mul.inputs[0])
-        nt.links.new(mul.outputs["Value"], pv.inputs["Blackbody Intensity"])
-        pv.inputs["Temperature Attribute"].default_value = temp_by
-        pv.inputs["Temperature"].default_value = KELVIN
+        nt.links.new(mul.outputs["Value"], compat.socket(pv, "Blackbody Intensity"))
+        compat.socket(pv, "Temperature Attribute").default_value = temp_by
+        compat.socket(pv, "Temperature").default_value = look["kelvin"]
     else:
-        pv.inputs["Blackbody Intensity"].default_value = 0.0
+        compat.socket(pv, "Blackbody Intensity").default_value = 0.0
 

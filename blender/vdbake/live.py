@@ -106,9 +106,10 @@ def _start(context):
         # One frame: the scene's, clamped to the recipe's.
         frames = str(min(max(context.scene.frame_current, anim["first"]), anim["last"]))
     out = bake.output_dir(settings, info["name"], live=True)
-    args = bake.bake_args(source, out, "draft", frames, resolution, [o.name for o in settings.overrides], live=True)
+    args = bake.bake_args(source, out, ["--quality", "draft"], frames, resolution, [o.name for o in settings.overrides], live=True)
     job = runner.BakeJob(exe, args + ["--force"], source.stdin_text).start(runner.take_standby(exe))
-    return bake.Tracker(job, source, info["name"], started=job.started_at)
+    return bake.Tracker(job, source, info["name"], started=job.started_at,
+                       render=bake.render_with_overrides(info.get("render"), [o.name for o in settings.overrides]))
 
 
 def _restart(context, changed):
@@ -166,7 +167,8 @@ def _swap_in(context, tracker):
     settings = context.scene.vdbake
     number, vdb, voxels = tracker.frames[-1]
     try:
-        importer.import_bake(context, tracker.name, [(number, vdb, voxels)], False, select=False)
+        importer.import_bake(context, tracker.name, [(number, vdb, voxels)], False, select=False,
+                             render=tracker.render)
     except RuntimeError as e:
         bake.record_error(settings, tracker.source, str(e))
         return

@@ -6,10 +6,29 @@ import os
 
 import bpy
 
-from . import bake, importer, params, runner
+from . import bake, bake_options, importer, params, runner
 
-# The one final bake running from the UI: {"job", "tracker"}; cancel terminates it.
+# The one final bake running from the UI: {"job", "tracker", "timer"}; cancel terminates it.
 RUNNING = {}
+
+
+def abandon_running(wait=5.0):
+    """Ends the UI's bake (SIGTERM, then waits up to `wait` s for vdbake to remove its
+    temporaries) and forgets it, so the next Bake can start. For a modal operator Blender
+    aborted (cancel) and for a file load (load_post), where nothing would ever drain it."""
+    job = RUNNING.get("job")
+    RUNNING.clear()
+    if job is not None:
+        job.cancel()
+        job.wait(wait)
+
+
+@bpy.app.handlers.persistent
+def on_load_post(*_args):
+    """Loading a file ends the window's modal handlers; if Blender did not call cancel() (the
+    operator's timer and state belong to the old file), this still clears the running bake."""
+    if RUNNING:
+        abandon_running()
 
 
 class VDBAKE_PG_override(bpy.types.PropertyGroup):
@@ -30,7 +49,10 @@ class VDBAKE_OT_bake(bpy.types.Operator):
     bl_options = {"REGISTER"}
 
     recipe: bpy.props.StringProperty(name="Recipe", description="Recipe file (.toml); empty: the scene's vdbake settings", subtype="FILE_PATH")
-    quality: bpy.props.StringProperty(name="Quality", description="draft, preview, final or reference; empty: the scene's")
+    quality: bpy.props.StringProperty(name="Quality", description="A --quality choice (draft, preview, final, reference), "
+                                      "RECIPE (the recipe's own [quality]) or TARGET_ERROR; empty: the scene's")
+    target_error: bpy.props.StringProperty(name="Target Error", description="--target-error: E or grid=E,...; "
+                                           "with quality TARGET_ERROR (or empty quality); empty: the scene's")
     frames: bpy.props.StringProperty(name="Frames", description="12 or 10-20; empty: the scene's (all frames when that is empty too)")
     resolution: bpy.props.IntProperty(name="Resolution", default=-1, min=-1, description="Voxels along the longest side; 0: the recipe's; -1: the scene's")
     overrides: bpy.props.CollectionProperty(type=VDBAKE_PG_override, name="Overrides", description="key=value items, after the scene's")
@@ -39,12 +61,18 @@ class VDBAKE_OT_bake(bpy.types.Operator):
         settings = context.scene.vdbake
         exe = bake.executable()
         info = runner.run_json(exe, ["recipe"] + source.args() + ["--json"], source.stdin_text)
-        quality = self.quality or settings.quality
+        quality, target_error = self.quality, self.target_error
+        if not quality:
+            quality = bake_options.TARGET_ERROR if target_error else settings.quality
+        if quality == bake_options.TARGET_ERROR and not target_error:
+            target_error = settings.target_error
+        quality_flags = bake_options.bake_flags(quality, target_error)
         frames = self.frames or settings.frames
         resolution = self.resolution if self.resolution >= 0 else settings.resolution
         overrides = ([] if self.recipe else [o.name for o in settings.overrides]) + [o.name for o in self.overrides]
         out = bake.output_dir(settings, info["name"])
-        args = bake.bake_args(source, out, quality, frames, resolution, overrides)
+        args = bake.bake_args(source, out, quality_flags, frames, resolution, overrides)
+        info["render"] = bake.render_with_overrides(info.get("render"), overrides)
         return exe, info, args
 
     def execute(self, context):
@@ -62,15 +90,15 @@ class VDBAKE_OT_bake(bpy.types.Operator):
             params.register_recipe(info)
             params.apply_overrides_to_properties(context.scene)
         job = runner.BakeJob(exe, args, source.stdin_text).start()
-        tracker = bake.Tracker(job, source, info["name"])
+        tracker = bake.Tracker(job, source, info["name"], render=info.get("render"))
         settings.progress = 0.0
         settings.status = "Baking %s" % info["name"]
         if bpy.app.background:
             # No modal timers in -b: wait here, so scripts and tests get the result at once.
             job.wait()
             return self._finish(context, tracker)
-        RUNNING.update(job=job, tracker=tracker)
         self._timer = context.window_manager.event_timer_add(0.1, window=context.window)
+        RUNNING.update(job=job, tracker=tracker, timer=self._timer)
         context.window_manager.modal_handler_add(self)
         return {"RUNNING_MODAL"}
 
@@ -87,7 +115,7 @@ class VDBAKE_OT_bake(bpy.types.Operator):
 
     def modal(self, context, event):
         tracker = RUNNING.get("tracker")
-        if event.type == "ESC":
+        if event.type == "ESC" and RUNNING:
             RUNNING["job"].cancel()
         if event.type != "TIMER" or tracker is None:
             return {"PASS_THROUGH"}
@@ -101,6 +129,14 @@ class VDBAKE_OT_bake(bpy.types.Operator):
         context.window_manager.event_timer_remove(self._timer)
         RUNNING.clear()
         return self._finish(context, tracker)
+
+    def cancel(self, context):
+        """Blender aborted the modal (a file load, the window closing): end the bake with it."""
+        try:
+            context.window_manager.event_timer_remove(self._timer)
+        except (AttributeError, ReferenceError, RuntimeError):
+            pass  # the window manager went with the old file
+        abandon_running()
 
 
 class VDBAKE_OT_cancel(bpy.types.Operator):

@@ -78,7 +78,7 @@ def _property(ident, entry):
 
 def editable_entries(recipe):
     """Every value of the resolved recipe a user may edit, labelled for the panel: the seed,
-    field parameters, grid thresholds. Ramps stay in the recipe text (no property type fits)."""
+    field parameters, grid thresholds, the look ([render]). Ramps stay in the recipe text (no property type fits)."""
     out = []
     seed = dict(recipe["seed"], label="seed", doc="Recipe seed")
     out.append(seed)
@@ -90,6 +90,8 @@ def editable_entries(recipe):
         th = g.get("threshold")
         if th:
             out.append(dict(th, label="%s threshold" % g["name"], group="grids", doc="Voxels below are inactive"))
+    for name, entry in recipe.get("render", {}).items():  # the look: the material's values
+        out.append(dict(entry, label="render." + name, group="look ([render])"))
     return out
 
 

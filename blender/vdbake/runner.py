@@ -174,7 +174,7 @@ def _write_and_close(proc, text):
         pass  # vdbake exited early (a usage error); its stderr says why
 
 
-def _exe_key(exe):
+def executable_key(exe):
     try:
         st = os.stat(exe)
         return (exe, st.st_mtime_ns, st.st_ino)
@@ -192,13 +192,13 @@ class Standby:
 
     def __init__(self, exe):
         self.exe = exe
-        self.key = _exe_key(exe)
+        self.key = executable_key(exe)
         self.proc = subprocess.Popen([exe, "--standby"], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                      stderr=subprocess.PIPE, text=True, bufsize=1)
 
     def fits(self, exe):
         """Still waiting, and `exe` is the very file it was started from (not rebuilt since)."""
-        return self.proc.poll() is None and self.exe == exe and self.key == _exe_key(exe)
+        return self.proc.poll() is None and self.exe == exe and self.key == executable_key(exe)
 
     def hand_over(self, args, stdin_text=None):
         """Sends `args` (the command line without the program) and `stdin_text`, then closes its

@@ -1,18 +1,27 @@
-"""Settings, preferences and panels (3D Viewport sidebar tab "vdbake", and the volume's
-Object Data properties)."""
+"""Settings, preferences and panels. The same panel tree shows in two places: the 3D Viewport
+sidebar (tab "vdbake") and a Volume's Object Data properties. Each is one main panel (recipe,
+Bake, status) with sub-panels (Bake Settings, Live Preview, Parameters, Slices), laid out with
+Blender's property split so labels keep their own column and are not cut short at the default
+window size (docs/blender_panel.png). A new setting goes into `draw_bake_settings` (or a
+sub-panel of its own: add a draw function to SUBPANELS)."""
 
 import os
 
 import bpy
 
-from . import bake, live, ops, params, runner
+from . import bake, bake_options, compat, live, ops, params, runner
 
-QUALITY_ITEMS = [
-    ("draft", "Draft", "Band limited at twice the voxel spacing: fastest"),
-    ("preview", "Preview", "One sample per voxel, every octave"),
-    ("final", "Final", "Band limited, 2x2x2 samples per voxel"),
-    ("reference", "Reference", "Every octave, 4x4x4 samples, double kernels: slowest"),
-]
+_quality_items = []  # Blender keeps no reference to dynamic enum items: this list does
+
+
+def _quality_enum(self, context):
+    """The Quality menu from `vdbake list --json` (bake_options.quality_entries)."""
+    try:
+        entries, _ = bake_options.quality_entries(bake.executable())
+    except (runner.VdbakeError, KeyError, ValueError):
+        entries = [(bake_options.RECIPE, "Recipe", "The recipe's own [quality] table (no --quality passed)", 0)]
+    _quality_items[:] = entries
+    return _quality_items
 
 
 def _bundled_items(self, context):
@@ -20,7 +29,7 @@ def _bundled_items(self, context):
 
 
 class VDBAKE_Preferences(bpy.types.AddonPreferences):
-    bl_idname = __package__
+    bl_idname = compat.ADDON
 
     executable: bpy.props.StringProperty(
         name="vdbake executable", subtype="FILE_PATH",
@@ -29,18 +38,38 @@ class VDBAKE_Preferences(bpy.types.AddonPreferences):
 
     def draw(self, context):
         self.layout.prop(self, "executable")
-        draw_executable_status(self.layout)
+        draw_executable_status(self.layout, always=True)
 
 
-def draw_executable_status(layout):
-    prefs = bpy.context.preferences.addons[__package__].preferences
-    exe = runner.find_executable(prefs.executable)
+def draw_executable_status(layout, always=False):
+    """Says what is wrong with the executable (or, with `always`, which one runs); True when usable."""
+    exe = runner.find_executable(compat.preferences().executable)
     try:
-        layout.label(text="%s (%s)" % (runner.check_executable(exe), exe), icon="CHECKMARK")
-        return True
+        version = runner.check_executable(exe)
     except runner.VdbakeError as e:
-        layout.label(text=str(e), icon="ERROR")
+        box = layout.box()
+        box.alert = True
+        draw_wrapped(box, str(e), bpy.context, icon="ERROR")
         return False
+    if always:
+        layout.label(text="%s (%s)" % (version, exe), icon="CHECKMARK")
+    return True
+
+
+def draw_wrapped(layout, text, context, icon="NONE"):
+    """`text` in lines that fit the region (Blender cuts a long label short)."""
+    width = context.region.width if context.region else 300
+    per_line = max(16, int(width / (7 * context.preferences.system.ui_scale)) - 4)
+    words, line, lines = text.split(), "", []
+    for w in words:
+        if line and len(line) + 1 + len(w) > per_line:
+            lines.append(line)
+            line = w
+        else:
+            line = (line + " " + w) if line else w
+    lines.append(line)
+    for i, l in enumerate(lines):
+        layout.label(text=l, icon=icon if i == 0 else "BLANK1")
 
 
 class VDBAKE_PG_settings(bpy.types.PropertyGroup):
@@ -51,7 +80,12 @@ class VDBAKE_PG_settings(bpy.types.PropertyGroup):
     bundled: bpy.props.EnumProperty(name="Bundled recipe", items=_bundled_items)
     recipe_file: bpy.props.StringProperty(name="Recipe file", subtype="FILE_PATH")
     text: bpy.props.PointerProperty(name="Text", type=bpy.types.Text)
-    quality: bpy.props.EnumProperty(name="Quality", items=QUALITY_ITEMS, default="preview")
+    # Dynamic items store their number: 2 is `preview`, vdbake's default (bake_options.py).
+    quality: bpy.props.EnumProperty(name="Quality", items=_quality_enum, default=2,
+                                    description="How the bake samples: the recipe's own [quality], a preset, or a target error")
+    target_error: bpy.props.StringProperty(name="Target Error", default="0.01",
+                                           description="--target-error: the largest error allowed, E or grid=E,... "
+                                                       "(vdbake picks supersampling and band limit)")
     resolution: bpy.props.IntProperty(name="Resolution", default=0, min=0, soft_max=1024,
                                       description="Voxels along the longest side; 0: the recipe's voxel size")
     frames: bpy.props.StringProperty(name="Frames", description="12 or 10-20; empty: every frame of the recipe")
@@ -59,7 +93,7 @@ class VDBAKE_PG_settings(bpy.types.PropertyGroup):
                                          description="Bakes go to OUTPUT/NAME/; empty: //vdbake/ (a temporary folder for an unsaved .blend)")
     live_preview: bpy.props.BoolProperty(name="Live Preview", description="Re-bake a draft on every parameter edit",
                                          update=lambda self, context: live.on_toggle(self, context))
-    live_resolution: bpy.props.IntProperty(name="Live Resolution", default=bake.LIVE_RESOLUTION_CAP, min=8, max=512,
+    live_resolution: bpy.props.IntProperty(name="Max Resolution", default=bake.LIVE_RESOLUTION_CAP, min=8, max=512,
                                            description="Largest resolution of a live preview bake")
     overrides: bpy.props.CollectionProperty(type=ops.VDBAKE_PG_override)
     progress: bpy.props.FloatProperty(name="Progress", subtype="PERCENTAGE", min=0, max=100, precision=0)
@@ -71,78 +105,110 @@ class VDBAKE_PG_settings(bpy.types.PropertyGroup):
     loaded_recipe: bpy.props.StringProperty()
 
 
-def draw_panel(layout, context):
+def _split(layout):
+    col = layout.column()
+    col.use_property_split = True
+    col.use_property_decorate = False
+    return col
+
+
+def draw_main(layout, context):
     s = context.scene.vdbake
     if not draw_executable_status(layout):
         return
-    col = layout.column()
-    col.prop(s, "source", expand=True)
+    layout.row().prop(s, "source", expand=True)
     if s.source == "BUNDLED":
-        col.prop(s, "bundled", text="")
+        layout.prop(s, "bundled", text="")
     elif s.source == "FILE":
-        col.prop(s, "recipe_file", text="")
+        layout.prop(s, "recipe_file", text="")
     else:
-        col.prop(s, "text", text="")
-    col.prop(s, "quality")
-    col.prop(s, "resolution")
-    col.prop(s, "frames")
-    col.prop(s, "output_dir")
-    if not s.output_dir and not bpy.data.filepath:
-        col.label(text="Unsaved .blend: bakes go to a temporary folder", icon="INFO")
+        layout.prop(s, "text", text="")
     row = layout.row(align=True)
+    row.scale_y = 1.3
     if ops.RUNNING:
-        row.prop(s, "progress", text="Baking", slider=True)
-        row.operator("vdbake.cancel", icon="CANCEL")
+        compat.draw_progress(row, s, "progress", s.progress, "Baking")
+        row.operator("vdbake.cancel", text="", icon="CANCEL")
     else:
         row.operator("vdbake.bake", icon="RENDER_STILL")
     layout.operator("vdbake.import_parts", text="Import Farm Parts...", icon="OUTLINER_COLLECTION")
+    if not s.output_dir and not bpy.data.filepath:
+        draw_wrapped(layout, "Unsaved .blend: bakes go to a temporary folder", context, icon="INFO")
     if s.status:
-        layout.label(text=s.status)
+        draw_wrapped(layout, s.status, context, icon="INFO")
     if s.last_error:
         box = layout.box()
         box.alert = True
-        for i in range(0, len(s.last_error), 60):
-            box.label(text=s.last_error[i:i + 60], icon="ERROR" if i == 0 else "BLANK1")
+        draw_wrapped(box, s.last_error, context, icon="ERROR")
         if s.last_error_line:
-            box.label(text=s.last_error_line, icon="TEXT")
-    layout.separator()
-    row = layout.row()
-    row.prop(s, "live_preview", toggle=True, icon="PLAY")
-    row.prop(s, "live_resolution", text="Max")
-    draw_params(layout, context)
-    slices = bake.last_slices(s)
-    if slices:
-        box = layout.box()
-        row = box.row()
-        row.label(text="Slices (Blender images)")
-        row.operator("vdbake.open_slices", text="Open All", icon="IMAGE_DATA").filepath = ""
-        for path in slices[:6]:
-            box.operator("vdbake.open_slices", text=os.path.basename(path), icon="IMAGE_DATA").filepath = path
-        if len(slices) > 6:
-            box.label(text="... and %d more" % (len(slices) - 6))
+            draw_wrapped(box, s.last_error_line, context, icon="TEXT")
+
+
+def draw_bake_settings(layout, context):
+    s = context.scene.vdbake
+    col = _split(layout)
+    col.prop(s, "quality")
+    if s.quality == bake_options.TARGET_ERROR:
+        col.prop(s, "target_error", text="Error")
+    col.prop(s, "resolution")
+    col.prop(s, "frames")
+    col.prop(s, "output_dir")
+
+
+def draw_live_header(layout, context):
+    layout.prop(context.scene.vdbake, "live_preview", text="")
+
+
+def draw_live(layout, context):
+    s = context.scene.vdbake
+    col = _split(layout)
+    col.active = s.live_preview
+    col.prop(s, "live_resolution")
 
 
 def draw_params(layout, context):
     s = context.scene.vdbake
     row = layout.row(align=True)
-    row.operator("vdbake.load_params", icon="FILE_REFRESH")
-    row.operator("vdbake.clear_overrides", text="", icon="LOOP_BACK")
-    row.operator("vdbake.apply_overrides", icon="FILE_TICK")
+    row.operator("vdbake.load_params", text="Load", icon="FILE_REFRESH")
+    row.operator("vdbake.clear_overrides", text="Reset", icon="LOOP_BACK")
+    row.operator("vdbake.apply_overrides", text="Apply", icon="FILE_TICK")
     if not params.PARAMS or not hasattr(context.scene, "vdbake_params"):
         return
     p = context.scene.vdbake_params
     edited = {o.name.split("=", 1)[0] for o in s.overrides}
-    group = None
-    col = layout.column(align=True)
+    group, col = None, None
     for ident, entry in params.PARAMS:
         g = entry.get("group", "recipe")
         if g != group:
             group = g
-            col.label(text=g)
+            box = layout.box()
+            box.label(text=g)
+            col = _split(box)
         row = col.row(align=True)
         row.prop(p, ident, text=entry.get("label", entry["key"]).split(".")[-1])
-        if entry["key"] in edited:
-            row.label(text="", icon="MODIFIER_ON")
+        row.label(text="", icon="MODIFIER_ON" if entry["key"] in edited else "BLANK1")
+
+
+def draw_slices(layout, context):
+    slices = bake.last_slices(context.scene.vdbake)
+    layout.operator("vdbake.open_slices", text="Open All", icon="IMAGE_DATA").filepath = ""
+    col = layout.column(align=True)
+    for path in slices[:6]:
+        col.operator("vdbake.open_slices", text=os.path.basename(path), icon="IMAGE_DATA").filepath = path
+    if len(slices) > 6:
+        col.label(text="... and %d more" % (len(slices) - 6))
+
+
+def _has_slices(context):
+    return bool(bake.last_slices(context.scene.vdbake))
+
+
+# (id suffix, label, draw, header draw or None, poll or None, closed by default)
+SUBPANELS = [
+    ("settings", "Bake Settings", draw_bake_settings, None, None, False),
+    ("live", "Live Preview", draw_live, draw_live_header, None, True),
+    ("params", "Parameters", draw_params, None, None, False),
+    ("slices", "Slices", draw_slices, None, _has_slices, True),
+]
 
 
 class VDBAKE_PT_view3d(bpy.types.Panel):
@@ -152,7 +218,7 @@ class VDBAKE_PT_view3d(bpy.types.Panel):
     bl_category = "vdbake"
 
     def draw(self, context):
-        draw_panel(self.layout, context)
+        draw_main(self.layout, context)
 
 
 class VDBAKE_PT_volume_data(bpy.types.Panel):
@@ -167,7 +233,31 @@ class VDBAKE_PT_volume_data(bpy.types.Panel):
         return context.object is not None and context.object.type == "VOLUME"
 
     def draw(self, context):
-        draw_panel(self.layout, context)
+        draw_main(self.layout, context)
 
 
-CLASSES = (VDBAKE_Preferences, VDBAKE_PG_settings, VDBAKE_PT_view3d, VDBAKE_PT_volume_data)
+def _subpanel(parent, suffix, label, draw, draw_header, poll, closed):
+    def usable(context):
+        return parent.poll(context) if hasattr(parent, "poll") else True
+
+    body = {
+        "bl_label": label,
+        "bl_space_type": parent.bl_space_type,
+        "bl_region_type": parent.bl_region_type,
+        "bl_parent_id": parent.__name__,
+        "bl_options": {"DEFAULT_CLOSED"} if closed else set(),
+        "poll": classmethod(lambda cls, context: usable(context) and (poll is None or poll(context))),
+        "draw": lambda self, context: draw(self.layout, context),
+    }
+    for attr in ("bl_category", "bl_context"):
+        if hasattr(parent, attr):
+            body[attr] = getattr(parent, attr)
+    if draw_header is not None:
+        body["draw_header"] = lambda self, context: draw_header(self.layout, context)
+    return type("%s_%s" % (parent.__name__, suffix), (bpy.types.Panel,), body)
+
+
+SUBPANEL_CLASSES = tuple(_subpanel(parent, *spec) for parent in (VDBAKE_PT_view3d, VDBAKE_PT_volume_data)
+                         for spec in SUBPANELS)
+
+CLASSES = (VDBAKE_Preferences, VDBAKE_PG_settings, VDBAKE_PT_view3d, VDBAKE_PT_volume_data) + SUBPANEL_CLASSES

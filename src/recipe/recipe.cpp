@@ -74,7 +74,8 @@ class RecipeBuilder {
       : mRecipe(recipe), mRead(reader), mBaseDir(std::move(baseDir)) {}
 
   void build(const toml::table& root) {
-    mRead.checkKeys(root, {"name", "seed", "domain", "fields", "grids", "preview", "output", "animation", "quality"},
+    mRead.checkKeys(root, {"name", "seed", "domain", "fields", "grids", "preview", "output", "animation", "quality",
+                     "render"},
                     "the recipe");
     mRecipe.name = stemOf(mRecipe.path);
     if (const auto* n = root.get("name")) {
@@ -111,6 +112,7 @@ class RecipeBuilder {
     for (const auto& [k, v] : *fields) names.emplace_back(k.str());
     for (const auto& [k, v] : *fields) checkFieldName(k);
     readGrids(*grids, names);
+    readRender(root.get("render"));
     buildFieldProgram(*fields, names);
     if (const auto* p = root.get("preview")) readPreviews(*p);
   }
@@ -200,6 +202,24 @@ class RecipeBuilder {
       q.preset = "custom";
     }
     if (const auto* p = t.get("precision")) setQualityPrecision(mRead.choice(*p, "quality.precision", {"float", "double"}), &q);
+  }
+
+  /// [render] after [grids]: the look's default depends on what the recipe bakes.
+  void readRender(const toml::node* node) {
+    bool anyMask = false;
+    for (const auto* m : mMaskNodes) anyMask = anyMask || m != nullptr;
+    const toml::table* t = node ? &mRead.table(*node, "render") : nullptr;
+    if (t) mRead.checkKeys(*t, {"look", "density", "albedo", "anisotropy", "emission", "kelvin"}, "[render]");
+    const toml::node* look = t ? t->get("look") : nullptr;
+    RenderLook& r = mRecipe.render;
+    r = renderLookDefaults(look ? mRead.choice(*look, "render.look", renderLookNames())
+                                : defaultLookName(mRecipe.grids, anyMask));
+    if (!t) return;
+    if (const auto* n = t->get("density")) r.density = mRead.number(*n, "render.density", 0, 1e6);
+    if (const auto* n = t->get("albedo")) r.albedo = mRead.number(*n, "render.albedo", 0, 1);
+    if (const auto* n = t->get("anisotropy")) r.anisotropy = mRead.number(*n, "render.anisotropy", -1, 1);
+    if (const auto* n = t->get("emission")) r.emission = mRead.number(*n, "render.emission", 0, 1e6);
+    if (const auto* n = t->get("kelvin")) r.kelvin = mRead.number(*n, "render.kelvin", 0, 1e5);
   }
 
   void readAnimation(const toml::node& node) {

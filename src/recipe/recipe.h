@@ -11,6 +11,7 @@
 #include "field/program.h"
 #include "noise/precision.h"
 #include "recipe/grid_types.h"
+#include "recipe/render_look.h"
 
 namespace vdbake {
 
@@ -107,6 +108,8 @@ struct Recipe {
   /// file:line:col of the first [quality] key that sets sampling by hand (preset, supersample,
   /// band_limit, precision); empty when the recipe leaves them alone. --target-error refuses both.
   std::string samplingLocation;
+  /// [render]: how the bake reads as a volume (recipe/render_look.h), defaults filled in.
+  RenderLook render;
 };
 
 /// Parses and validates a recipe. Throws RecipeError on any problem.

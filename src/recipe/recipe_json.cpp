@@ -139,6 +139,50 @@ void writeGrids(json::Writer& w, const Recipe& recipe, const toml::table& root) 
   w.end();
 }
 
+/// [render] as editable values: the resolved value (defaults by look filled in), where the
+/// recipe writes it (null: the default), range and a one-line doc for the add-on's panel.
+void writeRender(json::Writer& w, const Recipe& recipe, const toml::table& root) {
+  const toml::table* t = tableAt(root, "render");
+  const RenderLook& r = recipe.render;
+  // The resolved values, not the text's: an override (--set render.density=...) shows too.
+  auto open = [&](const std::string& name) {
+    w.key(name).beginObject().key("key").value("render." + name).key("value");
+  };
+  auto location = [&](const std::string& name) {
+    const toml::node* written = t ? t->get(name) : nullptr;
+    w.key("location");
+    if (written) w.value(locationOf(*written));
+    else w.null();
+  };
+  w.key("render").beginObject();
+  open("look");
+  w.value(r.look);
+  location("look");
+  w.key("type").value("choice").key("choices").beginArray();
+  for (const auto& n : renderLookNames()) w.value(n);
+  w.end().key("doc").value("solid (carved stone, wood), gas (clouds, smoke) or fire").end();
+  struct Number {
+    const char* name;
+    double value, min, max, softMax;
+    const char* doc;
+  };
+  const Number numbers[] = {
+      {"density", r.density, 0, 1e6, 1000, "Density grid x this, per world unit"},
+      {"albedo", r.albedo, 0, 1, 1, "Gray scattering colour without a color grid"},
+      {"anisotropy", r.anisotropy, -1, 1, 1, "Forward (> 0) or backward (< 0) scattering"},
+      {"emission", r.emission, 0, 1e6, 100, "Blackbody Intensity = flame (or temperature) x this"},
+      {"kelvin", r.kelvin, 0, 1e5, 6000, "Colour temperature of a temperature value of 1"},
+  };
+  for (const auto& n : numbers) {
+    open(n.name);
+    w.value(n.value);
+    location(n.name);
+    w.key("type").value("float").key("min").value(n.min).key("max").value(n.max);
+    w.key("soft_min").value(n.min).key("soft_max").value(n.softMax).key("doc").value(n.doc).end();
+  }
+  w.end();
+}
+
 }  // namespace
 
 void writeAnimationJson(json::Writer& w, const Recipe& recipe) {
@@ -164,6 +208,7 @@ std::string recipeJson(const Recipe& recipe) {
   writeFields(w, root);
   writeGrids(w, recipe, root);
   writeAnimationJson(w, recipe);
+  writeRender(w, recipe, root);
   w.key("previews").beginArray();
   for (const auto& p : recipe.previews)
     w.beginObject().key("axis").value(std::string(1, "xyz"[p.axis])).key("at").value(p.at).end();
