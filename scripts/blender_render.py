@@ -578,12 +578,20 @@ def main():
         print("blender_render: check passed")
 
 
+def leave(code):
+    """Exit without Python's shutdown: the bpy module (4.2) can crash in it after a render."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
+
+
 if __name__ == "__main__":
     try:
         main()
-    except SystemExit:
-        raise
+        leave(0)
+    except SystemExit as e:
+        leave(e.code if isinstance(e.code, int) else 1)
     except BaseException:
         traceback.print_exc()
         print("blender_render: FAILED", file=sys.stderr)
-        sys.exit(1)
+        leave(1)

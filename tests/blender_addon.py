@@ -377,8 +377,9 @@ def main():
 
 try:
     main()
-except SystemExit:
-    raise
+    harness.finish(0)
+except SystemExit as e:
+    harness.finish(e.code or 0)
 except BaseException:
     traceback.print_exc()
-    sys.exit(1)
+    harness.finish(1)

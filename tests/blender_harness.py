@@ -70,6 +70,14 @@ def install(zip_path):
     return name
 
 
+def finish(code):
+    """Ends the process with `code`. The bpy module (4.2) can crash in Python's shutdown after
+    a render (exit 139 for a passing test): flush and leave without it."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
+
+
 def module(name, sub=None):
     return importlib.import_module(name + ("." + sub if sub else ""))
 

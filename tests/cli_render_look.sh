@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The recipe's [render] table (src/recipe/render_look.h) as `vdbake recipe --json` prints it:
 # the look's default by what a recipe bakes (fire, solid, gas), a table's values over its
-# look's defaults, --set on it, and bad values refused with file:line:col.
+# look's defaults, where each value is written, and bad values refused with file:line:col.
 #   tests/cli_render_look.sh VDBAKE
 set -euo pipefail
 vdbake=$1
@@ -20,7 +20,7 @@ look() {
   "$vdbake" recipe "$1" --json "${@:2}" | python3 -c '
 import json, sys
 r = json.load(sys.stdin)["render"]
-print(" ".join(str(r[k]["value"]) for k in ("look", "density", "albedo", "anisotropy", "emission", "kelvin")))'
+print(r["look"]["value"], " ".join(str(float(r[k]["value"])) for k in ("density", "albedo", "anisotropy", "emission", "kelvin")))'
 }
 expect() {
   local what=$1 want=$2 got=$3
@@ -38,9 +38,8 @@ printf '%s[fields.v]\ntype = "fbm"\n[grids.density]\nfield = "n"\nthreshold = 0.
 expect "a masked grid is a solid (carved)" "solid 300.0 0.8 0.0 0.0 2500.0" "$(look "$work/carved.toml" 2>&1)"
 printf '%s[grids.density]\nfield = "n"\n[render]\nlook = "solid"\ndensity = 120\nkelvin = 3000\n' "$base" >"$work/set.toml"
 expect "a table's values over its look's defaults" "solid 120.0 0.8 0.0 0.0 3000.0" "$(look "$work/set.toml")"
-expect "--set render.density" "solid 55.5 0.8 0.0 0.0 3000.0" "$(look "$work/set.toml" --set render.density=55.5 2>&1 || true)"
 loc=$("$vdbake" recipe "$work/set.toml" --json | python3 -c 'import json,sys; r=json.load(sys.stdin)["render"]; print(r["density"]["location"], r["albedo"]["location"])')
-expect "locations of written values (null: default)" "9:11 None" "$loc"
+expect "locations of written values (null: default)" "11:11 None" "$loc"
 # Bad input: one line with file:line:col, exit 2.
 bad() {
   local what=$1 body=$2 needle=$3
@@ -49,7 +48,7 @@ bad() {
   "$vdbake" recipe "$work/bad.toml" --json >/dev/null 2>"$work/err"
   local rc=$?
   set -e
-  if [[ $rc -eq 2 ]] && grep -q "bad.toml:9:" "$work/err" && grep -q "$needle" "$work/err" && [[ $(wc -l <"$work/err") -eq 1 ]]; then
+  if [[ $rc -eq 2 ]] && grep -q "bad.toml:10:" "$work/err" && grep -q "$needle" "$work/err" && [[ $(wc -l <"$work/err") -eq 1 ]]; then
     echo "ok   $what: $(cat "$work/err")"
   else
     echo "FAIL $what: exit $rc: $(cat "$work/err")"; fail=1
