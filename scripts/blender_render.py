@@ -216,6 +216,8 @@ def load_volume(path, sequence, frame):
     scene.collection.objects.link(ob)
     scene.frame_start = scene.frame_end = frame
     scene.frame_set(frame)
+    # The bpy module (4.2) evaluated the new object at frame 0 without this.
+    bpy.context.view_layer.update()
 
     # The evaluated volume holds the grids of the scene's current frame.
     ev = ob.evaluated_get(bpy.context.evaluated_depsgraph_get()).data

@@ -114,7 +114,7 @@ def steps():
     yield from wait_for(lambda: not ops.RUNNING, 60, "the Recipe-quality bake")
     check(r == {"RUNNING_MODAL"} and s.last_error == "" and bpy.data.objects.get("targeted") is not None,
           "Quality Recipe bakes a target_error recipe from the Bake button (%r)" % s.last_error)
-    s.source, s.quality = "BUNDLED", "draft"
+    s.source = "BUNDLED"  # the bakes below pass quality="draft"
 
     # A file loaded during a bake: Blender ends the modal (cancel()) and load_post clears the
     # running state and ends vdbake; before the fix every later Bake said "a bake is already
