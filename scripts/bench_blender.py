@@ -128,7 +128,7 @@ def install_addon(args):
         r = bpy.ops.vdbake.bake(recipe=os.path.abspath(args.recipe), quality="preview", resolution=args.resolution)
         ob = bpy.context.view_layer.objects.active
         ev = ob.evaluated_get(bpy.context.evaluated_depsgraph_get()).data if ob is not None else None
-        if r != {"FINISHED"} or ev is None or not len(ev.grids) or not ev.grids.load():
+        if r != {"FINISHED"} or ev is None or not ev.grids.load() or not len(ev.grids):
             fail("the vdbake operator did not load a volume (%s: %s)" % (r, settings.last_error))
         ob.hide_viewport = True  # the node tree's evaluation must not re-evaluate this object too
         return ob
@@ -146,7 +146,9 @@ def main():
             t0 = time.perf_counter()
             bake()
             print("bench_blender: vdbake %.6f" % (time.perf_counter() - t0), flush=True)
-        noise.inputs["W"].default_value = 0.001 * (r + 1)  # unused in 3D: same work
+        w = noise.inputs.get("W")  # 4.5+ list no W socket in 3D: the update tag alone re-evaluates
+        if w is not None:
+            w.default_value = 0.001 * (r + 1)  # unused in 3D: same work
         obj.update_tag(refresh={"DATA"})  # make the depsgraph evaluate the modifier again
         t0 = time.perf_counter()
         layer.update()

@@ -122,8 +122,10 @@ def steps():
     with bpy.context.temp_override(window=window, screen=window.screen, area=area):
         r = bpy.ops.vdbake.bake(quality="draft", resolution=400)
     check(r == {"RUNNING_MODAL"} and bool(ops.RUNNING), "a slow bake runs modal")
-    job = ops.RUNNING.get("job")
-    yield from wait_for(lambda: job is None or job.queue.qsize() > 0 or job.done.is_set(), 60, "the slow bake to start")
+    job, tracker = ops.RUNNING.get("job"), ops.RUNNING.get("tracker")
+    # The modal drains the events: its progress says the bake is evaluating.
+    yield from wait_for(lambda: job is None or tracker.progress > 0 or job.done.is_set(), 60, "the slow bake to start")
+    check(job is not None and not job.done.is_set(), "the slow bake is running when the file loads")
     bpy.ops.wm.read_homefile(use_empty=True)
     yield 0.2
     check(not ops.RUNNING, "loading a file clears the running bake")
