@@ -140,6 +140,10 @@ def main():
     bake = install_addon(args) if args.zip else None
     obj, noise = build_scene(args)
     layer = bpy.context.view_layer
+    if bake is not None:
+        # Evaluate the node tree once, untimed: else the operator's import (which updates the
+        # view layer) pays the tree's first evaluation in its own first turn.
+        layer.update()
     times = []
     for r in range(args.repeats):
         if bake is not None:
