@@ -222,6 +222,10 @@ def load_volume(path, sequence, frame):
     # The evaluated volume holds the grids of the scene's current frame.
     ev = ob.evaluated_get(bpy.context.evaluated_depsgraph_get()).data
     if not ev.grids.load():
+        # The bpy module 4.2 keeps the failed load of an evaluation before the frame was set
+        # (file 0 of the sequence); loading once more reads the current frame's file.
+        ev.grids.unload()
+    if not ev.grids.load():
         raise RuntimeError("Blender could not read %s at frame %d: %s"
                            % (path, frame, ev.grids.error_message or "no file for this frame"))
     loaded = ev.grids.frame_filepath
