@@ -265,6 +265,11 @@ vdbake_room(io
   src/io/merge_parts.cpp
   src/io/plot_svg.cpp
   src/io/probe_cache.cpp
+  src/io/nanovdb_writer.cpp
+  src/io/usda_writer.cpp
+  src/io/usd_volume.cpp
+  src/io/nanovdb_budget.cpp
+  src/io/vdb_sequence.cpp
 )
 target_link_libraries(vdbake_io PUBLIC ${VDBAKE_OPENVDB} OpenEXR::OpenEXR OpenEXR::Iex PNG::PNG)
 target_compile_definitions(vdbake_io PRIVATE VDBAKE_VERSION_STRING="${PROJECT_VERSION}")
@@ -285,6 +290,8 @@ vdbake_room(cli
   src/cli/farm_plan.cpp
   src/cli/cmd_farm.cpp
   src/cli/cmd_merge.cpp
+  src/cli/cmd_convert.cpp
+  src/cli/nanovdb_option.cpp
   src/cli/compression_option.cpp
   src/cli/cmd_compare.cpp
   src/cli/cmd_recipe.cpp

@@ -45,6 +45,12 @@ target_link_libraries(bake_tests PRIVATE vdbake_io vdbake_scene GTest::gtest_mai
 target_compile_definitions(bake_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(bake_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# The NanoVDB writer read back with NanoVDB (its own binary: NanoVDB's headers are heavy).
+add_executable(outputs_tests nanovdb_writer_test.cpp)
+target_compile_options(outputs_tests PRIVATE ${VDBAKE_WARNINGS})
+target_link_libraries(outputs_tests PRIVATE vdbake_io vdbake_scene GTest::gtest_main)
+gtest_discover_tests(outputs_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
 # vdbake tradeoff: the measurement and plot, and the command end to end.
 add_executable(tradeoff_tests tradeoff_test.cpp)
 target_compile_options(tradeoff_tests PRIVATE ${VDBAKE_WARNINGS})
@@ -79,6 +85,9 @@ set_tests_properties(cli_bad_input cli_bundled_recipes PROPERTIES LABELS cli)
 add_test(NAME blender_render_marble COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_marble.sh
   $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
 set_tests_properties(blender_render_marble PROPERTIES TIMEOUT 900 LABELS blender)
+# Blender 4.2+'s USD import (the bpy module from scripts/blender-env) reads vdbake's .usda.
+add_test(NAME blender_usd_import COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_usd_import.sh $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
+set_tests_properties(blender_usd_import PROPERTIES TIMEOUT 900 LABELS blender)
 
 # The rooms' includes follow src/layers.txt (scripts/check_layers): file:line of any that does not.
 add_test(NAME layers COMMAND ${CMAKE_SOURCE_DIR}/scripts/check_layers ${CMAKE_SOURCE_DIR}/src)
@@ -138,6 +147,9 @@ gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 add_test(NAME cli_parts_merge COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_parts_merge.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR}/recipes)
 set_tests_properties(cli_parts_merge PROPERTIES TIMEOUT 300)
+# .nvdb and .usda read back by NanoVDB's tools and usd-core (tests/usd_env.sh installs it).
+add_test(NAME cli_outputs COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_outputs.sh $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR}/recipes)
+set_tests_properties(cli_outputs PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS cli)
 # farm resolves every setting once: --target-error probed once and passed to each part as
 # --sampling (no part probes; merged = a single --target-error bake), --max-memory in every task.
 add_test(NAME cli_farm_settings COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_farm_settings.sh $<TARGET_FILE:vdbake>

@@ -18,6 +18,10 @@ void BakeEventList::upToDate(int64_t frame, const OutputPaths& paths) {
   for (BakeEvents* c : mConsumers) c->upToDate(frame, paths);
 }
 
+void BakeEventList::usdLayer(const std::string& path, const UsdVolumeLayer& layer) {
+  for (BakeEvents* c : mConsumers) c->usdLayer(path, layer);
+}
+
 void BakeEventList::summary(uint64_t baked, uint64_t upToDate, double seconds) {
   for (BakeEvents* c : mConsumers) c->summary(baked, upToDate, seconds);
 }

@@ -1,5 +1,5 @@
 // A bake as events: start, progress (leaves evaluated after culling, per frame), frame (each
-// written frame, or one found up to date), summary, error. One interface, consumed by the text
+// written frame, or one found up to date), the USD layer, summary, error. One interface, consumed by the text
 // printer (cli/text_bake_events.h) and the JSON printer (`--progress json`,
 // cli/json_bake_events.h); `bake` only says what happened and never prints itself.
 #pragma once
@@ -11,6 +11,7 @@
 #include "bake/baker.h"
 #include "bake/progress.h"
 #include "io/bake_output.h"
+#include "io/usda_writer.h"
 #include "recipe/recipe.h"
 
 namespace vdbake::cli {
@@ -34,6 +35,8 @@ class BakeEvents : public ProgressSink {
   virtual void beginFrame(int64_t frame) = 0;
   virtual void frame(int64_t frame, const OutputPaths& paths, const BakeResult& result, const WriteStats& written) = 0;
   virtual void upToDate(int64_t frame, const OutputPaths& paths) = 0;
+  /// The USD layer written over the frames (--usd), after the last frame.
+  virtual void usdLayer(const std::string& path, const UsdVolumeLayer& layer) = 0;
   virtual void summary(uint64_t baked, uint64_t upToDate, double seconds) = 0;
   virtual void error(const std::string& message) = 0;
   /// Whether this consumer shows progress (only one of a list does: the first that does).
@@ -49,6 +52,7 @@ class BakeEventList {
   void beginFrame(int64_t frame);
   void frame(int64_t frame, const OutputPaths& paths, const BakeResult& result, const WriteStats& written);
   void upToDate(int64_t frame, const OutputPaths& paths);
+  void usdLayer(const std::string& path, const UsdVolumeLayer& layer);
   void summary(uint64_t baked, uint64_t upToDate, double seconds);
   void error(const std::string& message);
   /// The first consumer that shows progress, or null (nothing shown).

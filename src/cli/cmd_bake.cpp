@@ -19,12 +19,14 @@
 #include "cli/compression_option.h"
 #include "cli/frames.h"
 #include "cli/memory_limit.h"
+#include "cli/nanovdb_option.h"
 #include "cli/recipe_input.h"
 #include "cli/text_bake_events.h"
 #include "io/atomic_file.h"
 #include "io/bake_output.h"
 #include "io/frame_sequence_writer.h"
 #include "io/temp_name.h"
+#include "io/usd_volume.h"
 
 namespace vdbake::cli {
 namespace {
@@ -52,6 +54,9 @@ struct BakeArgs {
   std::string sampling;     ///< --sampling: a target's resolved choice (ss1 ... ss4-band), from `farm`
   int parts = 0;          ///< farm: the domain split into this many parts (0: whole)
   int part = 0;           ///< farm: the part to bake, 1-based
+  bool nanovdb = false;   ///< --nanovdb: NAME.nvdb beside each .vdb (never a farm part's)
+  std::string nanoCodec;  ///< --nanovdb-codec (cli/nanovdb_option.h); empty: float
+  bool usd = false;       ///< --usd: NAME.usda over the frames, once they are written
 };
 
 /// Refuses a bake whose one-frame estimate exceeds the memory limit; returns true when two
@@ -111,6 +116,11 @@ int runBake(const BakeArgs& args, BakeEventList& events, std::FILE* out) {
   if (partition && !args.part && !args.dryRun) throw UsageError("--parts needs --part I (1 to N), or --dry-run");
   const std::optional<PartChoice> part =
       args.part ? std::optional<PartChoice>(choosePart(*partition, args.part)) : std::nullopt;
+  if (!args.nanoCodec.empty() && !args.nanovdb) throw UsageError("--nanovdb-codec needs --nanovdb");
+  const NanoCodec nanoCodec = nanoCodecOption(args.nanoCodec);
+  // A part is a piece of a frame: its merge writes the .nvdb, the farm the .usda.
+  if (part && args.nanovdb) throw UsageError("--nanovdb with --part: a farm part never writes .nvdb; merge --nanovdb does");
+  if (part && args.usd) throw UsageError("--usd with --part: a farm writes the .usda with its job set");
   const VoxelRange range = part ? part->range : regionOf(recipe, args);
   if (args.dryRun) {
     for (int64_t frame : frames) {
@@ -143,9 +153,9 @@ int runBake(const BakeArgs& args, BakeEventList& events, std::FILE* out) {
   // A sequence writes each frame while the next one bakes, when two frames fit (io/frame_sequence_writer.h).
   FrameSequenceWriter writer(
       twoFramesFit,
-      [&recipe, &key, half, &quality, &extraMeta, compression](const BakeResult& result, const OutputPaths& paths,
-                                                               int64_t frame) {
-        return writeBakeOutputs(recipe, result, paths, key, half, frame, quality, extraMeta, compression);
+      [&recipe, &key, half, &quality, &extraMeta, compression, nanoCodec](const BakeResult& result, const OutputPaths& paths,
+                                                                          int64_t frame) {
+        return writeBakeOutputs(recipe, result, paths, key, half, frame, quality, extraMeta, compression, nanoCodec);
       },
       [&](const BakeResult& result, const OutputPaths& paths, int64_t frame, const WriteStats& written) {
         events.frame(frame, paths, result, written);
@@ -154,6 +164,7 @@ int runBake(const BakeArgs& args, BakeEventList& events, std::FILE* out) {
   for (int64_t frame : frames) {
     OutputPaths paths = outputPaths(recipe, args.outDir, frame, stemSuffix);
     if (part) paths.previews.clear();
+    if (args.nanovdb) paths.nvdb = nanoVdbPathOf(paths.vdb);
     if (!args.force && outputsUpToDate(paths, key)) {
       events.upToDate(frame, paths);
       ++upToDate;
@@ -187,6 +198,13 @@ int runBake(const BakeArgs& args, BakeEventList& events, std::FILE* out) {
     writer.write(std::move(result), std::move(paths), frame);
   }
   writer.finish();
+  // The layer names every frame of this bake, written or up to date: from their files.
+  if (args.usd) {
+    const std::string layerPath = usdLayerPath(recipe, args.outDir, stemSuffix);
+    const UsdVolumeLayer layer = usdLayerOfBake(recipe, args.outDir, frames, stemSuffix);
+    writeUsdLayer(layerPath, layer);
+    events.usdLayer(layerPath, layer);
+  }
   events.summary(baked, upToDate, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   return kExitOk;
 }
@@ -245,6 +263,9 @@ Command addBakeCommand(CLI::App& app) {
       ->check(CLI::IsMember({"text", "json", "none"}))
       ->capture_default_str();
   cmd->add_flag("--no-previews", args->noPreviews, "Skip the EXR/PNG preview slices (live previews)");
+  cmd->add_flag("--nanovdb", args->nanovdb, "Also write NAME[_FFFF].nvdb (NanoVDB) beside each .vdb: every grid, the same values and active voxels");
+  addNanoCodecOption(*cmd, args->nanoCodec);
+  cmd->add_flag("--usd", args->usd, "Also write NAME.usda: a USD Volume with one OpenVDBAsset per grid, time-sampled per frame");
   return {cmd, [cmd, args]() {
     checkRecipeInput(cmd, args->input);
     return runBakeReporting(*args);

@@ -21,7 +21,9 @@
 #include "cli/farm_plan.h"
 #include "cli/frames.h"
 #include "cli/memory_limit.h"
+#include "cli/nanovdb_option.h"
 #include "io/atomic_file.h"
+#include "io/usd_volume.h"
 #include "io/vdb_file.h"
 
 namespace vdbake::cli {
@@ -48,6 +50,9 @@ struct FarmArgs {
   bool noCull = false;
   int cpusPerTask = 0;
   std::string statusDir;
+  bool nanovdb = false;
+  std::string nanoCodec;
+  bool usd = false;
 };
 
 std::string readText(const std::string& path) {
@@ -226,6 +231,9 @@ FarmSpec specOf(const FarmArgs& a) {
   s.partition = a.partition;
   s.maxParallel = a.maxParallel;
   s.cpusPerTask = a.cpusPerTask;
+  s.nanovdb = a.nanovdb;
+  s.nanoCodec = a.nanoCodec;
+  s.usd = a.usd;
   return s;
 }
 
@@ -288,6 +296,12 @@ int runFarm(const FarmArgs& args) {
   if (args.recipe.empty()) throw UsageError("farm needs a recipe (or: farm status OUTDIR)");
   if (!args.slurm && args.plan.empty()) throw UsageError("farm writes Slurm job sets: pass --slurm (or --plan json for the task graph)");
   FarmSpec spec = specOf(args);
+  if (!args.nanoCodec.empty() && !args.nanovdb) throw UsageError("--nanovdb-codec needs --nanovdb");
+  // fpN takes its budget from a bake's target and expected error; the parts bake the resolved
+  // --sampling and carry neither, so their merges would have no budget to spend.
+  if (nanoCodecOption(args.nanoCodec) == NanoCodec::kFpN)
+    throw UsageError("--nanovdb-codec fpN: a farm's parts carry no error budget (they bake the resolved --sampling); "
+                     "use fp16, fp8 or fp4, or convert the merged frames of a --target-error bake");
   memoryLimitOption(args.maxMemory);  // refused before anything is written; each task applies it
   const Recipe original = loadRecipe(args.recipe, args.sets);
   partitionFor(original, args.parts, false);  // refuses a count the domain cannot take before writing
@@ -315,6 +329,15 @@ int runFarm(const FarmArgs& args) {
   std::vector<const FarmTask*> all;
   for (const FarmTask& t : plan.tasks) all.push_back(&t);
   writeText(spec.jobDir + "/submit.sh", submitScript(plan, spec, all, spec.jobDir + "/tasks.txt"), true);
+  // The USD layer now, with the job set: the farm knows every frame's path and grid; the extent
+  // is the domain (which holds every active voxel), since nothing is baked yet.
+  std::string layerPath;
+  if (spec.usd) {
+    std::vector<UsdVolumeFrame> frames;
+    for (int64_t f : plan.frames) frames.push_back({f, outputPaths(recipe, spec.outDir, f).vdb});
+    layerPath = usdLayerPath(recipe, spec.outDir);
+    writeUsdLayer(layerPath, usdLayerFromRecipe(recipe, frames));
+  }
   if (args.plan == "json") {
     std::printf("%s\n", farmPlanJson(plan, spec).c_str());
     return kExitOk;
@@ -323,6 +346,7 @@ int runFarm(const FarmArgs& args) {
     std::printf("wrote the job set for %s (%zu frames x %d parts, %s) in %s:\n", recipe.name.c_str(), plan.frames.size(),
                 plan.partition.count, describePartition(plan.partition).c_str(), spec.jobDir.c_str());
     std::printf("  recipe snapshot %s\n  part.sbatch, merge.sbatch, tasks.txt, plan.json, spec, VERSION\n", spec.recipe.c_str());
+    if (!layerPath.empty()) std::printf("  USD layer %s (the frames' .vdb as they are merged)\n", layerPath.c_str());
     std::printf("submit with:\n  sh %s/submit.sh\n(its first line: cd %s && sbatch --parsable --array=0-%zu%s part.sbatch tasks.txt)\n",
                 spec.jobDir.c_str(), spec.jobDir.c_str(), std::min<size_t>(plan.tasks.size() - plan.frames.size(), 1000) - 1,
                 spec.maxParallel > 0 ? ("%" + std::to_string(spec.maxParallel)).c_str() : "");
@@ -390,6 +414,9 @@ Command addFarmCommand(CLI::App& app) {
   cmd->add_option("--target-error", args->targetError,
                   "Resolved once, here: every part bakes the cheapest sampling meeting E (E, or grid=E,...)");
   cmd->add_option("--max-memory", args->maxMemory, "Memory each task's bake may use (passed to every task), e.g. 16G");
+  cmd->add_flag("--nanovdb", args->nanovdb, "Each frame's merge also writes NAME[_FFFF].nvdb (parts never do)");
+  addNanoCodecOption(*cmd, args->nanoCodec);
+  cmd->add_flag("--usd", args->usd, "Write NAME.usda over the job set's frames now, with the job set");
   auto* status = cmd->add_subcommand("status", "Which frames and parts of a job set are done, stale, missing or failed");
   status->add_option("outdir", args->statusDir, "The job set's output directory")->required();
   return {cmd, [args, status]() { return status->parsed() ? runStatus(args->statusDir) : runFarm(*args); }};

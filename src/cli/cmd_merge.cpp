@@ -8,6 +8,7 @@
 #include "bake/memory_estimate.h"
 #include "cli/commands.h"
 #include "cli/compression_option.h"
+#include "cli/nanovdb_option.h"
 #include "io/merge_parts.h"
 
 namespace vdbake::cli {
@@ -21,6 +22,8 @@ struct MergeArgs {
   bool noPreviews = false;
   bool removeParts = false;
   std::string compression;
+  bool nanovdb = false;
+  std::string nanoCodec;
 };
 
 int runMerge(const MergeArgs& args) {
@@ -33,6 +36,8 @@ int runMerge(const MergeArgs& args) {
   options.previews = !args.noPreviews;
   options.removeParts = args.removeParts;
   options.compression = compressionOf(args.compression);
+  if (!args.nanoCodec.empty() && !args.nanovdb) throw UsageError("--nanovdb-codec needs --nanovdb");
+  if (args.nanovdb) options.nanovdb = nanoCodecOption(args.nanoCodec);
   MergeReport r;
   try {
     const std::vector<std::string> parts =
@@ -47,6 +52,7 @@ int runMerge(const MergeArgs& args) {
               formatBytes(static_cast<double>(r.outputBytes)).c_str(), formatBytes(static_cast<double>(r.largestPartBytes)).c_str(),
               r.seconds, r.writeSeconds);
   if (!r.previews.empty()) std::printf("  wrote %zu previews\n", r.previews.size() / 2);
+  if (!r.nanovdb.empty()) std::printf("  wrote %s\n", r.nanovdb.c_str());
   if (args.removeParts) std::printf("  removed the %d parts\n", r.parts);
   return kExitOk;
 }
@@ -63,6 +69,8 @@ Command addMergeCommand(CLI::App& app) {
   cmd->add_flag("--no-previews", args->noPreviews, "Skip the EXR/PNG slices of the merged grids");
   cmd->add_flag("--remove-parts", args->removeParts, "Delete the parts once the merged file is written");
   addCompressionOption(*cmd, args->compression);
+  cmd->add_flag("--nanovdb", args->nanovdb, "Also write the merged frame as NAME[_FFFF].nvdb (NanoVDB) beside it");
+  addNanoCodecOption(*cmd, args->nanoCodec);
   return {cmd, [args]() { return runMerge(*args); }};
 }
 

@@ -30,6 +30,7 @@ Command addLevelSetCommand(CLI::App& app);
 Command addMergeCommand(CLI::App& app);
 Command addCompareCommand(CLI::App& app);
 Command addFarmCommand(CLI::App& app);
+Command addConvertCommand(CLI::App& app);
 Command addRecipeCommand(CLI::App& app);
 Command addSetCommand(CLI::App& app);
 

@@ -30,6 +30,12 @@ std::vector<std::string> frameArgs(const FarmPlan& plan, int64_t frame) {
 
 }  // namespace
 
+OutputPaths mergedPaths(const Recipe& recipe, const FarmSpec& spec, int64_t frame) {
+  OutputPaths p = outputPaths(recipe, spec.outDir, frame);
+  if (spec.nanovdb) p.nvdb = nanoVdbPathOf(p.vdb);
+  return p;
+}
+
 std::vector<std::string> FarmSpec::bakeOptions() const {
   std::vector<std::string> a;
   for (const auto& s : sets) {
@@ -51,7 +57,8 @@ std::string FarmSpec::serialise() const {
   o << "vdbake=" << vdbake << "\nrecipe=" << recipe << "\nout=" << outDir << "\nparts=" << parts << "\nframes=" << frames
     << "\npartition=" << partition << "\nmax_parallel=" << maxParallel << "\ncpus_per_task=" << cpusPerTask
     << "\nhalf=" << half << "\ncompression=" << compression << "\nquality=" << quality << "\nprecision=" << precision
-    << "\nsampling=" << sampling << "\ntarget_error=" << targetError << "\nmax_memory=" << maxMemory << "\nno_cull=" << noCull << "\n";
+    << "\nsampling=" << sampling << "\ntarget_error=" << targetError << "\nmax_memory=" << maxMemory << "\nno_cull=" << noCull
+    << "\nnanovdb=" << nanovdb << "\nnanovdb_codec=" << nanoCodec << "\nusd=" << usd << "\n";
   for (const auto& s : sets) o << "set=" << s << "\n";
   return o.str();
 }
@@ -79,6 +86,9 @@ FarmSpec FarmSpec::parse(const std::string& text) {
     else if (k == "target_error") s.targetError = v;
     else if (k == "max_memory") s.maxMemory = v;
     else if (k == "no_cull") s.noCull = v == "1";
+    else if (k == "nanovdb") s.nanovdb = v == "1";
+    else if (k == "nanovdb_codec") s.nanoCodec = v;
+    else if (k == "usd") s.usd = v == "1";
     else if (k == "set") s.sets.push_back(v);
   }
   s.jobDir = (std::filesystem::path(s.outDir) / "farm").string();
@@ -131,10 +141,13 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
     }
     merge.command = {spec.vdbake, "merge"};
     if (!spec.compression.empty()) merge.command.insert(merge.command.end(), {"--compression", spec.compression});
-    const OutputPaths out = outputPaths(recipe, spec.outDir, frame);
+    if (spec.nanovdb) merge.command.push_back("--nanovdb");
+    if (!spec.nanoCodec.empty()) merge.command.insert(merge.command.end(), {"--nanovdb-codec", spec.nanoCodec});
+    const OutputPaths out = mergedPaths(recipe, spec, frame);
     merge.command.insert(merge.command.end(), {"-o", out.vdb});
     merge.command.insert(merge.command.end(), merge.inputs.begin(), merge.inputs.end());
     merge.outputs = out.previews;
+    if (!out.nvdb.empty()) merge.outputs.push_back(out.nvdb);
     merge.outputs.push_back(out.vdb);
     const uint64_t kept = bound.stats.leavesKept + bound.tiles.size();
     merge.memoryBytes = withOverhead(2 * kept * bytesPerLeaf);
@@ -145,7 +158,7 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
 }
 
 bool taskDone(const Recipe& recipe, const FarmTask& task, const FarmSpec& spec, const FarmPlan& plan) {
-  if (task.kind == "merge") return outputsUpToDate(outputPaths(recipe, spec.outDir, task.frame), task.key);
+  if (task.kind == "merge") return outputsUpToDate(mergedPaths(recipe, spec, task.frame), task.key);
   OutputPaths p = outputPaths(recipe, spec.outDir, task.frame, partSuffix(task.part, plan.partition.count));
   p.previews.clear();
   return outputsUpToDate(p, task.key);

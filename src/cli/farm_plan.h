@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bake/partition.h"
+#include "io/bake_output.h"
 #include "recipe/recipe.h"
 
 namespace vdbake::cli {
@@ -28,6 +29,11 @@ struct FarmSpec {
   std::string targetError;  ///< the target as resolved ("density=0.01"), recorded beside the choice
   std::string maxMemory;    ///< --max-memory as given (empty: each task's default)
   bool noCull = false;
+  /// --nanovdb [--nanovdb-codec C]: each frame's merge writes the .nvdb (never a part). --usd:
+  /// the farm writes the .usda with the job set.
+  bool nanovdb = false;
+  std::string nanoCodec;
+  bool usd = false;
   int parts = 1;
   std::string frames;    ///< as given (empty: the recipe's)
   std::string partition; ///< Slurm partition (empty: the default)
@@ -53,6 +59,9 @@ struct FarmTask {
   int cpus = 1;
   std::string key;       ///< the bake key its output carries when done
 };
+
+/// What a frame's merge writes: the single bake's files, and the .nvdb with --nanovdb.
+OutputPaths mergedPaths(const Recipe& recipe, const FarmSpec& spec, int64_t frame);
 
 struct FarmPlan {
   Partition partition;

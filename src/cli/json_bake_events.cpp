@@ -63,7 +63,23 @@ void JsonBakeEvents::frame(int64_t frame, const OutputPaths& paths, const BakeRe
     w.beginObject().key("name").value(g->getName()).key("type").value(g->valueType())
         .key("active_voxels").value(static_cast<uint64_t>(g->activeVoxelCount())).end();
   w.end();
+  if (written.nanovdb) {
+    w.key("nanovdb").beginObject().key("path").value(paths.nvdb).key("bytes").value(written.nanovdb->bytes);
+    w.key("seconds").value(written.nanovdb->seconds).key("grids").beginArray();
+    for (const auto& g : written.nanovdb->grids)
+      w.beginObject().key("name").value(g.grid).key("stored").value(g.stored).key("max_error").value(g.maxError)
+          .key("rmse").value(g.rmse).key("tolerance").value(g.tolerance).end();
+    w.end().end();
+  }
   w.key("non_finite").value(s.nonFinite).end();
+  line(w.str());
+}
+
+void JsonBakeEvents::usdLayer(const std::string& path, const UsdVolumeLayer& layer) {
+  json::Writer w;
+  w.beginObject().key("event").value("usd").key("path").value(path).key("prim").value(usdIdentifier(layer.name));
+  w.key("fields").value(static_cast<uint64_t>(layer.fields.size())).key("frames").value(static_cast<uint64_t>(layer.frames.size()));
+  w.end();
   line(w.str());
 }
 

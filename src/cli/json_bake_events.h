@@ -17,6 +17,7 @@ class JsonBakeEvents final : public BakeEvents {
   void beginFrame(int64_t frame) override;
   void frame(int64_t frame, const OutputPaths& paths, const BakeResult& result, const WriteStats& written) override;
   void upToDate(int64_t frame, const OutputPaths& paths) override;
+  void usdLayer(const std::string& path, const UsdVolumeLayer& layer) override;
   void summary(uint64_t baked, uint64_t upToDate, double seconds) override;
   void error(const std::string& message) override;
   bool showsProgress() const override { return true; }

@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   std::vector<Add> adds = {addListCommand, addRecipeCommand, addSetCommand};
   if (vdb)  // in today's order, which --help shows
     adds = {vdb->addBake,  addListCommand, vdb->addInfo,    vdb->addSlice, vdb->addTradeoff, vdb->addLevelSet,
-            vdb->addMerge, vdb->addCompare, vdb->addFarm, addRecipeCommand, addSetCommand};
+            vdb->addMerge, vdb->addCompare, vdb->addFarm, vdb->addConvert, addRecipeCommand, addSetCommand};
   std::vector<Command> commands;
   for (Add add : adds) commands.push_back(add(app));
   app.footer(kStandbyHelp);

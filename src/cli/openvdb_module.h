@@ -1,7 +1,7 @@
 // vdbake in two pieces. The executable holds what runs without OpenVDB: the kernels, fields and
 // recipes, the write layer, and the commands list, recipe and set. Everything that reads or
 // writes volumes (scene, bake, io and the commands bake, info, slice, tradeoff, levelset, merge,
-// compare, farm) is the OpenVDB module, vdbake_openvdb.so beside the executable, loaded only for
+// compare, farm, convert) is the OpenVDB module, vdbake_openvdb.so beside the executable, loaded only for
 // those commands. Loading libopenvdb costs about 60 ms of dynamic linking (64 k relocations, most
 // of them its vtables and typeinfo, resolved whatever the binding mode), far more than the
 // commands that do not need it take to run (README: "Start-up").
@@ -29,6 +29,7 @@ struct OpenVdbModule {
   Command (*addMerge)(CLI::App&);
   Command (*addCompare)(CLI::App&);
   Command (*addFarm)(CLI::App&);
+  Command (*addConvert)(CLI::App&);
   const scene::SceneFactories* sceneFactories;
 };
 

@@ -42,6 +42,7 @@ extern "C" const vdbake::cli::OpenVdbModule* vdbake_openvdb_module() {
                                     &withSettingsErrors<addMergeCommand>,
                                     &withSettingsErrors<addCompareCommand>,
                                     &withSettingsErrors<addFarmCommand>,
+                                    &withSettingsErrors<addConvertCommand>,
                                     &vdbake::scene::linkedSceneFactories()};
   return &module;
 }

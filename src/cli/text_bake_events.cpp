@@ -30,10 +30,24 @@ void TextBakeEvents::frame(int64_t, const OutputPaths& paths, const BakeResult& 
   std::fprintf(mOut, "  wrote %s (%s) and %zu previews in %.3f s\n", paths.vdb.c_str(),
               formatBytes(static_cast<double>(written.vdbBytes)).c_str(), paths.previews.size() / 2,
               written.seconds);
+  if (written.nanovdb) {
+    std::fprintf(mOut, "  wrote %s (%s) in %.3f s\n", paths.nvdb.c_str(),
+                 formatBytes(static_cast<double>(written.nanovdb->bytes)).c_str(), written.nanovdb->seconds);
+    for (const auto& g : written.nanovdb->grids) {
+      std::fprintf(mOut, "    %-12s %-6s max error %.3g, RMSE %.3g", g.grid.c_str(), g.stored.c_str(), g.maxError, g.rmse);
+      if (g.stored == "fpN") std::fprintf(mOut, " (tolerance %.3g)", g.tolerance);
+      std::fprintf(mOut, "\n");
+    }
+  }
   std::fprintf(mOut, "  expected error: %s\n", mExpectedError.c_str());
   if (s.nonFinite)
     std::fprintf(stderr, "warning: %llu field values were NaN or infinite and were set to 0\n",
                  static_cast<unsigned long long>(s.nonFinite));
+}
+
+void TextBakeEvents::usdLayer(const std::string& path, const UsdVolumeLayer& layer) {
+  std::fprintf(mOut, "wrote %s: USD Volume %s, %zu field%s, %zu frame%s\n", path.c_str(), usdIdentifier(layer.name).c_str(),
+               layer.fields.size(), layer.fields.size() == 1 ? "" : "s", layer.frames.size(), layer.frames.size() == 1 ? "" : "s");
 }
 
 void TextBakeEvents::upToDate(int64_t, const OutputPaths& paths) {

@@ -19,6 +19,7 @@ class TextBakeEvents final : public BakeEvents {
   void beginFrame(int64_t) override {}
   void frame(int64_t frame, const OutputPaths& paths, const BakeResult& result, const WriteStats& written) override;
   void upToDate(int64_t frame, const OutputPaths& paths) override;
+  void usdLayer(const std::string& path, const UsdVolumeLayer& layer) override;
   void summary(uint64_t, uint64_t, double) override {}
   /// Nothing: main prints every error on stderr.
   void error(const std::string&) override {}

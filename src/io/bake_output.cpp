@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "io/image_writers.h"
+#include "io/nanovdb_budget.h"
 #include "io/output_set.h"
 #include "io/slice.h"
 #include "io/vdb_file.h"
@@ -31,9 +32,14 @@ OutputPaths outputPaths(const Recipe& recipe, const std::string& outDir, int64_t
   return p;
 }
 
+std::string nanoVdbPathOf(const std::string& vdbPath) {
+  return std::filesystem::path(vdbPath).replace_extension(".nvdb").string();
+}
+
 bool outputsUpToDate(const OutputPaths& paths, const std::string& key) {
   for (const auto& p : paths.previews)
     if (!std::filesystem::exists(p)) return false;
+  if (!paths.nvdb.empty() && !std::filesystem::exists(paths.nvdb)) return false;
   const auto meta = readVdbMetadata(paths.vdb);
   return meta && (*meta)[meta::kBakeKey] && meta->metaValue<std::string>(meta::kBakeKey) == key;
 }
@@ -66,28 +72,32 @@ openvdb::MetaMap bakeFileMetadata(const Recipe& recipe, const std::string& key, 
                                                     : std::string("every octave")) +
                                        ", " + std::string(noise::precisionName(q.precision)) + " kernels"));
   m.insertMeta(meta::kHalf, openvdb::BoolMetadata(half));
+  m.insertMeta(meta::kMetersPerUnit, openvdb::DoubleMetadata(recipe.metersPerUnit));
+  m.insertMeta(meta::kUpAxis, openvdb::StringMetadata(recipe.upAxis));
   if (recipe.animation.enabled) {
     m.insertMeta(meta::kFrame, openvdb::Int64Metadata(frame));
     m.insertMeta(meta::kTime, openvdb::DoubleMetadata(recipe.animation.timeOf(frame)));
     m.insertMeta(meta::kFps, openvdb::DoubleMetadata(recipe.animation.fps));
+    m.insertMeta(meta::kLoop, openvdb::BoolMetadata(recipe.animation.loop));
   }
   return m;
 }
 
 WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, const OutputPaths& paths,
                             const std::string& key, bool half, int64_t frame, const Quality& quality,
-                            const openvdb::MetaMap& extraMeta, VdbCompression compression) {
+                            const openvdb::MetaMap& extraMeta, VdbCompression compression, NanoCodec nanoCodec) {
   const auto start = std::chrono::steady_clock::now();
   // A directory where a file should go would only fail at the final rename; refuse before
   // anything is written.
   std::vector<std::string> targets = paths.previews;
   targets.push_back(paths.vdb);
+  if (!paths.nvdb.empty()) targets.push_back(paths.nvdb);
   for (const auto& t : targets)
     if (std::filesystem::is_directory(t)) throw std::runtime_error("cannot write " + t + ": it is a directory");
   // Staged as one set: every file is written and synced before any is renamed, so a failure
   // anywhere (a full disk during the .vdb) leaves the earlier .vdb and previews all as they were.
-  // The renames go previews first, the .vdb last: the .vdb's bake key is what marks the outputs
-  // as current.
+  // The renames go previews first (then the .nvdb), the .vdb last: the .vdb's bake key is what
+  // marks the outputs as current.
   OutputSet set;
   const openvdb::CoordBBox box = domainIndexBox(recipe.domain);
   // Paths without previews (a farm part: the merge makes them) write none.
@@ -98,13 +108,15 @@ WriteStats writeBakeOutputs(const Recipe& recipe, const BakeResult& result, cons
   }
   openvdb::MetaMap meta = bakeFileMetadata(recipe, key, half, frame, quality);
   for (auto it = extraMeta.beginMeta(); it != extraMeta.endMeta(); ++it) meta.insertMeta(it->first, *it->second);
+  WriteStats s;
+  if (!paths.nvdb.empty())
+    s.nanovdb = writeNanoVdb(set.add(paths.nvdb), result.grids, nanoWriteOptions(nanoCodec, nanoBudgetsOf(meta)));
   AtomicFile& vdb = set.add(paths.vdb);
   VdbWriteOptions options;
   options.compression = compression;
   writeVdb(vdb, result.grids, meta, options);
   const uint64_t vdbBytes = vdb.writer()->size();
   set.commitAll();
-  WriteStats s;
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   s.vdbBytes = vdbBytes;
   return s;

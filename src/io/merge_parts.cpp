@@ -12,6 +12,7 @@
 
 #include "io/bake_output.h"
 #include "io/image_writers.h"
+#include "io/nanovdb_budget.h"
 #include "io/output_set.h"
 #include "io/part_meta.h"
 #include "io/slice.h"
@@ -231,6 +232,10 @@ MergeReport mergeParts(const std::vector<std::string>& paths, const MergeOptions
   // the .vdb (whose key marks the outputs current) is renamed last.
   OutputSet set;
   if (options.previews) report.previews = writePreviews(fileMeta, merged, report.output, set);
+  if (options.nanovdb) {
+    report.nanovdb = nanoVdbPathOf(report.output);
+    writeNanoVdb(set.add(report.nanovdb), merged, nanoWriteOptions(*options.nanovdb, nanoBudgetsOf(fileMeta)));
+  }
   VdbWriteOptions write;
   write.compression = options.compression;
   writeVdb(set.add(report.output), merged, fileMeta, write);

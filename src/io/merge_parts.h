@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "io/nanovdb_writer.h"
 #include "io/vdb_compression.h"
 
 namespace vdbake {
@@ -23,11 +24,15 @@ struct MergeOptions {
   bool previews = true;   ///< the recipe's EXR/PNG slices of the merged grids
   bool removeParts = false;
   VdbCompression compression = VdbCompression::kAuto;  ///< of the merged file
+  /// Also NAME[_FFFF].nvdb beside the merged file, with this codec (a farm's parts never write
+  /// one: the merge of each frame does, from the merged grids).
+  std::optional<NanoCodec> nanovdb;
 };
 
 struct MergeReport {
   std::string output;
   std::vector<std::string> previews;
+  std::string nanovdb;        ///< the .nvdb written, if asked
   int parts = 0;
   uint64_t activeVoxels = 0;  ///< all grids
   uint64_t outputBytes = 0;   ///< of the merged grids in memory

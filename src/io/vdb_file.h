@@ -28,6 +28,9 @@ constexpr const char* kHalf = "vdbake:half";  ///< bool
 constexpr const char* kFrame = "vdbake:frame";  ///< int, animated recipes
 constexpr const char* kTime = "vdbake:time";    ///< double seconds, animated recipes
 constexpr const char* kFps = "vdbake:fps";      ///< double, animated recipes
+constexpr const char* kLoop = "vdbake:loop";    ///< bool, animated recipes: a seamless loop
+constexpr const char* kMetersPerUnit = "vdbake:meters_per_unit";  ///< double, [output]
+constexpr const char* kUpAxis = "vdbake:up_axis";                 ///< "Y" | "Z", [output]
 }  // namespace meta
 
 /// How the leaves' buffers are compressed: on every thread (io/parallel_leaf_writer.h, what

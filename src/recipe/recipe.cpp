@@ -94,8 +94,13 @@ class RecipeBuilder {
     readDomain(root);
     if (const auto* o = root.get("output")) {
       const auto& t = mRead.table(*o, "output");
-      mRead.checkKeys(t, {"half"}, "[output]");
+      mRead.checkKeys(t, {"half", "meters_per_unit", "up_axis"}, "[output]");
       if (const auto* h = t.get("half")) mRecipe.half = mRead.boolean(*h, "output.half");
+      if (const auto* m = t.get("meters_per_unit")) {
+        mRecipe.metersPerUnit = mRead.number(*m, "output.meters_per_unit", 0, 1e12);
+        if (mRecipe.metersPerUnit <= 0) mRead.fail(*m, "output.meters_per_unit must be positive");
+      }
+      if (const auto* u = t.get("up_axis")) mRecipe.upAxis = mRead.choice(*u, "output.up_axis", {"Y", "Z"});
     }
     if (const auto* a = root.get("animation")) readAnimation(*a);
     if (const auto* q = root.get("quality")) readQuality(*q);

@@ -98,6 +98,10 @@ struct Recipe {
   std::vector<GridSpec> grids;
   std::vector<PreviewSpec> previews;
   bool half = false;  ///< [output] half
+  /// [output] meters_per_unit and up_axis: what a world unit is and which axis is up, for the
+  /// USD layer (`bake --usd`); the defaults are Blender's (metres, Z up).
+  double metersPerUnit = 1;
+  std::string upAxis = "Z";
   Animation animation;
   Quality quality;
   /// [quality] target_error: RMSE the density grid may have (bake/target_error.h chooses the

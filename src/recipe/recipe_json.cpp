@@ -169,6 +169,7 @@ std::string recipeJson(const Recipe& recipe) {
     w.beginObject().key("axis").value(std::string(1, "xyz"[p.axis])).key("at").value(p.at).end();
   w.end();
   w.key("quality").value(recipe.quality.preset).key("half").value(recipe.half);
+  w.key("meters_per_unit").value(recipe.metersPerUnit).key("up_axis").value(recipe.upAxis);
   w.end();
   return w.str();
 }
