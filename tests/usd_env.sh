@@ -1,7 +1,9 @@
 # Sourced by the USD tests: Pixar's usd-core (the `pxr` module: Usd, UsdVol) in a venv under
 # ${XDG_CACHE_HOME:-$HOME/.cache}/vdbake/usd, installed from the Python package registry on
-# first use and reused after (CI on the same machine too). Sets $usd_python. Under CI=true a
-# failed install fails the test; elsewhere it skips it (exit 77), saying why.
+# first use and reused after (CI on the same machine too). Sets $usd_python. A failed install
+# is tests/service_skip.sh's skip_or_fail: a skip (exit 77) on a developer's machine, a
+# failure under CI.
+source "$(dirname "${BASH_SOURCE[0]}")/service_skip.sh"
 ensure_usd() {
   local name=$1
   local venv="${XDG_CACHE_HOME:-$HOME/.cache}/vdbake/usd"
@@ -13,10 +15,5 @@ ensure_usd() {
      "$usd_python" -c 'from pxr import Usd, UsdVol'; then
     return 0
   fi
-  if [[ "${CI:-}" == "true" ]]; then
-    echo "$name: FAIL: cannot install usd-core (needs python3-venv and the Python package registry)" >&2
-    exit 1
-  fi
-  echo "$name: skipped: cannot install usd-core into $venv" >&2
-  exit 77
+  skip_or_fail "$name" "cannot install usd-core into $venv (needs python3-venv and the Python package registry)"
 }
