@@ -170,6 +170,16 @@ refuse "bake with an unknown codec" "--nanovdb-codec fp12: no such codec" \
 refuse "farm fpN" "--nanovdb-codec fpN: a farm's parts carry no error budget" \
   "$vdbake" farm "$recipes/marble.toml" --slurm -o "$t/bad/farm" --nanovdb --nanovdb-codec fpN
 nothing_new "bad input" "$t/bad"; nothing_new "bad input" "$t/gap"; nothing_new "bad input" "$t/two"
+# The checked write layer: a failed write, flush or rename of the .nvdb (VDBAKE_FAULT) is exit 1
+# with nothing left, not the .nvdb, not the .usda staged beside it, no temporary.
+mkdir -p "$t/fault" && cp "$t/marble/marble.vdb" "$t/fault/"
+for fault in write:1 flush:1 rename:1; do
+  status=0
+  VDBAKE_FAULT=$fault "$vdbake" convert "$t/fault/marble.vdb" --nanovdb --usd >/dev/null 2>"$t/fault.err" || status=$?
+  [[ $status -eq 1 && "$(cat "$t/fault.err")" == "error: cannot write $t/fault/marble.nvdb: "* ]] ||
+    fail "fault $fault: exit $status, $(cat "$t/fault.err")"
+  nothing_new "fault $fault" "$t/fault"
+done
 # Recipe units: file:line:col.
 { cat "$recipes/marble.toml"; printf '\n[output]\nup_axis = "X"\n'; } >"$t/bad/units.toml"
 refuse "up_axis X" "units.toml:$(($(wc -l <"$recipes/marble.toml") + 3)):11: output.up_axis" \

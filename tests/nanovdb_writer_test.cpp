@@ -144,6 +144,12 @@ void checkVectorGridExact(const openvdb::Vec3SGrid& vdb, const nanovdb::GridHand
   }
 }
 
+const NanoGridReport& reportOf(const NanoWriteReport& r, const std::string& grid) {
+  for (const auto& g : r.grids)
+    if (g.grid == grid) return g;
+  throw std::runtime_error("no report of " + grid);
+}
+
 const nanovdb::GridHandle<>& handleNamed(const std::vector<nanovdb::GridHandle<>>& hs, const std::string& name) {
   for (const auto& h : hs)
     if (h.gridMetaData()->shortGridName() == name) return h;
@@ -193,8 +199,8 @@ TEST_F(NanoWrite, FixedPointCodecsStayWithinHalfAQuantumOfTheLeafRange) {
       default: worst = checkFloatGrid<nanovdb::Fp4>(density, handleNamed(handles, "density"), bound); break;
     }
     EXPECT_GT(worst, 0.0) << name << " quantized nothing";
-    EXPECT_EQ(gridNamed(file, "density")->getName(), r.grids[0].grid);
-    EXPECT_NEAR(r.grids[0].maxError, worst, 1e-12) << "the report measures what NanoVDB reads";
+    EXPECT_EQ(reportOf(r, "density").stored, nanoCodecName(c.codec));
+    EXPECT_NEAR(reportOf(r, "density").maxError, worst, 1e-12) << "the report measures what NanoVDB reads";
     // Vectors stay float, exactly.
     checkVectorGridExact(*openvdb::gridPtrCast<openvdb::Vec3SGrid>(gridNamed(file, "color")), handleNamed(handles, "color"));
     EXPECT_LT(r.bytes, lastBytes) << name << " is no smaller than the wider codec";
@@ -212,8 +218,7 @@ TEST_F(NanoWrite, FpNKeepsTheAddedRmseWithinItsBudget) {
     o.budgets = {{"density", budget}};
     o.domainVoxels = domain;
     const NanoWriteReport r = write("fpn.nvdb", file, o);
-    const NanoGridReport& d = r.grids[0];
-    ASSERT_EQ(d.grid, "density");
+    const NanoGridReport& d = reportOf(r, "density");
     EXPECT_EQ(d.stored, "fpN") << budget;
     EXPECT_LE(d.rmse, budget);
     const auto handles = readBack("fpn.nvdb");
@@ -237,7 +242,7 @@ TEST_F(NanoWrite, FpNKeepsTheAddedRmseWithinItsBudget) {
   o.codec = NanoCodec::kFpN;
   const NanoWriteReport r = write("nobudget.nvdb", file, o);
   for (const auto& g : r.grids) EXPECT_EQ(g.maxError, 0.0) << g.grid << " " << g.stored;
-  EXPECT_EQ(r.grids[0].stored, "float");
+  EXPECT_EQ(reportOf(r, "density").stored, "float");
 }
 
 TEST_F(NanoWrite, BudgetComesFromTheBakesTargetAndExpectedError) {
