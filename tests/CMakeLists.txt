@@ -52,6 +52,13 @@ target_compile_options(outputs_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(outputs_tests PRIVATE vdbake_io vdbake_scene GTest::gtest_main)
 gtest_discover_tests(outputs_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# The bake request's one declaration: spec round trip, part and merge argv from the table.
+# Light (no OpenVDB): compiles in seconds.
+add_executable(job_tests job_test.cpp)
+target_compile_options(job_tests PRIVATE ${VDBAKE_WARNINGS})
+target_link_libraries(job_tests PRIVATE vdbake_job_light GTest::gtest_main)
+gtest_discover_tests(job_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
 # vdbake tradeoff: the measurement and plot, and the command end to end.
 add_executable(tradeoff_tests tradeoff_test.cpp)
 target_compile_options(tradeoff_tests PRIVATE ${VDBAKE_WARNINGS})
@@ -99,6 +106,12 @@ set_tests_properties(layers PROPERTIES LABELS lint)
 add_test(NAME docs_nodes_current COMMAND sh -c
   "$<TARGET_FILE:vdbake> list --markdown | ${CMAKE_SOURCE_DIR}/scripts/doc_region ${CMAKE_SOURCE_DIR}/docs/recipes.md nodes")
 set_tests_properties(docs_nodes_current PROPERTIES LABELS cli)
+# docs/cli.md's bake-option table is generated from the declaration (src/job/bake_request.cpp);
+# it must not drift (`build/vdbake list --bake-options | scripts/doc_region docs/cli.md
+# bake-options --update` rewrites it).
+add_test(NAME docs_cli_options COMMAND sh -c
+  "$<TARGET_FILE:vdbake> list --bake-options | ${CMAKE_SOURCE_DIR}/scripts/doc_region ${CMAKE_SOURCE_DIR}/docs/cli.md bake-options")
+set_tests_properties(docs_cli_options PROPERTIES LABELS cli)
 
 # README.md and docs/**/*.md: every relative link and #anchor resolves, no page names a machine's
 # own folders (scripts/check_docs; no build needed, well under a second).
@@ -109,6 +122,11 @@ set_tests_properties(docs_links PROPERTIES LABELS lint)
 # ctest test; scripts/bench and docs/bench.md use it.
 if(VDBAKE_BENCH)
   find_package(benchmark REQUIRED)
+  # The measurements behind docs/accuracy.md (scripts/accuracy_targets, scripts/fit_cost_model):
+  # they time bakes, so no ctest test runs them.
+  add_executable(accuracy_bench bench/accuracy_bench.cpp)
+  target_compile_options(accuracy_bench PRIVATE ${VDBAKE_WARNINGS})
+  target_link_libraries(accuracy_bench PRIVATE vdbake_io vdbake_scene)
   add_executable(bench_nodes bench/bench_nodes.cpp)
   target_compile_options(bench_nodes PRIVATE ${VDBAKE_WARNINGS})
   target_compile_definitions(bench_nodes PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -160,6 +178,11 @@ set_tests_properties(cli_compare PROPERTIES TIMEOUT 120 LABELS cli)
 add_test(NAME cli_farm_settings COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_farm_settings.sh $<TARGET_FILE:vdbake>
   ${CMAKE_SOURCE_DIR}/recipes)
 set_tests_properties(cli_farm_settings PROPERTIES TIMEOUT 300 LABELS cli SKIP_RETURN_CODE 77)
+# The Slurm files farm writes, with a stand-in scontrol (no cluster): the array limit read from
+# the cluster, --max-parallel over every array, #SBATCH --output paths quoted or refused.
+add_test(NAME cli_farm_scripts COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_farm_scripts.sh $<TARGET_FILE:vdbake>
+  ${CMAKE_SOURCE_DIR}/recipes)
+set_tests_properties(cli_farm_scripts PROPERTIES TIMEOUT 120 LABELS cli)
 
 # vdbake farm on a real single-node Slurm started by the test (root; skips where Slurm is missing).
 add_test(NAME slurm_farm COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm_farm.sh $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR}/recipes)
@@ -200,6 +223,13 @@ set_tests_properties(blender_addon_live PROPERTIES TIMEOUT 300 LABELS blender SK
 
 # Accuracy on demand (bake --target-error): whole-domain checks of the chosen settings on the
 # bundled recipes at 64^3. Heavy: outside the sanitizer run.
+# Adaptive sampling and the probe's power law (bake/adaptive.h, bake/target_error.h): small bakes.
+add_executable(adaptive_tests adaptive_test.cpp)
+target_compile_options(adaptive_tests PRIVATE ${VDBAKE_WARNINGS})
+target_link_libraries(adaptive_tests PRIVATE vdbake_io vdbake_scene GTest::gtest_main)
+target_compile_definitions(adaptive_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(adaptive_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
 add_executable(target_error_tests target_error_test.cpp)
 target_compile_options(target_error_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(target_error_tests PRIVATE vdbake_io vdbake_scene GTest::gtest_main)

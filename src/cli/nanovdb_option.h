@@ -5,7 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "io/nanovdb_writer.h"
+#include "io/nanovdb_codec.h"
 
 namespace vdbake::cli {
 

@@ -18,26 +18,6 @@
 #include "io/checked_streambuf.h"
 
 namespace vdbake {
-
-std::optional<NanoCodec> nanoCodecNamed(const std::string& name) {
-  for (NanoCodec c : {NanoCodec::kFloat, NanoCodec::kFp16, NanoCodec::kFp8, NanoCodec::kFp4, NanoCodec::kFpN})
-    if (name == nanoCodecName(c)) return c;
-  return std::nullopt;
-}
-
-const char* nanoCodecName(NanoCodec codec) {
-  switch (codec) {
-    case NanoCodec::kFloat: return "float";
-    case NanoCodec::kFp16: return "fp16";
-    case NanoCodec::kFp8: return "fp8";
-    case NanoCodec::kFp4: return "fp4";
-    case NanoCodec::kFpN: return "fpN";
-  }
-  return "?";
-}
-
-std::string nanoCodecNames() { return "float, fp16, fp8, fp4, fpN"; }
-
 namespace {
 
 using Handle = nanovdb::GridHandle<nanovdb::HostBuffer>;

@@ -15,17 +15,11 @@
 
 #include <openvdb/openvdb.h>
 
+#include "io/nanovdb_codec.h"
+
 namespace vdbake {
 
 class AtomicFile;
-
-enum class NanoCodec { kFloat, kFp16, kFp8, kFp4, kFpN };
-
-/// "float", "fp16", "fp8", "fp4", "fpN"; nullopt for any other name.
-std::optional<NanoCodec> nanoCodecNamed(const std::string& name);
-const char* nanoCodecName(NanoCodec codec);
-/// The names, as a message lists them: "float, fp16, fp8, fp4, fpN".
-std::string nanoCodecNames();
 
 /// A grid NanoVDB cannot hold (a string or point grid, a vec3i ...): bad input, caught before
 /// anything is written.

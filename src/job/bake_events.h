@@ -14,7 +14,7 @@
 #include "io/usda_writer.h"
 #include "recipe/recipe.h"
 
-namespace vdbake::cli {
+namespace vdbake::job {
 
 /// What a bake is about to do, once its settings are resolved and before the first frame.
 struct BakeStart {
@@ -62,4 +62,4 @@ class BakeEventList {
   std::vector<BakeEvents*> mConsumers;
 };
 
-}  // namespace vdbake::cli
+}  // namespace vdbake::job
