@@ -261,6 +261,7 @@ vdbake_room(io
   src/io/parallel_leaf_writer.cpp
   src/io/fast_leaf_buffers.cpp
   src/io/compression_kind.cpp
+  src/io/nanovdb_codec.cpp
   src/io/vdb_compression.cpp
   src/io/slice.cpp
   src/io/exr_writer.cpp
@@ -271,6 +272,11 @@ vdbake_room(io
   src/io/merge_parts.cpp
   src/io/plot_svg.cpp
   src/io/probe_cache.cpp
+  src/io/nanovdb_writer.cpp
+  src/io/usda_writer.cpp
+  src/io/usd_volume.cpp
+  src/io/nanovdb_budget.cpp
+  src/io/vdb_sequence.cpp
 )
 target_link_libraries(vdbake_io PUBLIC ${VDBAKE_OPENVDB} OpenEXR::OpenEXR OpenEXR::Iex PNG::PNG)
 target_compile_definitions(vdbake_io PRIVATE VDBAKE_VERSION_STRING="${PROJECT_VERSION}")
@@ -305,6 +311,8 @@ vdbake_room(cli
   src/cli/bake_request_options.cpp
   src/cli/cmd_farm.cpp
   src/cli/cmd_merge.cpp
+  src/cli/cmd_convert.cpp
+  src/cli/nanovdb_option.cpp
   src/cli/compression_option.cpp
   src/cli/cmd_compare.cpp
   src/cli/cmd_recipe.cpp

@@ -65,7 +65,7 @@ TEST(BakeRequest, HeldDefaultsAreNotPassedOn) {
   const BakeRequest r;
   EXPECT_EQ(r.text("out"), "out");
   EXPECT_EQ(r.text("progress"), "text");
-  EXPECT_TRUE(r.arguments({Forward::kNone, Forward::kParts, Forward::kPartsAndMerge, Forward::kPlan}).empty());
+  EXPECT_TRUE(r.arguments({Forward::kNone, Forward::kParts, Forward::kPartsAndMerge, Forward::kMerge, Forward::kPlan}).empty());
 }
 
 TEST(FarmSpec, RoundTripsEveryOptionFarmKeeps) {
@@ -122,7 +122,7 @@ TEST(FarmSpec, PartsAndMergesGetWhatTheTableSays) {
   for (const BakeOption& o : bakeOptions()) {
     const bool toParts = o.forward == Forward::kParts || o.forward == Forward::kPartsAndMerge;
     EXPECT_EQ(hasFlag(part, o.flag), toParts) << o.flag;
-    EXPECT_EQ(hasFlag(merge, o.flag), o.forward == Forward::kPartsAndMerge) << o.flag;
+    EXPECT_EQ(hasFlag(merge, o.flag), o.forward == Forward::kPartsAndMerge || o.forward == Forward::kMerge) << o.flag;
   }
   // A repeatable option: one flag per value, in order.
   EXPECT_EQ(std::count(part.begin(), part.end(), "--set"), 2);

@@ -16,7 +16,10 @@
 #include "io/bake_output.h"
 #include "io/compression_kind.h"
 #include "io/frame_sequence_writer.h"
+#include "io/nanovdb_codec.h"
 #include "io/temp_name.h"
+#include "io/usd_volume.h"
+#include "io/usda_writer.h"
 #include "job/bake_accuracy.h"
 #include "job/bake_parts.h"
 #include "job/frames.h"
@@ -73,6 +76,14 @@ void runBake(const RecipeInput& input, const BakeRequest& r, BakeEventList& even
   if (partition && !r.integer("part") && !dryRun) throw RequestError("--parts needs --part I (1 to N), or --dry-run");
   const std::optional<PartChoice> part =
       r.integer("part") ? std::optional<PartChoice>(choosePart(*partition, r.integer("part"))) : std::nullopt;
+  const std::string& codecName = r.text("nanovdb_codec");
+  if (!codecName.empty() && !r.flag("nanovdb")) throw RequestError("--nanovdb-codec needs --nanovdb");
+  const std::optional<NanoCodec> named = codecName.empty() ? NanoCodec::kFloat : nanoCodecNamed(codecName);
+  if (!named) throw RequestError("--nanovdb-codec " + codecName + ": no such codec; the codecs are " + nanoCodecNames());
+  const NanoCodec nanoCodec = *named;
+  // A part is a piece of a frame: its merge writes the .nvdb, the farm the .usda.
+  if (part && r.flag("nanovdb")) throw RequestError("--nanovdb with --part: a farm part never writes .nvdb; merge --nanovdb does");
+  if (part && r.flag("usd")) throw RequestError("--usd with --part: a farm writes the .usda with its job set");
   const VoxelRange range = part ? part->range : regionOf(recipe, r);
   const uint64_t memoryLimit = memoryLimitOption(r.text("max_memory"));
   if (dryRun) {
@@ -110,9 +121,9 @@ void runBake(const RecipeInput& input, const BakeRequest& r, BakeEventList& even
   // A sequence writes each frame while the next one bakes, when two frames fit (io/frame_sequence_writer.h).
   FrameSequenceWriter writer(
       twoFramesFit,
-      [&recipe, &key, half, &quality, &extraMeta, compression](const BakeResult& result, const OutputPaths& paths,
-                                                               int64_t frame) {
-        return writeBakeOutputs(recipe, result, paths, key, half, frame, quality, extraMeta, compression);
+      [&recipe, &key, half, &quality, &extraMeta, compression, nanoCodec](const BakeResult& result, const OutputPaths& paths,
+                                                                          int64_t frame) {
+        return writeBakeOutputs(recipe, result, paths, key, half, frame, quality, extraMeta, compression, nanoCodec);
       },
       [&](const BakeResult& result, const OutputPaths& paths, int64_t frame, const WriteStats& written) {
         events.frame(frame, paths, result, written);
@@ -121,6 +132,7 @@ void runBake(const RecipeInput& input, const BakeRequest& r, BakeEventList& even
   for (int64_t frame : frames) {
     OutputPaths paths = outputPaths(recipe, outDir, frame, stemSuffix);
     if (part) paths.previews.clear();
+    if (r.flag("nanovdb")) paths.nvdb = nanoVdbPathOf(paths.vdb);
     if (!r.flag("force") && outputsUpToDate(paths, key)) {
       events.upToDate(frame, paths);
       ++upToDate;
@@ -154,6 +166,13 @@ void runBake(const RecipeInput& input, const BakeRequest& r, BakeEventList& even
     writer.write(std::move(result), std::move(paths), frame);
   }
   writer.finish();
+  // The layer names every frame of this bake, written or up to date: from their files.
+  if (r.flag("usd")) {
+    const std::string layerPath = usdLayerPath(recipe, outDir, stemSuffix);
+    const UsdVolumeLayer layer = usdLayerOfBake(recipe, outDir, frames, stemSuffix);
+    writeUsdLayer(layerPath, layer);
+    events.usdLayer(layerPath, layer);
+  }
   events.summary(baked, upToDate, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   // --verify above the target: a runtime failure (exit 1); the files stay, their metadata saying so.
   if (accuracy.verification && !accuracy.verification->passed) throw std::runtime_error(accuracy.verification->failure);

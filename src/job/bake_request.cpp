@@ -102,6 +102,17 @@ std::vector<BakeOption> declare() {
        kBake, Forward::kNone, ""},
       {"no_previews", "--no-previews", "", OptionType::kBool, "false", std::nullopt, none, 0, 0, false,
        "Skip the EXR/PNG preview slices (live previews)", KeyRole::kNone, kBake, Forward::kNone, ""},
+      {"nanovdb", "--nanovdb", "", OptionType::kBool, "false", std::nullopt, none, 0, 0, false,
+       "Also write NAME[_FFFF].nvdb (NanoVDB) beside each .vdb: every grid, the same values and active voxels",
+       KeyRole::kNone, kBake | kFarm, Forward::kMerge, "(each frame's merge writes it; parts never do)"},
+      {"nanovdb_codec", "--nanovdb-codec", "", OptionType::kString, "float", std::nullopt, none, 0, 0, false,
+       "How the .nvdb stores float grids: float (default: the .vdb's values), fp16, fp8, fp4 (bits per voxel between "
+       "each leaf's minimum and maximum) or fpN (the fewest bits the --target-error budget allows); vector and color "
+       "grids stay float",
+       KeyRole::kNone, kBake | kFarm, Forward::kMerge, "(fp16, fp8 or fp4: a farm's parts carry no fpN budget)"},
+      {"usd", "--usd", "", OptionType::kBool, "false", std::nullopt, none, 0, 0, false,
+       "Also write NAME.usda: a USD Volume with one OpenVDBAsset per grid, time-sampled per frame", KeyRole::kNone,
+       kBake | kFarm, Forward::kNone, "(written over the job set's frames now, with the job set)"},
   };
 }
 
@@ -273,7 +284,7 @@ std::string bakeOptionsMarkdown() {
          (o.choices ? joined(o.choices(), ", ") : std::string("-")) + " | " + keyRoleText(o.key) + " | " +
          (o.commands & kBake ? "yes" : "-") + " | " + (o.commands & kFarm ? "yes" : "-") + " | " +
          (o.commands & kTradeoff ? "yes" : "-") + " | " + partsText + " | " +
-         (o.forward == Forward::kPartsAndMerge ? "yes" : "no") + " | " + o.help + " |\n";
+         (o.forward == Forward::kPartsAndMerge || o.forward == Forward::kMerge ? "yes" : "no") + " | " + o.help + " |\n";
   }
   return s;
 }

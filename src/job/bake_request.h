@@ -42,6 +42,7 @@ enum class Forward {
   kNone,           ///< the bake on this machine only (--force, --dry-run, --progress, ...)
   kParts,          ///< passed as given to every part task
   kPartsAndMerge,  ///< passed to every part task and every merge
+  kMerge,          ///< passed to every merge only (--nanovdb: a part is a piece of a frame)
   kPlan,           ///< written per task by the plan (-o, --frames, --parts, --part, --threads)
 };
 

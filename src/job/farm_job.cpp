@@ -7,6 +7,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/bake_output.h"
+#include "io/nanovdb_codec.h"
+#include "io/usd_volume.h"
+#include "io/usda_writer.h"
 #include "job/bake_accuracy.h"
 #include "job/bake_parts.h"
 #include "job/frames.h"
@@ -69,6 +73,12 @@ std::string cancelPending(const std::string& jobsFile) {
 
 FarmJobSet writeFarmJobSet(const std::string& recipePath, FarmSpec spec, std::FILE* report) {
   const BakeRequest& r = spec.request;
+  if (!r.text("nanovdb_codec").empty() && !r.flag("nanovdb")) throw RequestError("--nanovdb-codec needs --nanovdb");
+  // fpN takes its budget from a bake's target and expected error; the parts bake the resolved
+  // --sampling and carry neither, so their merges would have no budget to spend.
+  if (nanoCodecNamed(r.text("nanovdb_codec")) == NanoCodec::kFpN)
+    throw RequestError("--nanovdb-codec fpN: a farm's parts carry no error budget (they bake the resolved --sampling); "
+                       "use fp16, fp8 or fp4, or convert the merged frames of a --target-error bake");
   memoryLimitOption(r.text("max_memory"));  // refused before anything is written; each task applies it
   const std::vector<std::string> sets = r.list("set");
   const Recipe original = loadRecipe(recipePath, sets);
@@ -98,6 +108,13 @@ FarmJobSet writeFarmJobSet(const std::string& recipePath, FarmSpec spec, std::FI
   std::vector<const FarmTask*> all;
   for (const FarmTask& t : set.plan.tasks) all.push_back(&t);
   writeText(spec.jobDir + "/submit.sh", submitScript(spec, all, spec.jobDir + "/tasks.txt", maxArraySize()), true);
+  // The USD layer now, with the job set: the farm knows every frame's path and grid; the extent
+  // is the domain (which holds every active voxel), since nothing is baked yet.
+  if (r.flag("usd")) {
+    std::vector<UsdVolumeFrame> frames;
+    for (int64_t f : set.plan.frames) frames.push_back({f, outputPaths(set.recipe, spec.outDir, f).vdb});
+    writeUsdLayer(usdLayerPath(set.recipe, spec.outDir), usdLayerFromRecipe(set.recipe, frames));
+  }
   return set;
 }
 
@@ -107,6 +124,9 @@ std::string describeJobSet(const FarmJobSet& set) {
   return "wrote the job set for " + set.recipe.name + " (" + std::to_string(plan.frames.size()) + " frames x " +
          std::to_string(plan.partition.count) + " parts, " + describePartition(plan.partition) + ") in " + spec.jobDir +
          ":\n  recipe snapshot " + spec.recipe + "\n  part.sbatch, merge.sbatch, tasks.txt, plan.json, spec, VERSION\n" +
+         (spec.request.flag("usd")
+              ? "  USD layer " + usdLayerPath(set.recipe, spec.outDir) + " (the frames' .vdb as they are merged)\n"
+              : std::string()) +
          "submit with:\n  sh " + spec.jobDir + "/submit.sh\n(its first line: " +
          firstArrayLine(spec, plan.tasks.size() - plan.frames.size(), maxArraySize()) + ")\n";
 }

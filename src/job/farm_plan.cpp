@@ -28,6 +28,14 @@ std::vector<std::string> frameArgs(const FarmPlan& plan, int64_t frame) {
   return {"--frames", std::to_string(frame)};
 }
 
+/// What a frame's merge writes: the single bake's files, and the .nvdb with --nanovdb (the
+/// merge writes it, never a part).
+OutputPaths mergedPaths(const Recipe& recipe, const FarmSpec& spec, int64_t frame) {
+  OutputPaths p = outputPaths(recipe, spec.outDir, frame);
+  if (spec.request.flag("nanovdb")) p.nvdb = nanoVdbPathOf(p.vdb);
+  return p;
+}
+
 }  // namespace
 
 const char* taskKindName(TaskKind kind) { return kind == TaskKind::kPart ? "part" : "merge"; }
@@ -82,10 +90,11 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
     merge.command = {spec.vdbake, "merge"};
     const std::vector<std::string> mergeOptions = spec.mergeOptions();
     merge.command.insert(merge.command.end(), mergeOptions.begin(), mergeOptions.end());
-    const OutputPaths out = outputPaths(recipe, spec.outDir, frame);
+    const OutputPaths out = mergedPaths(recipe, spec, frame);
     merge.command.insert(merge.command.end(), {"-o", out.vdb});
     merge.command.insert(merge.command.end(), merge.inputs.begin(), merge.inputs.end());
     merge.outputs = out.previews;
+    if (!out.nvdb.empty()) merge.outputs.push_back(out.nvdb);
     merge.outputs.push_back(out.vdb);
     const uint64_t kept = bound.stats.leavesKept + bound.tiles.size();
     merge.memoryBytes = withOverhead(2 * kept * bytesPerLeaf);
@@ -96,7 +105,7 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
 }
 
 bool taskDone(const Recipe& recipe, const FarmTask& task, const FarmSpec& spec, const FarmPlan& plan) {
-  if (task.kind == TaskKind::kMerge) return outputsUpToDate(outputPaths(recipe, spec.outDir, task.frame), task.key);
+  if (task.kind == TaskKind::kMerge) return outputsUpToDate(mergedPaths(recipe, spec, task.frame), task.key);
   OutputPaths p = outputPaths(recipe, spec.outDir, task.frame, partSuffix(task.part, plan.partition.count));
   p.previews.clear();
   return outputsUpToDate(p, task.key);

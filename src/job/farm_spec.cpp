@@ -7,7 +7,7 @@ namespace vdbake::job {
 
 std::vector<std::string> FarmSpec::partOptions() const { return request.arguments({Forward::kParts, Forward::kPartsAndMerge}); }
 
-std::vector<std::string> FarmSpec::mergeOptions() const { return request.arguments({Forward::kPartsAndMerge}); }
+std::vector<std::string> FarmSpec::mergeOptions() const { return request.arguments({Forward::kPartsAndMerge, Forward::kMerge}); }
 
 std::string FarmSpec::serialise() const {
   std::ostringstream o;

@@ -28,7 +28,7 @@ struct FarmSpec {
   /// The options every part task passes to its bake (--set ..., --half, --sampling, ...), in
   /// table order: the table's Forward::kParts and kPartsAndMerge options.
   std::vector<std::string> partOptions() const;
-  /// The options every merge passes (Forward::kPartsAndMerge: --compression).
+  /// The options every merge passes (Forward::kPartsAndMerge and kMerge: --compression, --nanovdb ...).
   std::vector<std::string> mergeOptions() const;
   /// One setting per line: how `farm status` and re-submission recover the spec.
   std::string serialise() const;
