@@ -24,12 +24,6 @@ const char* nanoCodecName(NanoCodec codec) {
   return "?";
 }
 
-std::vector<std::string> nanoCodecNameList() {
-  std::vector<std::string> names;
-  for (NanoCodec c : kAll) names.emplace_back(nanoCodecName(c));
-  return names;
-}
-
 std::string nanoCodecNames() {
   std::string s;
   for (NanoCodec c : kAll) s += (s.empty() ? "" : ", ") + std::string(nanoCodecName(c));

@@ -4,7 +4,6 @@
 
 #include <optional>
 #include <string>
-#include <vector>
 
 namespace vdbake {
 
@@ -13,8 +12,6 @@ enum class NanoCodec { kFloat, kFp16, kFp8, kFp4, kFpN };
 /// "float", "fp16", "fp8", "fp4", "fpN"; nullopt for any other name.
 std::optional<NanoCodec> nanoCodecNamed(const std::string& name);
 const char* nanoCodecName(NanoCodec codec);
-/// Every name, float first (the default).
-std::vector<std::string> nanoCodecNameList();
 /// The names, as a message lists them: "float, fp16, fp8, fp4, fpN".
 std::string nanoCodecNames();
 
