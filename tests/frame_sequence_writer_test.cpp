@@ -30,7 +30,7 @@ struct Recorder {
       std::this_thread::sleep_for(std::chrono::milliseconds(frame % 2 ? 1 : 20));
       --inFlight;
       if (frame == failAt) throw std::runtime_error(paths.vdb + ": disk full");
-      return WriteStats{0.0, static_cast<uint64_t>(frame) * 10};
+      return WriteStats{0.0, static_cast<uint64_t>(frame) * 10, std::nullopt};
     };
   }
   FrameSequenceWriter::Written writtenFn() {
@@ -42,7 +42,7 @@ struct Recorder {
   }
 };
 
-OutputPaths pathsOf(int64_t frame) { return OutputPaths{"f" + std::to_string(frame) + ".vdb", {}}; }
+OutputPaths pathsOf(int64_t frame) { return OutputPaths{"f" + std::to_string(frame) + ".vdb", "", {}}; }
 
 TEST(FrameSequenceWriter, ReportsInFrameOrderWithOneWriteInFlight) {
   Recorder rec;
