@@ -1,6 +1,6 @@
 // The leaf-grid path of noise::evaluate: recognised exactly when the points form a leaf grid,
 // and bit-identical to the general path on every SIMD target, near and far from the origin and
-// with periods.
+// with periods (simplex: identical across targets, as close to the double reference).
 
 #include <gtest/gtest.h>
 
@@ -61,7 +61,9 @@ TEST(LeafGrid, FoundExactlyWhenThePointsFormOne) {
 }
 
 TEST(LeafGrid, BitIdenticalToTheGeneralPathOnEveryTarget) {
-  const Basis bases[] = {Basis::kPerlin, Basis::kValueLinear, Basis::kValueCubic, Basis::kValueCell, Basis::kSimplex};
+  // Simplex's leaf path skews per leaf (its own test below); far from the origin it too is the
+  // general path bit for bit.
+  const Basis bases[] = {Basis::kPerlin, Basis::kValueLinear, Basis::kValueCubic, Basis::kValueCell};
   const double origins[] = {0.0, -17.3, 1e4, 16777216.0, 1e9, -2147483651.0, 1e12};
   for (int64_t target : hwy::SupportedAndGeneratedTargets()) {
     hwy::SetSupportedTargetsForTest(target);
@@ -124,6 +126,53 @@ TEST(LeafGrid, PerlinLatticeFirstEqualsPerVoxelAtEveryCellSize) {
           EXPECT_LT(worst, std::fabs(origin) > 1e9 ? 1e-4 : 1e-5) << origin << " spacing " << spacing;
         }
   }
+  hwy::SetSupportedTargetsForTest(0);
+}
+
+TEST(LeafGrid, SimplexSkewedPerLeafIsTheSameOnEveryTargetAndAsCloseToTheReference) {
+  // The simplex leaf path skews the leaf's first point in double and adds two tabulated parts
+  // per voxel: bits may differ from the point-by-point split where the two doubles round
+  // differently, but never between SIMD targets, and the error against the double reference is
+  // the point path's (a float ulp or two of the fraction apart). Spacings from a sliver of a cell
+  // to 2.3 cells a voxel (fBm's top octaves), origins across the cell index's sign and the
+  // 2^24 switch to the point path (beyond it: bit for bit the general path, 2^32 and 1e12).
+  const double spacings[] = {1e-4, 0.013, 0.11, 0.3, 0.7, 1.0, 2.3};
+  const double origins[] = {0.0, -5.5, -0.3, 1e4, 16777216.0 / 1.5 - 10.0, 16777216.0 + 0.3, 4294967296.0 - 1.3, 1e12, -1e12};
+  // The list once: while a target is forced, SupportedAndGeneratedTargets() lists only it.
+  const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  for (double origin : origins)
+    for (double spacing : spacings) {
+      Leaf leaf(origin, spacing);
+      NoiseTransform xf;
+      xf.seed = 9;
+      for (int a = 0; a < 3; ++a) {
+        xf.scale[a] = 1.0 + 0.25 * a;
+        xf.offset[a] = -0.125 * a;
+      }
+      float first[512];
+      for (int64_t target : targets) {
+        hwy::SetSupportedTargetsForTest(target);
+        float fast[512], general[512];
+        evaluate(Basis::kSimplex, leaf.grid, xf, fast);
+        if (target == targets.front()) std::memcpy(first, fast, sizeof fast);
+        ASSERT_EQ(0, std::memcmp(fast, first, sizeof fast)) << activeTarget() << " at " << origin << " spacing " << spacing;
+        evaluate(Basis::kSimplex, leaf.x.data(), leaf.y.data(), leaf.z.data(), 512, xf, general);
+        if (std::fabs(origin) > 2e7) {
+          ASSERT_EQ(0, std::memcmp(fast, general, sizeof fast)) << activeTarget() << " at " << origin;
+          continue;
+        }
+        double worstFast = 0, worstGeneral = 0, apart = 0;
+        for (size_t i = 0; i < 512; ++i) {
+          const double ref = evaluateReference(Basis::kSimplex, leaf.x[i], leaf.y[i], leaf.z[i], xf);
+          worstFast = std::max(worstFast, std::fabs(fast[i] - ref));
+          worstGeneral = std::max(worstGeneral, std::fabs(general[i] - ref));
+          apart = std::max(apart, std::fabs(static_cast<double>(fast[i]) - general[i]));
+        }
+        EXPECT_LT(worstFast, 1e-5) << activeTarget() << " at " << origin << " spacing " << spacing;
+        EXPECT_LE(worstFast, worstGeneral + 1e-6) << activeTarget() << " at " << origin << " spacing " << spacing;
+        EXPECT_LT(apart, 2e-6) << activeTarget() << " at " << origin << " spacing " << spacing;
+      }
+    }
   hwy::SetSupportedTargetsForTest(0);
 }
 

@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
   vdbake::scene::registerSceneKinds(&moduleSceneFactories);
   CLI::App app{"vdbake " VDBAKE_VERSION " - bake procedural solid textures into sparse OpenVDB volumes"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "vdbake " VDBAKE_VERSION, "Print the version (vdbake 0.1.0) and exit");
+  app.set_version_flag("--version", "vdbake " VDBAKE_VERSION, "Print the version (vdbake " VDBAKE_VERSION ") and exit");
   // The commands that need OpenVDB come from its module, loaded only when the command line
   // names one of them or none of list, recipe, set (--help lists every command; --standby
   // loads it before its command arrives, which is what it is for). See cli/openvdb_module.h.

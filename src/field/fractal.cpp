@@ -82,11 +82,11 @@ void shapedOctave(const FractalSpec& s, const OctaveSchedule& octaves, int o, co
 
 /// The points of one block and the octaves summed over them, with the points' leaf grid found
 /// once: the search costs about a quarter of a Perlin octave, and every octave samples the same
-/// points. Only Perlin has a grid path.
+/// points. Perlin and simplex have grid paths.
 struct OctavePoints {
   OctavePoints(const FractalSpec& s, const BlockPositions& positions, const EvalSettings& settings)
       : spec(s), octaves(s), p(positions), e(settings) {
-    grid = e.precision == noise::Precision::kFloat && s.basis == noise::Basis::kPerlin &&
+    grid = e.precision == noise::Precision::kFloat && (s.basis == noise::Basis::kPerlin || s.basis == noise::Basis::kSimplex) &&
            s.cellular == CellularBasis::kNone && !usesEvolve(s) && noise::findLeafGrid(p.x, p.y, p.z, &leaf);
   }
   const FractalSpec& spec;

@@ -32,6 +32,9 @@ void noise4GradientChunk(Basis4 basis, const double* const pos[4], size_t n,
 const char* targetName();                                               // noise_simd.cpp
 /// Perlin at the kChunk points of a leaf grid (noise::LeafGrid): axes[a] holds its 8 coordinates.
 void perlinGridChunk(const double* const axes[3], const NoiseTransform& xf, float* out);  // grid_simd.cpp
+/// Simplex at the kChunk points of a leaf grid, the skew per leaf (simplex_simd.cpp); false,
+/// nothing written, far from the origin (the caller then takes the point-by-point path).
+bool simplexGridChunk(const double* const axes[3], const NoiseTransform& xf, float* out);
 /// sum[i] += weight * perlin(leaf point i) over the kChunk points of a leaf grid.
 void perlinGridAccumulate(const double* const axes[3], const NoiseTransform& xf, double weight,
                           double* sum);  // grid_simd.cpp

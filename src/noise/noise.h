@@ -128,8 +128,10 @@ struct LeafGrid {
 /// True, filling *grid, when the 512 points (x[i], y[i], z[i]) form a leaf grid bit for bit.
 bool findLeafGrid(const double* x, const double* y, const double* z, LeafGrid* grid);
 
-/// evaluate() at the 512 points of a leaf grid, bit for bit the same. Perlin takes a fast path
-/// that splits and hashes each axis' 8 coordinates once (grid_simd.cpp); other bases expand it.
+/// evaluate() at the 512 points of a leaf grid. Perlin takes a fast path that splits and hashes
+/// each axis' 8 coordinates once (grid_simd.cpp), bit for bit the same; simplex skews once per
+/// leaf (simplex_simd.cpp: the same on every target and as close to the double reference, but
+/// not always evaluate()'s bits); other bases expand it.
 void evaluate(Basis basis, const LeafGrid& grid, const NoiseTransform& xf, float* out);
 
 /// sum[i] += weight * double(v[i]) for v the evaluate() above: an fBm octave added where it is

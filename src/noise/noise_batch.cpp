@@ -41,6 +41,10 @@ void evaluate(Basis basis, const LeafGrid& grid, const NoiseTransform& xf, float
     const double* const axes[3] = {grid.axis[0], grid.axis[1], grid.axis[2]};
     return detail::perlinGridChunk(axes, xf, out);
   }
+  if (basis == Basis::kSimplex) {
+    const double* const axes[3] = {grid.axis[0], grid.axis[1], grid.axis[2]};
+    if (detail::simplexGridChunk(axes, xf, out)) return;
+  }
   alignas(64) double p[3][detail::kChunk];
   for (size_t i = 0; i < detail::kChunk; ++i) {
     p[0][i] = grid.axis[0][i >> 6];

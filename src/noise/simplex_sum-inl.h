@@ -42,6 +42,18 @@ HWY_INLINE VF CornerDot(VU h, const VF (&d)[4]) { return GradientDot4(h, d[0], d
 HWY_INLINE void CornerGradient(VU h, VF (&g)[3]) { GradientVector(h, g); }
 HWY_INLINE void CornerGradient(VU h, VF (&g)[4]) { GradientVector4(h, g); }
 
+/// The sum over the corners of t^4 (g . d), unscaled.
+template <int D>
+HWY_INLINE VF SimplexSum(const SimplexCorners<D>& c) {
+  VF sum = hn::Zero(DF());
+  for (int j = 0; j <= D; ++j) {
+    const VF t = Falloff(c.d[j]);
+    const VF t2 = hn::Mul(t, t);
+    sum = hn::Add(sum, hn::Mul(hn::Mul(t2, t2), CornerDot(c.h[j], c.d[j])));
+  }
+  return sum;
+}
+
 /// scale * sum over the corners of t^4 (g . d).
 template <int D>
 void SimplexStage(const LatticeBatch<D>& b, size_t n, uint32_t seed, float scale, float* out) {
@@ -51,13 +63,7 @@ void SimplexStage(const LatticeBatch<D>& b, size_t n, uint32_t seed, float scale
   for (size_t i = 0; i < n; i += hn::Lanes(df)) {
     SimplexCorners<D> c;
     FindSimplexCorners(b, i, s, c);
-    VF sum = hn::Zero(df);
-    for (int j = 0; j <= D; ++j) {
-      const VF t = Falloff(c.d[j]);
-      const VF t2 = hn::Mul(t, t);
-      sum = hn::Add(sum, hn::Mul(hn::Mul(t2, t2), CornerDot(c.h[j], c.d[j])));
-    }
-    hn::StoreU(hn::Mul(sum, k), df, out + i);
+    hn::StoreU(hn::Mul(SimplexSum(c), k), df, out + i);
   }
 }
 
