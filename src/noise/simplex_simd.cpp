@@ -124,13 +124,28 @@ HWY_INLINE bool BuildSkewTable(const double* const axes[3], const NoiseTransform
   return true;
 }
 
+/// AxisKeys(axis, c ^ 2^31, c >> 31, no wrap, 0, 2) less the 2^31 term, with one multiply, for
+/// cell indices |c| < 2^31: modulo 2^32, (c ^ 2^31) * P = c * P + 2^31 (P odd), (c + 1)'s term is
+/// c * P + P, and (c >> 31) * Q = (c >> 31) & -Q (c >> 31 is 0 or -1). Same bits.
+HWY_INLINE void SmallCellKeys(int axis, VI c, VU keys[2]) {
+  const DU du;
+  const DI di;
+  const VU p = hn::Set(du, kPrimeLo[axis]);
+  const VU negQ = hn::Set(du, 0u - kPrimeHi[axis]);
+  const VU m = hn::Mul(hn::BitCast(du, c), p);
+  const VU hi0 = hn::BitCast(du, hn::ShiftRight<31>(c));
+  const VU hi1 = hn::BitCast(du, hn::ShiftRight<31>(hn::Add(c, hn::Set(di, 1))));
+  keys[0] = hn::Xor(m, hn::And(hi0, negQ));
+  keys[1] = hn::Xor(hn::Add(m, p), hn::And(hi1, negQ));
+}
+
 /// Simplex at the 512 points of a leaf grid with the skew done once per leaf: per voxel and
 /// axis one double addition of two tabulated parts gives the skewed coordinate relative to the
 /// leaf's cell, split into cell and fraction as SplitSkewed splits u + s. Both are rounded
 /// doubles of the same value, so the float fraction almost always has today's bits (and the
-/// same error against the double reference: tests/leaf_grid_test.cpp). A cell index c gives the
-/// hash keys of StoreCellIndex's halves (c ^ 2^31, c >> 31) for |c| < 2^31. False, nothing
-/// written, beyond kGridSimplexLimit.
+/// same error against the double reference: tests/leaf_grid_test.cpp). The keys of a cell index
+/// c are those of StoreCellIndex's halves (c ^ 2^31, c >> 31), |c| < 2^31 (SmallCellKeys).
+/// False, nothing written, beyond kGridSimplexLimit.
 bool SimplexGrid(const double* const axes[3], const NoiseTransform& xf, float* out) {
   SkewTable t;
   if (!BuildSkewTable(axes, xf, t)) return false;
@@ -154,15 +169,16 @@ bool SimplexGrid(const double* const axes[3], const NoiseTransform& xf, float* o
   }
   const DF df;
   const DI di;
-  const VU seed = hn::Set(DU(), mixSeed(xf.seed));
+  // Each corner's hash input is the seed xor three axis keys: the three 2^31 terms
+  // SmallCellKeys leaves out are one 2^31, xor-ed into the seed.
+  const VU seed = hn::Set(DU(), mixSeed(xf.seed) ^ 0x80000000u);
   const VF k = hn::Set(df, static_cast<float>(kSimplexScale));
-  const VI bias = hn::Set(di, INT32_MIN);
   for (size_t i = 0; i < detail::kChunk; i += hn::Lanes(df)) {
     CellKeys<3, 2> c3;
     for (int a = 0; a < 3; ++a) {
       c3.f[a] = hn::Load(df, frac[a] + i);
       const VI c = hn::Add(hn::ConvertTo(di, hn::Load(df, cell[a] + i)), hn::Set(di, t.cell[a]));
-      AxisKeys(a, hn::Xor(c, bias), hn::ShiftRight<31>(c), AxisWrap{}, 0, 2, c3.k[a]);
+      SmallCellKeys(a, c, c3.k[a]);
     }
     SimplexCorners<3> c;
     CornersOfCell(c3, seed, c);
