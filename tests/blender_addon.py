@@ -87,6 +87,25 @@ def render(path, samples=8, size=96):
     return px
 
 
+def saved_paths(fresh, vol, path, link, work):
+    """A saved .blend points at the bake's own file, the open session at its link again; a link
+    folder of an ended process goes at the next import, this process's stay (undo)."""
+    blend = os.path.join(work, "saved.blend")
+    bpy.ops.wm.save_as_mainfile(filepath=blend, copy=True, relative_remap=False)
+    check(bpy.path.abspath(vol.filepath) == link, "after saving, the volume reads its link again (%s)" % vol.filepath)
+    probe = ("import bpy\nprint('SAVED', [bpy.path.abspath(v.filepath) for v in bpy.data.volumes])\n")
+    out = subprocess.run([sys.executable, "-c", "import bpy\nbpy.ops.wm.open_mainfile(filepath=%r)\n%s" % (blend, probe)]
+                         if harness.EXTENSIONS else ["blender", "-b", "--factory-startup", "-noaudio", blend,
+                                                     "--python-expr", probe], capture_output=True, text=True)
+    line = next((l for l in out.stdout.splitlines() if l.startswith("SAVED")), "")
+    check(line == "SAVED %s" % [path], "the saved .blend points at the bake's own file (%s)" % (line or out.stderr[-300:]))
+    ended = subprocess.Popen(["true"])
+    ended.wait()
+    stale = os.path.join(os.path.dirname(fresh.link_folder_of(link)), "%d.1" % ended.pid)
+    os.makedirs(stale)
+    return stale
+
+
 def quality_menu(s, text, src, name):
     """Recipe passes no --quality (a recipe with [quality] target_error bakes); a preset against
     that recipe is refused; Target Error passes --target-error and needs its value."""
@@ -161,8 +180,12 @@ def main():
     ob = bpy.context.view_layer.objects.active
     check(ob is not None and ob.type == "VOLUME" and ob.name == "marble", "the active object is the Volume `marble`")
     vol = ob.data
-    path = bpy.path.abspath(vol.filepath)
-    check(os.path.isfile(path) and path.endswith(os.path.join("out", "marble", "marble.vdb")), "volume reads out/marble/marble.vdb")
+    fresh = harness.module(name, "fresh_path")
+    link1 = bpy.path.abspath(vol.filepath)
+    path = fresh.original(link1)
+    check(path.endswith(os.path.join("out", "marble", "marble.vdb")) and os.path.isfile(link1) and os.path.samefile(link1, path)
+          and fresh.link_folder_of(link1) is not None,
+          "volume reads out/marble/marble.vdb through a link in out/marble/.blender/ (%s)" % link1)
     ev = ob.evaluated_get(bpy.context.evaluated_depsgraph_get()).data
     ev.grids.load()
     grids = {g.name: g.data_type for g in ev.grids}
@@ -212,21 +235,19 @@ def main():
           "the re-bake reused the volume object")
     second = digest(path)
     check(second != first, "the re-baked file changed")
+    link2 = bpy.path.abspath(vol.filepath)
+    check(fresh.link_folder_of(link2) not in (None, fresh.link_folder_of(link1)) and os.path.samefile(link2, path),
+          "the re-bake points the volume at a path Blender has not read (%s)" % link2)
     px2 = render(os.path.join(a.work, "marble2.png"))
     diff = sum(abs(x - y) for x, y in zip(px1, px2)) / len(px1)
-    # Blender 4.5 and 5.0 keep rendering the first file's voxels after the importer's reload
-    # (path cleared, grids unloaded, set again; a new Volume datablock did not help either): a
-    # known bug of the add-on there (docs/blender.md, status), reported, not counted, until fixed.
-    if bpy.app.version >= (4, 5, 0) and diff <= 0.005:
-        print("  KNOWN the render did not change after the re-bake (mean |difference| %.4f; "
-              "docs/blender.md)" % diff)
-    else:
-        check(diff > 0.005, "the render changed (mean |difference| %.4f)" % diff)
+    # Fails in 4.5 and 5.0 when the volume keeps its path: Blender caches files by path.
+    check(diff > 0.005, "the render changed (mean |difference| %.4f)" % diff)
+    stale = saved_paths(fresh, vol, path, link2, a.work)
 
     # A bad value and a broken recipe: errors with their location; the last good volume stays.
     expect_error(lambda: bpy.ops.vdbake.bake(quality="draft", resolution=48, overrides=[{"name": "fields.turb.octaves=-3"}]),
                  "--set fields.turb.octaves=-3", "bad parameter value")
-    check(digest(path) == second and bpy.path.abspath(ob.data.filepath) == path, "bad value: the last good volume stays")
+    check(digest(path) == second and bpy.path.abspath(ob.data.filepath) == link2, "bad value: the last good volume stays")
     text = bpy.data.texts.new("broken.toml")
     src = open(os.path.join(a.source, "recipes", "marble.toml")).read()
     text.from_string(src.replace("octaves = 6", "octaves = \"six\""))
@@ -241,6 +262,8 @@ def main():
     text.from_string(src.replace("frequency = 2.0", "frequency = 3.0"))
     r = bpy.ops.vdbake.bake(quality="draft", resolution=48)
     check(r == {"FINISHED"} and digest(path) not in (first, second), "a Text recipe bakes on stdin")
+    check(not os.path.exists(stale) and os.path.isdir(fresh.link_folder_of(link1)),
+          "an import removes an ended process's link folder, keeps this one's (undo may need them)")
     check(s.last_error == "", "a good bake clears the last error")
 
     # Apply to recipe on the Text: vdbake set rewrites the value in place.

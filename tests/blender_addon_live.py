@@ -78,7 +78,7 @@ def standby_proc(exe):
 
 
 def steps():
-    from vdbake import live, ops, params, runner
+    from vdbake import fresh_path, live, ops, params, runner
     exe = os.path.abspath(A.vdbake)
     scene = bpy.context.scene
     s = scene.vdbake
@@ -97,7 +97,8 @@ def steps():
     final = os.path.join(out, "marble", "marble.vdb")
     ob = bpy.data.objects.get("marble")
     check(ob is not None and os.path.isfile(final), "the final bake wrote marble/marble.vdb and made the object")
-    check(bpy.path.abspath(ob.data.filepath) == final, "the object reads the final bake")
+    check(fresh_path.original(bpy.path.abspath(ob.data.filepath)) == final, "the object reads the final bake (%s)"
+          % ob.data.filepath)
     final_digest = digest(final)
     final_mtime = os.stat(final).st_mtime_ns
     path0, voxels0 = loaded_density(ob)
@@ -171,7 +172,7 @@ def steps():
     check(bpy.data.objects.get("marble") == ob and len([o for o in bpy.data.objects if o.type == "VOLUME"]) == 1,
           "the preview reuses the volume object")
     path1, voxels1 = loaded_density(ob)
-    check(path1 == live_vdb, "Blender loaded the preview file (%s)" % path1)
+    check(fresh_path.original(path1) == live_vdb, "Blender loaded the preview file (%s)" % path1)
     check(voxels1 != voxels0, "the loaded grids changed (%s -> %s)" % (voxels0[:2], voxels1[:2]))
     check(not ob.select_get() and bpy.context.view_layer.objects.active is None, "the preview kept the selection")
     check(s.status.startswith("Live preview:") and s.last_error == "", "the panel reports the preview (%r)" % s.status)
@@ -184,7 +185,7 @@ def steps():
     setattr(scene.vdbake_params, ident, (1.5, 1.5, 1.5))
     yield from wait_for(lambda: len(live.HISTORY) > before, 60, "the live preview of the second edit")
     path2, voxels2 = loaded_density(ob)
-    check(path2 == live_vdb and voxels2 not in (voxels0, voxels1), "a second edit shows other voxels")
+    check(fresh_path.original(path2) == live_vdb and path2 != path1 and voxels2 not in (voxels0, voxels1), "a second edit shows other voxels")
     check(live.HISTORY[-1]["standby"], "the second edit's bake ran in the new standby")
 
     # A burst of edits (a slider drag): the first bakes at once, the rest wait for 50 ms of
@@ -221,10 +222,10 @@ def steps():
     yield from wait_for(lambda: live.STATE["tracker"] is None, 30, "the newer preview bake to exit")
     check(len(live.HISTORY) == before + 1, "only the newer edit reached the viewport (%d previews)"
           % (len(live.HISTORY) - before))
-    left = sorted(os.listdir(os.path.join(out, "marble_live")))
+    left = sorted(f for f in os.listdir(os.path.join(out, "marble_live")) if f != fresh_path.LINK_DIR)
     check(left == ["marble.vdb"], "no partial file or temporary left in marble_live/ (%s)" % left)
     path3, voxels3 = loaded_density(ob)
-    check(path3 == live_vdb and voxels3[1] == (23, 23, 23), "the viewport shows the newer 24^3 preview (%s)"
+    check(fresh_path.original(path3) == live_vdb and voxels3[1] == (23, 23, 23), "the viewport shows the newer 24^3 preview (%s)"
           % (voxels3[1],))
     check(digest(final) == final_digest, "the final bake's file is still untouched")
 

@@ -13,7 +13,7 @@ bl_info = {
 
 import bpy
 
-from . import live, ops, params, ui
+from . import fresh_path, live, ops, params, ui
 
 
 def register():
@@ -22,9 +22,11 @@ def register():
     bpy.types.Scene.vdbake = bpy.props.PointerProperty(type=ui.VDBAKE_PG_settings)
     bpy.app.handlers.load_post.append(ops.on_load_post)
     live.register()
+    fresh_path.register()
 
 
 def unregister():
+    fresh_path.unregister()
     live.unregister()
     if ops.on_load_post in bpy.app.handlers.load_post:
         bpy.app.handlers.load_post.remove(ops.on_load_post)

@@ -1,13 +1,14 @@
 """Bringing a bake into the scene: one Volume object per recipe, reused on every re-bake (its
-material, transform and the user's edits stay), sequences mapped so scene frame N shows file
-N, and a Principled Volume material wired to the grids the bake wrote."""
+material, transform and the user's edits stay) and pointed at the bake through a path Blender
+has not read before (fresh_path: Blender 4.5+ caches files by path), sequences mapped so scene
+frame N shows file N, and a Principled Volume material wired to the grids the bake wrote."""
 
 import os
 import re
 
 import bpy
 
-from . import compat
+from . import compat, fresh_path
 
 # Above this many active voxels the viewport draws the volume's bounding box only: drawing a
 # heavy volume makes every viewport redraw slow, and the render still shows all of it.
@@ -49,7 +50,7 @@ def find_object(name):
     return None
 
 
-def import_bake(context, name, frames, loop, force_reload=True, select=True, render=None):
+def import_bake(context, name, frames, loop, select=True, render=None):
     """frames: [(frame_number, vdb_path, active_voxels)] in frame order, from the bake's
     events; an unanimated recipe has one entry with frame number 0. `loop`: the frames are a
     whole looping recipe (REPEAT). `select`: make the object the active, only selected one
@@ -63,13 +64,11 @@ def import_bake(context, name, frames, loop, force_reload=True, select=True, ren
         context.scene.collection.objects.link(ob)
     vol = ob.data
     first_number, first_path, _ = frames[0]
-    new_path = _path_for_blender(first_path)
     animated = len(frames) > 1 or first_number != 0
     # The grids are read from the first file as a single volume: at a scene frame outside the
     # sequence Blender would load none. The frame mapping comes after.
     vol.is_sequence = False
-    if force_reload or vol.filepath != new_path:
-        reload_file(context, vol, new_path)
+    vol.filepath = _path_for_blender(fresh_path.fresh_paths([f[1] for f in frames])[first_path])
     heavy = max(f[2] for f in frames) > BOUNDS_DISPLAY_VOXELS
     if ob.display_type != ("BOUNDS" if heavy else "TEXTURED"):
         ob.display_type = "BOUNDS" if heavy else "TEXTURED"
@@ -81,6 +80,7 @@ def import_bake(context, name, frames, loop, force_reload=True, select=True, ren
     # Without one the name stays Blender's default ("velocity", no such grid: no motion blur);
     # setting "" would report "Could not find grid with name" in the status bar on every import.
     ensure_material(ob, grids, render)
+    fresh_path.remove_unused(os.path.dirname(os.path.abspath(first_path)))
     if not select:
         return ob
     for other in context.view_layer.objects.selected:
@@ -149,6 +149,7 @@ def import_parts(context, path):
     if coll.name not in context.scene.collection.children:
         context.scene.collection.children.link(coll)
     objects, grids = [], {}
+    links = fresh_path.fresh_paths([p for by_frame in parts.values() for p in by_frame.values()])
     for i in range(1, count + 1):
         by_frame = parts[i]
         numbers = sorted(f for f in by_frame if f is not None)
@@ -163,7 +164,7 @@ def import_parts(context, path):
             coll.objects.link(ob)
         vol = ob.data
         vol.is_sequence = False  # grids read from the first file, as in import_bake
-        reload_file(context, vol, _path_for_blender(first_path))
+        vol.filepath = _path_for_blender(links[first_path])
         part_grids = load_grids(context, ob)
         show_density(vol, part_grids)
         map_sequence(vol, numbers or None, False)
@@ -177,18 +178,8 @@ def import_parts(context, path):
         if ob.data.materials[:] != [mat]:
             ob.data.materials.clear()
             ob.data.materials.append(mat)
+    fresh_path.remove_unused(os.path.dirname(os.path.abspath(path)))
     return coll
-
-
-def reload_file(context, vol, path):
-    """Points `vol` at `path` and makes Blender read it from disk. Blender keeps grids in a
-    file cache keyed by path while any copy of the volume uses them, so setting the same path
-    again would show the old voxels: the volume lets go of the file first (an empty path,
-    evaluated), then takes the new one."""
-    vol.filepath = ""
-    vol.grids.unload()
-    context.view_layer.update()
-    vol.filepath = path
 
 
 def show_density(vol, grids):

@@ -162,7 +162,7 @@ def _tick():
 
 def _swap_in(context, tracker):
     """Imports the preview vdbake just reported written: the same Volume object as the final
-    bake, pointed at the preview file and forced to read it again."""
+    bake, pointed at the preview file through a path Blender has not read (fresh_path)."""
     seen = time.monotonic()
     settings = context.scene.vdbake
     number, vdb, voxels = tracker.frames[-1]

@@ -1,0 +1,172 @@
+"""A path Blender has never read, for every import of a bake.
+
+Blender 4.5 and later keep each volume file's grid list, metadata and transforms in a cache
+shared by the whole process and keyed by the file's path, and never drop a file's entry
+(source/blender/blenkernel/intern/volume_grid_file_cache.cc: `unload_unused` frees unused grid
+trees, not the file's entry). A re-bake written to the same path would show the first bake's
+voxels until Blender restarts, whatever the Volume does (a new datablock, unloading its grids,
+clearing its path: all tried, none helps). So every import points the Volume at links to the
+bake's files in a folder of its own, `BAKE_DIR/.blender/PID.N/`, with names and frame numbers
+unchanged: a path string no Blender process has seen, in every version (one code path).
+
+The links are symlinks (a later CLI re-bake is what they show), else hard links, else copies
+(a file system without either). Saved .blend files never point at them: `on_save_pre` points
+every Volume back at the bake's own files and `on_save_post` at the links again, so a saved
+file opens anywhere the bake does. The folders are the session's: this process keeps its
+newest `KEEP` unused ones (an undo step may point back at one), and removes those left by
+processes that have ended. Copies are removed as soon as no Volume uses them (disk space)."""
+
+import itertools
+import os
+import shutil
+import sys
+import time
+
+import bpy
+
+LINK_DIR = ".blender"
+KEEP = 32  # Blender's default number of undo steps
+STALE_SECONDS = 2 * 24 * 3600  # Windows: another process's folder is stale when this old
+_counter = itertools.count(1)
+# link folder -> "symlink" | "hardlink" | "copy", for this process's folders
+_kinds = {}
+
+
+def link_folder_of(path):
+    """The link folder `path` lies in, or None when it is a bake's own file."""
+    folder = os.path.dirname(os.path.abspath(path))
+    return folder if os.path.basename(os.path.dirname(folder)) == LINK_DIR else None
+
+
+def original(path):
+    """The bake's own file behind a link (or `path` itself)."""
+    if link_folder_of(path) is None:
+        return path
+    return os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(path)))),
+                        os.path.basename(path))
+
+
+def _link(target, link):
+    try:
+        os.symlink(os.path.relpath(target, os.path.dirname(link)), link)
+        return "symlink"
+    except (OSError, NotImplementedError):  # Windows without the privilege, FAT
+        pass
+    try:
+        os.link(target, link)
+        return "hardlink"
+    except OSError:
+        shutil.copy2(target, link)
+        return "copy"
+
+
+def fresh_paths(paths):
+    """{bake file: its link in a new folder} for the files of one import (one bake folder)."""
+    base = os.path.join(os.path.dirname(os.path.abspath(paths[0])), LINK_DIR)
+    while True:
+        folder = os.path.join(base, "%d.%d" % (os.getpid(), next(_counter)))
+        try:
+            os.makedirs(folder)
+            break
+        except FileExistsError:  # an earlier process with this pid: take the next number
+            continue
+    out, kinds = {}, set()
+    for p in paths:
+        link = os.path.join(folder, os.path.basename(p))
+        kinds.add(_link(os.path.abspath(p), link))
+        out[p] = link
+    _kinds[folder] = "copy" if "copy" in kinds else kinds.pop()
+    return out
+
+
+def _used_folders():
+    return {f for f in (link_folder_of(bpy.path.abspath(v.filepath)) for v in bpy.data.volumes if v.filepath) if f}
+
+
+def _process_alive(pid):
+    if sys.platform == "win32":
+        return None  # os.kill(pid, 0) would end the process there: judged by age instead
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def remove_unused(bake_dir):
+    """Removes the link folders of `bake_dir` that nothing needs any more (see the module)."""
+    base = os.path.join(bake_dir, LINK_DIR)
+    try:
+        names = os.listdir(base)
+    except OSError:
+        return
+    used = _used_folders()
+    mine = []
+    for name in names:
+        folder = os.path.join(base, name)
+        pid_text, _, number = name.partition(".")
+        if folder in used or not (pid_text.isdigit() and number.isdigit()):
+            continue
+        pid = int(pid_text)
+        if pid == os.getpid():
+            mine.append((int(number), folder))
+            continue
+        alive = _process_alive(pid)
+        if alive is False or (alive is None and time.time() - os.path.getmtime(folder) > STALE_SECONDS):
+            shutil.rmtree(folder, ignore_errors=True)
+    mine.sort()
+    kept = 0
+    for _, folder in reversed(mine):
+        if _kinds.get(folder) != "copy" and kept < KEEP:
+            kept += 1
+            continue
+        shutil.rmtree(folder, ignore_errors=True)
+        _kinds.pop(folder, None)
+
+
+_saved_paths = {}  # Volume name -> its link path, between save_pre and save_post
+
+
+@bpy.app.handlers.persistent
+def on_save_pre(*_args):
+    _saved_paths.clear()
+    for vol in bpy.data.volumes:
+        if vol.filepath and link_folder_of(bpy.path.abspath(vol.filepath)):
+            _saved_paths[vol.name] = vol.filepath
+            vol.filepath = _relative_like(original(bpy.path.abspath(vol.filepath)), vol.filepath)
+
+
+@bpy.app.handlers.persistent
+def on_save_post(*_args):
+    for name, path in _saved_paths.items():
+        vol = bpy.data.volumes.get(name)
+        if vol is not None:
+            vol.filepath = path
+    _saved_paths.clear()
+
+
+def _relative_like(path, like):
+    """`path` written relative to the .blend (//) when `like` was."""
+    if like.startswith("//") and bpy.data.filepath:
+        try:
+            return bpy.path.relpath(path)
+        except ValueError:
+            pass
+    return path
+
+
+HANDLERS = ((bpy.app.handlers.save_pre, on_save_pre), (bpy.app.handlers.save_post, on_save_post))
+
+
+def register():
+    for handlers, fn in HANDLERS:
+        if fn not in handlers:
+            handlers.append(fn)
+
+
+def unregister():
+    for handlers, fn in HANDLERS:
+        if fn in handlers:
+            handlers.remove(fn)
