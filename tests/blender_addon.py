@@ -87,6 +87,26 @@ def render(path, samples=8, size=96):
     return px
 
 
+class Recorder:
+    """A stand-in for a panel's layout: keeps the label texts a draw function makes."""
+
+    def __init__(self, labels):
+        object.__setattr__(self, "labels", labels)
+
+    def label(self, text="", **_kw):
+        self.labels.append(text)
+
+    def __getattr__(self, _name):
+        return lambda *_a, **_kw: Recorder(self.labels)
+
+
+def panel_labels(ui):
+    """The main panel's labels as drawn now, wrapped lines joined again."""
+    labels = []
+    ui.draw_main(Recorder(labels), bpy.context)
+    return " ".join(labels)
+
+
 def saved_paths(fresh, vol, path, link, work):
     """A saved .blend points at the bake's own file, the open session at its link again; a link
     folder of an ended process goes at the next import, this process's stay (undo)."""
@@ -278,8 +298,14 @@ def main():
     # A looping sequence: scene frame N shows file N, and past the end the loop repeats.
     s.source = "BUNDLED"
     s.bundled = "flame"
-    r = bpy.ops.vdbake.bake(quality="draft", resolution=24, overrides=[{"name": "animation.frames=[1, 4]"}])
+    r = bpy.ops.vdbake.bake(quality="draft", resolution=24, overrides=[{"name": "animation.frames=[1, 4]"}], usd=True)
     check(r == {"FINISHED"}, "flame sequence baked")
+    usda = os.path.join(s.output_dir, "flame", "flame.usda")
+    layer = open(usda).read() if os.path.isfile(usda) else ""
+    check(s.last_usd == usda and 'def Volume "flame"' in layer and all("./flame_%04d.vdb" % f in layer for f in range(1, 5)),
+          "Also write USD: flame.usda written, its Volume time-sampled over frames 1-4, its path stored (%r)" % s.last_usd)
+    shown = panel_labels(harness.module(name, "ui"))
+    check(("USD: " + usda) in shown, "the panel shows the .usda path (%s)" % shown)
     fob = bpy.data.objects["flame"]
     fv = fob.data
     check(fv.is_sequence and fv.frame_start == 1 and fv.frame_offset == 0 and fv.frame_duration == 4,
@@ -320,8 +346,12 @@ def main():
                      '[grids.temperature]\nfield = "heat"\n[[preview]]\naxis = "z"\nat = 0.04\n')
     s.source = "TEXT"
     s.text = temp
+    s.write_usd = True  # the panel's checkbox: the scene's setting
     r = bpy.ops.vdbake.bake(quality="draft")
     check(r == {"FINISHED"}, "temperature-only recipe baked")
+    check(s.last_usd == os.path.join(s.output_dir, "hot", "hot.usda") and os.path.isfile(s.last_usd),
+          "the scene's Also write USD passes --usd (%r)" % s.last_usd)
+    s.write_usd = False
     hot = [p for p in s.last_slices.split("\n") if p]
     r = bpy.ops.vdbake.open_slices(filepath=hot[0] if hot else "")
     img = next((i for i in bpy.data.images if hot and bpy.path.abspath(i.filepath) == hot[0]), None)
@@ -381,6 +411,8 @@ def main():
     except (TypeError, RuntimeError, KeyError) as e:  # e.g. a vdbake without bake_options: fail, go on
         check(False, "the Quality menu: %s: %s" % (type(e).__name__, e))
     s.quality, s.resolution, s.source = "RECIPE", 0, "BUNDLED"
+    check(s.last_usd == "" and not os.path.exists(os.path.join(s.output_dir, "targeted", "targeted.usda")),
+          "without Also write USD no .usda is written and none is shown (%r)" % s.last_usd)
 
     # Cancel: SIGTERM leaves no file and no temporary behind.
     cancel_dir = os.path.join(a.work, "cancel")

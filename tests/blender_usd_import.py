@@ -42,6 +42,10 @@ for frame in frames:
     names = sorted(g.name for g in grids)
     if names != sorted(spec["grids"]):
         fail("frame %s: grids %s, expected %s" % (frame, names, sorted(spec["grids"])))
-print("blender_usd_import: Blender %s imported %s: volume %s, grids %s, %s" % (
+# Blender's importer also makes an Empty per OpenVDBAsset prim (a UsdVol field is Xformable),
+# named after the prim and parented to the volume; the flame's field `flame` takes that name
+# first, so its Volume object is `flame.001` (docs/blender.md, "USD").
+empties = sorted(o.name for o in bpy.data.objects if o.type == "EMPTY")
+print("blender_usd_import: Blender %s imported %s: volume %s, grids %s, %s; empties %s" % (
     bpy.app.version_string, os.path.basename(layer), volumes[0].name, ", ".join(sorted(spec["grids"])),
-    "still" if still else "frames %d-%d" % (frames[0], frames[-1])))
+    "still" if still else "frames %d-%d" % (frames[0], frames[-1]), ", ".join(empties) or "none"))

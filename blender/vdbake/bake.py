@@ -88,9 +88,12 @@ def output_dir(settings, name, live=False):
     return os.path.join(output_root(settings), name + ("_live" if live else ""))
 
 
-def bake_args(source, out, quality_flags, frames, resolution, overrides, live=False):
-    """quality_flags: from bake_options.bake_flags (none: the recipe's own [quality])."""
+def bake_args(source, out, quality_flags, frames, resolution, overrides, live=False, usd=False):
+    """quality_flags: from bake_options.bake_flags (none: the recipe's own [quality]); usd:
+    also write NAME.usda (`--usd`)."""
     args = source.args() + ["-o", out] + list(quality_flags)
+    if usd:
+        args.append("--usd")
     if frames:
         args += ["--frames", frames]
     if resolution > 0:
@@ -142,6 +145,7 @@ class Tracker:
         self.render = render  # the recipe's [render] (recipe --json), for the material
         self.frames = []  # (number, vdb, active voxels)
         self.frame_events = []
+        self.usd = None  # the .usda vdbake wrote (its "usd" event)
         self.error = None
         self.progress = 0.0
         self.frame_count = 1
@@ -163,6 +167,8 @@ class Tracker:
                 self.frames.append((e["frame"], e["vdb"], voxels))
                 self.frame_events.append(e)
                 self.progress = 100.0 * len(self.frames) / self.frame_count
+            elif kind == "usd":
+                self.usd = e.get("path")
             elif kind == "error":
                 self.error = e.get("message")
         if self.job.done.is_set() and self.finished_at is None:
@@ -199,6 +205,7 @@ def finish(context, tracker):
     settings.status = "Baked %s: %d frame%s" % (tracker.name, len(frames), "" if len(frames) == 1 else "s")
     settings.progress = 100.0
     settings.last_output = os.path.dirname(frames[0][1])
+    settings.last_usd = os.path.abspath(tracker.usd) if tracker.usd else ""
     settings.last_slices = "\n".join(p for e in tracker.frame_events for p in e.get("previews", []) if p.endswith(".exr"))
     return ob, None
 

@@ -56,6 +56,8 @@ class VDBAKE_OT_bake(bpy.types.Operator):
     frames: bpy.props.StringProperty(name="Frames", description="12 or 10-20; empty: the scene's (all frames when that is empty too)")
     resolution: bpy.props.IntProperty(name="Resolution", default=-1, min=-1, description="Voxels along the longest side; 0: the recipe's; -1: the scene's")
     overrides: bpy.props.CollectionProperty(type=VDBAKE_PG_override, name="Overrides", description="key=value items, after the scene's")
+    usd: bpy.props.BoolProperty(name="Also write USD", options={"SKIP_SAVE"},
+                                description="Write NAME.usda beside the bake (--usd); unset: the scene's")
 
     def _prepare(self, context, source):
         settings = context.scene.vdbake
@@ -71,7 +73,8 @@ class VDBAKE_OT_bake(bpy.types.Operator):
         resolution = self.resolution if self.resolution >= 0 else settings.resolution
         overrides = ([] if self.recipe else [o.name for o in settings.overrides]) + [o.name for o in self.overrides]
         out = bake.output_dir(settings, info["name"])
-        args = bake.bake_args(source, out, quality_flags, frames, resolution, overrides)
+        usd = self.usd if self.properties.is_property_set("usd") else settings.write_usd
+        args = bake.bake_args(source, out, quality_flags, frames, resolution, overrides, usd=usd)
         info["render"] = bake.render_with_overrides(info.get("render"), overrides)
         return exe, info, args
 

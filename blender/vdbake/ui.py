@@ -59,7 +59,8 @@ def draw_executable_status(layout, always=False):
 def draw_wrapped(layout, text, context, icon="NONE"):
     """`text` in lines that fit the region (Blender cuts a long label short)."""
     width = context.region.width if context.region else 300
-    per_line = max(16, int(width / (7 * context.preferences.system.ui_scale)) - 4)
+    scale = context.preferences.system.ui_scale or 1.0  # 0 in background mode (no window)
+    per_line = max(16, int(width / (7 * scale)) - 4)
     words, line, lines = text.split(), "", []
     for w in words:
         if line and len(line) + 1 + len(w) > per_line:
@@ -91,6 +92,9 @@ class VDBAKE_PG_settings(bpy.types.PropertyGroup):
     frames: bpy.props.StringProperty(name="Frames", description="12 or 10-20; empty: every frame of the recipe")
     output_dir: bpy.props.StringProperty(name="Output", subtype="DIR_PATH",
                                          description="Bakes go to OUTPUT/NAME/; empty: //vdbake/ (a temporary folder for an unsaved .blend)")
+    write_usd: bpy.props.BoolProperty(name="Also write USD",
+                                      description="Write NAME.usda beside the bake (vdbake bake --usd): a USD Volume prim "
+                                                  "with one OpenVDBAsset per grid, time-sampled for a sequence (docs/outputs.md)")
     live_preview: bpy.props.BoolProperty(name="Live Preview", description="Re-bake a draft on every parameter edit",
                                          update=lambda self, context: live.on_toggle(self, context))
     live_resolution: bpy.props.IntProperty(name="Max Resolution", default=bake.LIVE_RESOLUTION_CAP, min=8, max=512,
@@ -102,6 +106,7 @@ class VDBAKE_PG_settings(bpy.types.PropertyGroup):
     last_error_line: bpy.props.StringProperty()
     last_output: bpy.props.StringProperty()
     last_slices: bpy.props.StringProperty()  # the last bake's EXR slices, one path a line
+    last_usd: bpy.props.StringProperty()  # the .usda the last bake wrote, or ""
     loaded_recipe: bpy.props.StringProperty()
 
 
@@ -135,6 +140,8 @@ def draw_main(layout, context):
         draw_wrapped(layout, "Unsaved .blend: bakes go to a temporary folder", context, icon="INFO")
     if s.status:
         draw_wrapped(layout, s.status, context, icon="INFO")
+    if s.last_usd:
+        draw_wrapped(layout, "USD: " + s.last_usd, context, icon="FILE")
     if s.last_error:
         box = layout.box()
         box.alert = True
@@ -152,6 +159,7 @@ def draw_bake_settings(layout, context):
     col.prop(s, "resolution")
     col.prop(s, "frames")
     col.prop(s, "output_dir")
+    col.prop(s, "write_usd")
 
 
 def draw_live_header(layout, context):
