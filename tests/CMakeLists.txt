@@ -218,8 +218,12 @@ add_test(NAME blender_addon COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_addon.sh
   $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
 set_tests_properties(blender_addon PROPERTIES TIMEOUT 600 LABELS blender)
 
-# tests/blender_looks.sh (each bundled recipe through the add-on against its slice) is not a
-# ctest yet: its luma measure does not tell marble at density 300 from 10 (docs/blender.md).
+# The first render shows the look: each bundled recipe through the add-on in Cycles (3.4, one
+# sun, 48 voxels, 96 px, 16 samples) against its own slice: solids by contrast, gases and fire
+# by brightness; marble and marble_bust at the old density x 10 must fail (docs/blender.md).
+add_test(NAME blender_looks COMMAND ${CMAKE_SOURCE_DIR}/tests/blender_looks.sh
+  $<TARGET_FILE:vdbake> ${CMAKE_SOURCE_DIR})
+set_tests_properties(blender_looks PROPERTIES TIMEOUT 600 LABELS blender)
 
 # The same add-on tests in each Blender artists run (scripts/blender-env list: 4.2 LTS, 4.5 LTS,
 # 5.0, each its bpy module from the Python package registry, installed on first use into the

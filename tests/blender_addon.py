@@ -21,7 +21,6 @@ import os
 import subprocess
 import sys
 import time
-import traceback
 
 import bpy
 
@@ -437,11 +436,4 @@ def main():
     print("blender_addon: all checks passed")
 
 
-try:
-    main()
-    harness.finish(0)
-except SystemExit as e:
-    harness.finish(e.code or 0)
-except BaseException:
-    traceback.print_exc()
-    harness.finish(1)
+harness.run(main)

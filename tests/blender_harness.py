@@ -78,6 +78,20 @@ def finish(code):
     os._exit(code)
 
 
+def run(main):
+    """Runs a test script's main() and ends the process with its exit code (a traceback is
+    exit 1), through finish()."""
+    import traceback
+    try:
+        main()
+        finish(0)
+    except SystemExit as e:
+        finish(e.code or 0)
+    except BaseException:
+        traceback.print_exc()
+        finish(1)
+
+
 def module(name, sub=None):
     return importlib.import_module(name + ("." + sub if sub else ""))
 

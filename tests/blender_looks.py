@@ -5,20 +5,25 @@ light, and compared with the recipe's own slice (tests/blender_looks.sh runs it)
     blender -b --factory-startup -noaudio --python-exit-code 1 -P tests/blender_looks.py -- \
         --zip ZIP --vdbake build/vdbake --source . --work DIR [--sheet PNG] [--density-factor X]
 
-The measure, per recipe: the mean luma (Rec. 709 weights on the 8-bit sRGB values) of the
-render's volume pixels (those off the background, as scripts/blender_render.py counts them)
-over the mean luma of the slice PNG's pixels that hold the texture (luma above 0.02: the slice
-is black where the grid is empty). A volume that reads as the texture reads in its slice has a
-ratio near 1; the old material (density x 10 for every solid) rendered marble as dark smoke.
-Pass: ratio within [MIN_RATIO, MAX_RATIO] and the volume covers at least MIN_COVERAGE of the
-frame. --density-factor X overrides render.density for every recipe but fire (a control: 10
-must fail marble). --sheet writes a contact sheet of the renders (docs/blender_looks.png)."""
+The measures, per recipe, on luma (Rec. 709 weights on the 8-bit sRGB values) of the render's
+volume pixels (those off the background, as scripts/blender_render.py counts them) and of the
+slice PNG's pixels that hold the texture (luma above 0.02: the slice is black where the grid is
+empty):
+- a solid look (marble, wood, the bust...): the contrast, the coefficient of variation (standard
+  deviation / mean) of the render's inner volume pixels over the slice's, at least
+  MIN_SOLID_CONTRAST. Stone lit by one sun shows its texture plus the shading of its faces, so
+  its contrast is above the slice's; a block that reads as smoke has its texture smeared and
+  falls to about the slice's (marble at the old density x 10: 1.08, at 300: 1.40). Its mean
+  brightness cannot tell them apart (0.49 of the slice's at 10 and at 300).
+- a gas or fire: the mean luma of the render over the slice's, within [MIN_RATIO, MAX_RATIO].
+And the volume covers at least MIN_COVERAGE of the frame. --density-factor X overrides
+render.density for every recipe (a control: 10 must fail marble and marble_bust). --sheet
+writes a contact sheet of the renders (docs/blender_looks.png)."""
 
 import argparse
 import os
 import sys
 import time
-import traceback
 
 import bpy
 
@@ -26,7 +31,9 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import blender_harness as harness  # noqa: E402
 
 # Measured in Blender 3.4.1 on every bundled recipe at 48 voxels, 96 px, 16 samples (the
-# numbers tests/blender_looks.sh prints; docs/blender.md has the table).
+# numbers tests/blender_looks.sh prints; docs/blender.md has the table): solids 1.40-3.75 at
+# their [render] density, marble 1.08 and marble_bust 0.71 at density 10.
+MIN_SOLID_CONTRAST = 1.25
 MIN_RATIO = 0.5
 MAX_RATIO = 2.0
 MIN_COVERAGE = 0.05
@@ -45,19 +52,36 @@ def pixels(path):
     return w, h, [tuple(px[i:i + 3]) if ch >= 3 else (px[i],) * 3 for i in range(0, w * h * ch, ch)]
 
 
-def slice_luma(path):
+def slice_stats(path):
+    """(mean luma, contrast) of the slice PNG's pixels that hold the texture."""
     _, _, rgb = pixels(path)
     held = [luma(c) for c in rgb if luma(c) > SLICE_MIN_LUMA]
-    return sum(held) / len(held) if held else 0.0
+    return (sum(held) / len(held) if held else 0.0), contrast(held)
+
+
+def contrast(lum):
+    """The coefficient of variation (standard deviation over mean) of the luma values."""
+    if len(lum) < 2 or sum(lum) <= 0:
+        return 0.0
+    m = sum(lum) / len(lum)
+    return (sum((v - m) ** 2 for v in lum) / len(lum)) ** 0.5 / m
 
 
 def render_stats(path, pixel_diff):
+    """(coverage, mean luma, contrast) of the render's volume pixels: those off the
+    background (the corners' colour, as scripts/blender_render.py counts them); the contrast
+    over the inner ones (the pixel and its 4 neighbours on the volume: the silhouette's pixels
+    blend with the background and are no texture)."""
     w, h, rgb = pixels(path)
     k = max(2, w // 20)
     corner = [rgb[y * w + x] for x0 in (0, w - k) for y0 in (0, h - k) for x in range(x0, x0 + k) for y in range(y0, y0 + k)]
     bg = [sum(c[i] for c in corner) / len(corner) for i in range(3)]
-    vol = [c for c in rgb if max(abs(c[i] - bg[i]) for i in range(3)) > pixel_diff]
-    return len(vol) / (w * h), (sum(luma(c) for c in vol) / len(vol) if vol else 0.0)
+    on = [max(abs(c[i] - bg[i]) for i in range(3)) > pixel_diff for c in rgb]
+    lum = [luma(c) for c in rgb]
+    vol = [lum[i] for i in range(w * h) if on[i]]
+    inner = [lum[i] for i in range(w, w * (h - 1)) if 0 < i % w < w - 1 and on[i] and on[i - 1] and on[i + 1]
+             and on[i - w] and on[i + w]]
+    return len(vol) / (w * h), (sum(vol) / len(vol) if vol else 0.0), contrast(inner)
 
 
 def plain_light(lo, hi):
@@ -133,18 +157,23 @@ def main():
         png = os.path.join(a.work, recipe + ".png")
         br.setup_render(png, a.samples, a.size)
         bpy.ops.render.render(write_still=True)
-        coverage, vol_luma = render_stats(png, br.PIXEL_DIFF)
-        ref = slice_luma(slices[0])
-        ratio = vol_luma / ref if ref > 0 else 0.0
+        coverage, vol_luma, vol_contrast = render_stats(png, br.PIXEL_DIFF)
+        ref_luma, ref_contrast = slice_stats(slices[0])
+        ratio = vol_luma / ref_luma if ref_luma > 0 else 0.0
+        contrast_ratio = vol_contrast / ref_contrast if ref_contrast > 0 else 0.0
         pv = ob.data.materials[0].node_tree.nodes.get("vdbake_volume")
         density = pv.inputs["Density"].default_value if pv else float("nan")
         look = ob.data.materials[0].get("vdbake_look", "?")
-        ok = MIN_RATIO <= ratio <= MAX_RATIO and coverage >= MIN_COVERAGE
-        print("  %s %-12s %-5s density %6.1f  coverage %.3f  luma %.3f / %.3f = %.2f  (%.1f s)"
-              % ("ok  " if ok else "FAIL", recipe, look, density, coverage, vol_luma, ref, ratio, time.time() - t0))
+        if look == "solid":
+            ok, why = contrast_ratio >= MIN_SOLID_CONTRAST, "contrast %.2f (min %g)" % (contrast_ratio, MIN_SOLID_CONTRAST)
+        else:
+            ok, why = MIN_RATIO <= ratio <= MAX_RATIO, "luma %.2f (%g..%g)" % (ratio, MIN_RATIO, MAX_RATIO)
+        ok = ok and coverage >= MIN_COVERAGE
+        print("  %s %-12s %-5s density %6.1f  coverage %.3f  luma %.3f / %.3f = %.2f  contrast %.3f / %.3f = %.2f  (%.1f s)"
+              % ("ok  " if ok else "FAIL", recipe, look, density, coverage, vol_luma, ref_luma, ratio,
+                 vol_contrast, ref_contrast, contrast_ratio, time.time() - t0))
         if not ok:
-            failures.append("%s: render/slice luma %.2f (%g..%g), coverage %.3f (min %g)"
-                            % (recipe, ratio, MIN_RATIO, MAX_RATIO, coverage, MIN_COVERAGE))
+            failures.append("%s (%s): %s, coverage %.3f (min %g)" % (recipe, look, why, coverage, MIN_COVERAGE))
         tiles.append((png, recipe))
     if a.sheet and tiles:
         contact_sheet(tiles, a.sheet, a.size)
@@ -155,11 +184,4 @@ def main():
     sys.exit(1 if failures else 0)
 
 
-try:
-    main()
-    harness.finish(0)
-except SystemExit as e:
-    harness.finish(e.code or 0)
-except BaseException:
-    traceback.print_exc()
-    harness.finish(1)
+harness.run(main)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The first render shows the look (tests/blender_looks.py): every bundled recipe through the
 # add-on in Cycles under one plain light, against its own slice; then the control: the same
-# marble with the old material's density x 10 must fail the same measure.
+# marble and marble_bust with the old material's density x 10 must fail the same measure.
 #   tests/blender_looks.sh VDBAKE_BINARY SOURCE_DIR [--sheet PNG]
 set -euo pipefail
 source "$(dirname "$0")/ensure_blender.sh"
@@ -23,12 +23,13 @@ start=$(date +%s)
 run --work "$work/looks" "${sheet[@]}"
 echo "blender_looks: blender took $(( $(date +%s) - start )) s"
 set +e
-run --work "$work/control" --only marble --density-factor 10 >"$work/control.log"
+run --work "$work/control" --only marble marble_bust --density-factor 10 >"$work/control.log"
 rc=$?
 set -e
-grep -E "marble" "$work/control.log" | sed 's/^/blender_looks: control: /'
-if [[ $rc -ne 1 ]] || ! grep -q "FAIL marble" "$work/control.log"; then
-  echo "blender_looks: the old material (marble at density x 10) passed the look check (exit $rc)" >&2
+grep -E "^  (ok|FAIL) " "$work/control.log" | sed 's/^/blender_looks: control: /'
+if [[ $rc -ne 1 ]] || ! grep -q "FAIL marble " "$work/control.log" || ! grep -q "FAIL marble_bust " "$work/control.log"; then
+  echo "blender_looks: the old material (density x 10) passed the look check for marble or marble_bust (exit $rc)" >&2
   exit 1
 fi
-echo "blender_looks: control (marble at density x 10, the old material) rejected as expected"
+echo "blender_looks: control (marble and marble_bust at density x 10, the old material) rejected as expected"
+echo "blender_looks: took $(( $(date +%s) - start )) s"
