@@ -77,6 +77,46 @@ def standby_proc(exe):
     return standby.proc if standby is not None and standby.proc.poll() is None else None
 
 
+def live_quality(scene, s, ident):
+    """A live preview keeps the Quality choice: Target Error passes its value (before the fix
+    every preview passed --quality draft), Recipe with a recipe whose [quality] holds
+    target_error passes no sampling flag (a draft against it is exit 2), and a preset previews
+    as a draft."""
+    from vdbake import live, params
+
+    def preview(key_ident, value, what):
+        before = len(live.HISTORY)
+        setattr(scene.vdbake_params, key_ident, value)
+        tracker = live.STATE["tracker"]
+        cmd = tracker.job.cmd if tracker is not None else []
+        yield from wait_for(lambda: live.STATE["tracker"] is None and live.STATE["pending"] is None, 60, what)
+        return cmd, len(live.HISTORY) > before
+
+    s.quality, s.target_error = "TARGET_ERROR", "0.1"
+    cmd, shown = yield from preview(ident, (3.0, 3.0, 3.0), "the Target Error preview")
+    check(shown and s.last_error == "" and "--target-error" in cmd and cmd[cmd.index("--target-error") + 1] == "0.1"
+          and "--quality" not in cmd, "Quality Target Error 0.1: the preview passes --target-error 0.1 (%s, %r)"
+          % (" ".join(cmd[2:]), s.last_error))
+    targeted = bpy.data.texts.new("targeted_live.toml")
+    targeted.from_string('name = "targeted"\n[domain]\nmin = [-1, -1, -1]\nmax = [1, 1, 1]\nresolution = 24\n'
+                         '[quality]\ntarget_error = 0.05\n'
+                         '[fields.n]\ntype = "fbm"\nfrequency = 3.0\n[grids.density]\nfield = "n"\n')
+    s.source, s.text, s.quality = "TEXT", targeted, "RECIPE"
+    s.overrides.clear()
+    bpy.ops.vdbake.load_params()
+    n_ident = {e["key"]: i for i, e in params.PARAMS}["fields.n.frequency"]
+    cmd, shown = yield from preview(n_ident, (4.0, 4.0, 4.0), "the Recipe preview of a target_error recipe")
+    check(shown and s.last_error == "" and "--quality" not in cmd and "--target-error" not in cmd,
+          "Quality Recipe, [quality] target_error: the preview passes no sampling flag (%s, %r)"
+          % (" ".join(cmd[2:]), s.last_error))
+    s.source, s.quality = "BUNDLED", "final"
+    s.overrides.clear()
+    bpy.ops.vdbake.load_params()
+    cmd, shown = yield from preview(ident, (2.75, 2.75, 2.75), "the preview with a preset")
+    check(shown and "--quality" in cmd and cmd[cmd.index("--quality") + 1] == "draft",
+          "Quality Final: the preview is a draft (%s)" % " ".join(cmd[2:]))
+
+
 def steps():
     from vdbake import fresh_path, live, ops, params, runner
     exe = os.path.abspath(A.vdbake)
@@ -228,6 +268,7 @@ def steps():
     check(fresh_path.original(path3) == live_vdb and voxels3[1] == (23, 23, 23), "the viewport shows the newer 24^3 preview (%s)"
           % (voxels3[1],))
     check(digest(final) == final_digest, "the final bake's file is still untouched")
+    yield from live_quality(scene, s, ident)
 
     # Closing the standby: Live Preview off, a changed executable preference, the add-on
     # disabled; each time the waiting process exits 0 (its stdin closed before a command).

@@ -55,7 +55,11 @@ grids = {g["name"]: g for g in d["grids"]}
 assert grids["density"]["threshold"]["value"] == 0.02 and grids["density"]["threshold"]["location"] == "28:13"
 assert grids["color"]["ramp"]["value"][0] == [0, "#2b211b"]
 assert d["animation"] is None and d["previews"] == [{"axis": "z", "at": 0}, {"axis": "x", "at": 0}]
+assert d["target_error"] is None, d["target_error"]
 PY
+printf 'name = "t"\n[domain]\nmin = [-1, -1, -1]\nmax = [1, 1, 1]\nresolution = 8\n[quality]\ntarget_error = 0.05\n[fields.n]\ntype = "fbm"\n[grids.density]\nfield = "n"\n' |
+  "$vdbake" recipe - --json | python3 -c 'import json, sys; d = json.load(sys.stdin); assert d["target_error"] == 0.05, d' \
+  || fail "recipe --json: the recipe's [quality] target_error"
 
 # set: only the value's characters change (byte for byte against an expected file).
 cp "$src/recipes/marble.toml" "$work/m.toml"

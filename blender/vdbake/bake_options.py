@@ -50,3 +50,17 @@ def bake_flags(choice, target_error):
             raise runner.VdbakeError("Quality is Target Error: give the error (e.g. 0.01, or density=0.01)")
         return ["--target-error", target_error.strip()]
     return ["--quality", choice]
+
+
+def live_flags(choice, target_error, recipe_target_error):
+    """The flags of a live preview bake: a draft, quick to see, where a draft keeps the user's
+    choice; the choice itself where a draft would override it. Target Error passes its value
+    (--target-error, as the final bake); Recipe with a recipe whose [quality] holds target_error
+    passes nothing (--quality would conflict with it: exit 2); Recipe otherwise, and every
+    preset, bakes --quality draft (a preset against a recipe's target_error fails as the final
+    bake does, so the preview shows the error the Bake button would)."""
+    if choice == TARGET_ERROR:
+        return bake_flags(choice, target_error)
+    if choice in ("", RECIPE) and recipe_target_error:
+        return []
+    return ["--quality", "draft"]

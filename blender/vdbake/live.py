@@ -1,6 +1,7 @@
-"""Live preview: while the toggle is on, each parameter edit (debounced) bakes a draft at a
-capped resolution into its own folder and swaps it into the viewport. A newer edit cancels the
-preview bake still running. Runs on bpy.app.timers (the UI's event loop; never in -b).
+"""Live preview: while the toggle is on, each parameter edit (debounced) bakes a draft (or what
+the Quality choice needs instead: bake_options.live_flags) at a capped resolution into its own
+folder and swaps it into the viewport. A newer edit cancels the preview bake still running.
+Runs on bpy.app.timers (the UI's event loop; never in -b).
 
 Where the time goes (scripts/bench_live measures it): Blender runs its timers only between
 redraws, and after an edit it redraws the whole window (a property edit notifies NC_WINDOW),
@@ -25,7 +26,7 @@ import time
 
 import bpy
 
-from . import bake, importer, params, runner
+from . import bake, bake_options, importer, params, runner
 
 DEBOUNCE = 0.05   # seconds: an edit this soon after the previous one waits for this much quiet
 POLL = 0.01       # seconds between looks at a running preview bake
@@ -106,7 +107,8 @@ def _start(context):
         # One frame: the scene's, clamped to the recipe's.
         frames = str(min(max(context.scene.frame_current, anim["first"]), anim["last"]))
     out = bake.output_dir(settings, info["name"], live=True)
-    args = bake.bake_args(source, out, ["--quality", "draft"], frames, resolution, [o.name for o in settings.overrides], live=True)
+    quality_flags = bake_options.live_flags(settings.quality, settings.target_error, info.get("target_error"))
+    args = bake.bake_args(source, out, quality_flags, frames, resolution, [o.name for o in settings.overrides], live=True)
     job = runner.BakeJob(exe, args + ["--force"], source.stdin_text).start(runner.take_standby(exe))
     return bake.Tracker(job, source, info["name"], started=job.started_at,
                        render=bake.render_with_overrides(info.get("render"), [o.name for o in settings.overrides]))

@@ -213,7 +213,13 @@ std::string recipeJson(const Recipe& recipe) {
   for (const auto& p : recipe.previews)
     w.beginObject().key("axis").value(std::string(1, "xyz"[p.axis])).key("at").value(p.at).end();
   w.end();
-  w.key("quality").value(recipe.quality.preset).key("half").value(recipe.half);
+  w.key("quality").value(recipe.quality.preset);
+  // The recipe's [quality] target_error (null without): a client passing --quality (the add-on's
+  // live preview) must not, since the two conflict.
+  w.key("target_error");
+  if (recipe.targetError > 0) w.value(recipe.targetError);
+  else w.null();
+  w.key("half").value(recipe.half);
   w.key("meters_per_unit").value(recipe.metersPerUnit).key("up_axis").value(recipe.upAxis);
   w.end();
   return w.str();
