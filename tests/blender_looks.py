@@ -133,7 +133,7 @@ def main():
     s.source = "BUNDLED"
     recipes = a.only or bake.bundled_recipes()
     failures, tiles = [], []
-    print("blender_looks: Blender %s; recipe, look, density, coverage, render luma / slice luma = ratio"
+    print("blender_looks: Blender %s; recipe, look, density, coverage, luma and contrast: render / slice = ratio"
           % bpy.app.version_string)
     for recipe in recipes:
         br.clear_scene()
