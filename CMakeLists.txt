@@ -290,6 +290,7 @@ vdbake_room(job
   src/job/bake_parts.cpp
   src/job/frames.cpp
   src/job/memory_limit.cpp
+  src/job/nanovdb_request.cpp
   src/job/farm_plan.cpp
   src/job/farm_job.cpp
   src/job/slurm_scripts.cpp

@@ -28,8 +28,11 @@ for t in plan["tasks"]:
 
 # --- a target error given to farm: resolved once, passed as --sampling ---
 out="$t/farm"
+# fpN on the merges: they spend the budget the merged frame's accuracy metadata leaves, so the
+# .nvdb is the single bake's byte for byte.
+nvdb=(--nanovdb --nanovdb-codec fpN)
 "$vdbake" farm "$recipes/marble.toml" --plan json --parts 4 -o "$out" "${small[@]}" --target-error "$target" \
-  --max-memory 3G >"$t/plan.json" 2>"$t/farm.err" || { fail "farm --plan json --target-error"; cat "$t/farm.err"; }
+  --max-memory 3G "${nvdb[@]}" >"$t/plan.json" 2>"$t/farm.err" || { fail "farm --plan json --target-error"; cat "$t/farm.err"; }
 grep -q "chose" "$t/farm.err" || fail "farm did not report the target's choice: $(cat "$t/farm.err")"
 commands "$t/plan.json" >"$t/commands"
 read -r sampling recorded <"$t/commands"
@@ -60,8 +63,10 @@ while IFS=$'\t' read -r -a argv; do
   grep -qi "chose\|took" "$t/task.log" && fail "a $kind task probed: $(cat "$t/task.log")"
 done < <(tail -n +2 "$t/commands")
 [[ "$(md5sum "$out/marble.probe")" == "$sidecar_sum" ]] || fail "a part task rewrote the probe sidecar (it probed)"
-"$vdbake" bake "$recipes/marble.toml" -o "$t/single" "${small[@]}" --target-error "$target" >"$t/single.log" 2>&1 \
-  || { fail "single bake --target-error"; cat "$t/single.log"; }
+"$vdbake" bake "$recipes/marble.toml" -o "$t/single" "${small[@]}" --target-error "$target" "${nvdb[@]}" \
+  >"$t/single.log" 2>&1 || { fail "single bake --target-error"; cat "$t/single.log"; }
+grep -q "density *fpN .*(tolerance" "$t/single.log" || fail "the single bake stored no fpN density: $(grep density "$t/single.log")"
+cmp -s "$t/single/marble.nvdb" "$out/marble.nvdb" || fail "the farm's fpN .nvdb differs from the single bake's"
 grep -q "chose $sampling " "$t/single.log" || fail "the single bake chose otherwise than the farm ($sampling): $(grep chose "$t/single.log")"
 "$vdbake" compare "$t/single/marble.vdb" "$out/marble.vdb" >/dev/null \
   || fail "the farm's merged frame differs from the single --target-error bake"
@@ -85,7 +90,7 @@ refuse "a part without the farm's sidecar" "does not hold the farm's probe resul
   "$vdbake" bake "$recipes/marble.toml" -o "$t/nosidecar" "${small[@]}" --parts 4 --part 1 --sampling "$sampling" --target-error "$target"
 "$vdbake" farm status "$out" >"$t/status" 2>&1 || fail "farm status"
 grep -q "1 of 1 frames merged" "$t/status" || fail "farm status does not find the frame merged: $(cat "$t/status")"
-echo "ok   farm --target-error $target: resolved once to $sampling, passed to 4 parts with --max-memory, merged = single bake (voxels, metadata, up to date)"
+echo "ok   farm --target-error $target: resolved once to $sampling, passed to 4 parts with --max-memory, merged = single bake (voxels, metadata, fpN .nvdb, up to date)"
 
 # --- the recipe's own [quality] target_error: resolved by farm too; parts do not probe it ---
 { cat "$recipes/marble.toml"; printf '\n[quality]\ntarget_error = %s\n' "$target"; } >"$t/marble_te.toml"

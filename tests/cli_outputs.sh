@@ -3,7 +3,7 @@
 # codec) checked by nanovdb_validate and nanovdb_print, `convert --usd` opened by usd-core (Usd,
 # UsdVol: prims, fields, extent, time samples, units), for a still, a half bake and a looping
 # sequence; and every bad input (unknown codec, a grid type NanoVDB cannot hold, a missing frame,
-# fpN without an error budget, bad [output] units) refused with one line, exit 2, nothing written.
+# fpN without an error budget, an unknown codec on bake or farm, bad [output] units) refused with one line, exit 2, nothing written.
 # The values themselves are compared with the .vdb's in outputs_tests (nanovdb_writer_test.cpp).
 set -euo pipefail
 source "$(dirname "$0")/cli_checks.sh" "$@"  # $vdbake, $recipes, scratch $t, fail, refuse
@@ -167,8 +167,8 @@ refuse "--nanovdb on a part" "a farm part never writes .nvdb" \
   "$vdbake" bake "$recipes/marble.toml" -o "$t/bad" "${small[@]}" --parts 2 --part 1 --nanovdb
 refuse "bake with an unknown codec" "--nanovdb-codec fp12: no such codec" \
   "$vdbake" bake "$recipes/marble.toml" -o "$t/bad" "${small[@]}" --nanovdb --nanovdb-codec fp12
-refuse "farm fpN" "--nanovdb-codec fpN: a farm's parts carry no error budget" \
-  "$vdbake" farm "$recipes/marble.toml" --slurm -o "$t/bad/farm" --nanovdb --nanovdb-codec fpN
+refuse "farm with an unknown codec" "--nanovdb-codec fp12: no such codec" \
+  "$vdbake" farm "$recipes/marble.toml" --slurm -o "$t/bad/farm" --nanovdb --nanovdb-codec fp12
 nothing_new "bad input" "$t/bad"; nothing_new "bad input" "$t/gap"; nothing_new "bad input" "$t/two"
 # The checked write layer: a failed write, flush or rename of the .nvdb (VDBAKE_FAULT) is exit 1
 # with nothing left, not the .nvdb, not the .usda staged beside it, no temporary.

@@ -16,7 +16,6 @@
 #include "io/bake_output.h"
 #include "io/compression_kind.h"
 #include "io/frame_sequence_writer.h"
-#include "io/nanovdb_codec.h"
 #include "io/temp_name.h"
 #include "io/usd_volume.h"
 #include "io/usda_writer.h"
@@ -24,6 +23,7 @@
 #include "job/bake_parts.h"
 #include "job/frames.h"
 #include "job/memory_limit.h"
+#include "job/nanovdb_request.h"
 #include "job/request_error.h"
 
 namespace vdbake::job {
@@ -76,11 +76,7 @@ void runBake(const RecipeInput& input, const BakeRequest& r, BakeEventList& even
   if (partition && !r.integer("part") && !dryRun) throw RequestError("--parts needs --part I (1 to N), or --dry-run");
   const std::optional<PartChoice> part =
       r.integer("part") ? std::optional<PartChoice>(choosePart(*partition, r.integer("part"))) : std::nullopt;
-  const std::string& codecName = r.text("nanovdb_codec");
-  if (!codecName.empty() && !r.flag("nanovdb")) throw RequestError("--nanovdb-codec needs --nanovdb");
-  const std::optional<NanoCodec> named = codecName.empty() ? NanoCodec::kFloat : nanoCodecNamed(codecName);
-  if (!named) throw RequestError("--nanovdb-codec " + codecName + ": no such codec; the codecs are " + nanoCodecNames());
-  const NanoCodec nanoCodec = *named;
+  const NanoCodec nanoCodec = requestedNanoCodec(r);
   // A part is a piece of a frame: its merge writes the .nvdb, the farm the .usda.
   if (part && r.flag("nanovdb")) throw RequestError("--nanovdb with --part: a farm part never writes .nvdb; merge --nanovdb does");
   if (part && r.flag("usd")) throw RequestError("--usd with --part: a farm writes the .usda with its job set");

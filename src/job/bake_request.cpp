@@ -109,7 +109,7 @@ std::vector<BakeOption> declare() {
        "How the .nvdb stores float grids: float (default: the .vdb's values), fp16, fp8, fp4 (bits per voxel between "
        "each leaf's minimum and maximum) or fpN (the fewest bits the --target-error budget allows); vector and color "
        "grids stay float",
-       KeyRole::kNone, kBake | kFarm, Forward::kMerge, "(fp16, fp8 or fp4: a farm's parts carry no fpN budget)"},
+       KeyRole::kNone, kBake | kFarm, Forward::kMerge, "(on each frame's merge; fpN spends the budget the merged frame's accuracy metadata leaves)"},
       {"usd", "--usd", "", OptionType::kBool, "false", std::nullopt, none, 0, 0, false,
        "Also write NAME.usda: a USD Volume with one OpenVDBAsset per grid, time-sampled per frame", KeyRole::kNone,
        kBake | kFarm, Forward::kNone, "(written over the job set's frames now, with the job set)"},

@@ -8,7 +8,6 @@
 #include <stdexcept>
 
 #include "io/bake_output.h"
-#include "io/nanovdb_codec.h"
 #include "io/usd_volume.h"
 #include "io/usda_writer.h"
 #include "job/bake_accuracy.h"
@@ -16,6 +15,7 @@
 #include "job/frames.h"
 #include "job/job_files.h"
 #include "job/memory_limit.h"
+#include "job/nanovdb_request.h"
 #include "job/request_error.h"
 #include "job/slurm_scripts.h"
 
@@ -73,12 +73,7 @@ std::string cancelPending(const std::string& jobsFile) {
 
 FarmJobSet writeFarmJobSet(const std::string& recipePath, FarmSpec spec, std::FILE* report) {
   const BakeRequest& r = spec.request;
-  if (!r.text("nanovdb_codec").empty() && !r.flag("nanovdb")) throw RequestError("--nanovdb-codec needs --nanovdb");
-  // fpN takes its budget from a bake's target and expected error; the parts bake the resolved
-  // --sampling and carry neither, so their merges would have no budget to spend.
-  if (nanoCodecNamed(r.text("nanovdb_codec")) == NanoCodec::kFpN)
-    throw RequestError("--nanovdb-codec fpN: a farm's parts carry no error budget (they bake the resolved --sampling); "
-                       "use fp16, fp8 or fp4, or convert the merged frames of a --target-error bake");
+  requestedNanoCodec(r);  // an unknown codec refused before anything is written
   memoryLimitOption(r.text("max_memory"));  // refused before anything is written; each task applies it
   const std::vector<std::string> sets = r.list("set");
   const Recipe original = loadRecipe(recipePath, sets);

@@ -1,0 +1,14 @@
+#include "job/nanovdb_request.h"
+
+namespace vdbake::job {
+
+NanoCodec requestedNanoCodec(const BakeRequest& r) {
+  const std::string& name = r.text("nanovdb_codec");
+  if (name.empty()) return NanoCodec::kFloat;
+  if (!r.flag("nanovdb")) throw RequestError("--nanovdb-codec needs --nanovdb");
+  const std::optional<NanoCodec> named = nanoCodecNamed(name);
+  if (!named) throw RequestError("--nanovdb-codec " + name + ": no such codec; the codecs are " + nanoCodecNames());
+  return *named;
+}
+
+}  // namespace vdbake::job

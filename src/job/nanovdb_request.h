@@ -1,0 +1,14 @@
+// The .nvdb a bake request asks for: `--nanovdb` and `--nanovdb-codec`, checked once for bake and
+// farm before anything is written (a farm's merges would otherwise fail after the parts ran).
+#pragma once
+
+#include "io/nanovdb_codec.h"
+#include "job/bake_request.h"
+
+namespace vdbake::job {
+
+/// The codec `--nanovdb-codec` names (float when not given); RequestError for an unknown name or
+/// a codec without --nanovdb.
+NanoCodec requestedNanoCodec(const BakeRequest& r);
+
+}  // namespace vdbake::job
