@@ -204,7 +204,7 @@ def main():
     path = fresh.original(link1)
     check(path.endswith(os.path.join("out", "marble", "marble.vdb")) and os.path.isfile(link1) and os.path.samefile(link1, path)
           and fresh.link_folder_of(link1) is not None,
-          "volume reads out/marble/marble.vdb through a link in out/marble/.blender/ (%s)" % link1)
+          "volume reads out/marble/marble.vdb through a link in out/marble/.vdbake-links/ (%s)" % link1)
     ev = ob.evaluated_get(bpy.context.evaluated_depsgraph_get()).data
     ev.grids.load()
     grids = {g.name: g.data_type for g in ev.grids}

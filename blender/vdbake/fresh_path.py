@@ -6,7 +6,7 @@ shared by the whole process and keyed by the file's path, and never drop a file'
 trees, not the file's entry). A re-bake written to the same path would show the first bake's
 voxels until Blender restarts, whatever the Volume does (a new datablock, unloading its grids,
 clearing its path: all tried, none helps). So every import points the Volume at links to the
-bake's files in a folder of its own, `BAKE_DIR/.blender/PID.N/`, with names and frame numbers
+bake's files in a folder of its own, `BAKE_DIR/.vdbake-links/PID.N/`, with names and frame numbers
 unchanged: a path string no Blender process has seen, in every version (one code path).
 
 The links are symlinks (a later CLI re-bake is what they show), else hard links, else copies
@@ -24,7 +24,7 @@ import time
 
 import bpy
 
-LINK_DIR = ".blender"
+LINK_DIR = ".vdbake-links"
 KEEP = 32  # Blender's default number of undo steps
 STALE_SECONDS = 2 * 24 * 3600  # Windows: another process's folder is stale when this old
 _counter = itertools.count(1)
@@ -32,10 +32,18 @@ _counter = itertools.count(1)
 _kinds = {}
 
 
+def _folder_number(name):
+    """(pid, n) of a link folder's name PID.N, or None."""
+    pid, dot, n = name.partition(".")
+    return (int(pid), int(n)) if dot and pid.isdigit() and n.isdigit() else None
+
+
 def link_folder_of(path):
     """The link folder `path` lies in, or None when it is a bake's own file."""
     folder = os.path.dirname(os.path.abspath(path))
-    return folder if os.path.basename(os.path.dirname(folder)) == LINK_DIR else None
+    if os.path.basename(os.path.dirname(folder)) == LINK_DIR and _folder_number(os.path.basename(folder)):
+        return folder
+    return None
 
 
 def original(path):
@@ -61,20 +69,27 @@ def _link(target, link):
 
 
 def fresh_paths(paths):
-    """{bake file: its link in a new folder} for the files of one import (one bake folder)."""
+    """{bake file: its link in a new folder} for the files of one import (one bake folder).
+    Where no folder can be made there (a read-only farm share), the bake's own paths: Blender
+    4.5+ then shows what it first read of them this session."""
     base = os.path.join(os.path.dirname(os.path.abspath(paths[0])), LINK_DIR)
-    while True:
-        folder = os.path.join(base, "%d.%d" % (os.getpid(), next(_counter)))
-        try:
-            os.makedirs(folder)
-            break
-        except FileExistsError:  # an earlier process with this pid: take the next number
-            continue
-    out, kinds = {}, set()
-    for p in paths:
-        link = os.path.join(folder, os.path.basename(p))
-        kinds.add(_link(os.path.abspath(p), link))
-        out[p] = link
+    folder = None
+    try:
+        while folder is None:
+            folder = os.path.join(base, "%d.%d" % (os.getpid(), next(_counter)))
+            try:
+                os.makedirs(folder)
+            except FileExistsError:  # an earlier process with this pid: take the next number
+                folder = None
+        out, kinds = {}, set()
+        for p in paths:
+            link = os.path.join(folder, os.path.basename(p))
+            kinds.add(_link(os.path.abspath(p), link))
+            out[p] = link
+    except OSError:
+        if folder is not None:
+            shutil.rmtree(folder, ignore_errors=True)
+        return {p: p for p in paths}
     _kinds[folder] = "copy" if "copy" in kinds else kinds.pop()
     return out
 
@@ -106,12 +121,12 @@ def remove_unused(bake_dir):
     mine = []
     for name in names:
         folder = os.path.join(base, name)
-        pid_text, _, number = name.partition(".")
-        if folder in used or not (pid_text.isdigit() and number.isdigit()):
+        numbers = _folder_number(name)
+        if folder in used or numbers is None:
             continue
-        pid = int(pid_text)
+        pid, number = numbers
         if pid == os.getpid():
-            mine.append((int(number), folder))
+            mine.append((number, folder))
             continue
         alive = _process_alive(pid)
         if alive is False or (alive is None and time.time() - os.path.getmtime(folder) > STALE_SECONDS):
@@ -133,9 +148,10 @@ _saved_paths = {}  # Volume name -> its link path, between save_pre and save_pos
 def on_save_pre(*_args):
     _saved_paths.clear()
     for vol in bpy.data.volumes:
-        if vol.filepath and link_folder_of(bpy.path.abspath(vol.filepath)):
+        path = bpy.path.abspath(vol.filepath) if vol.filepath else ""
+        if path and link_folder_of(path) and os.path.exists(original(path)):
             _saved_paths[vol.name] = vol.filepath
-            vol.filepath = _relative_like(original(bpy.path.abspath(vol.filepath)), vol.filepath)
+            vol.filepath = _relative_like(original(path), vol.filepath)
 
 
 @bpy.app.handlers.persistent
