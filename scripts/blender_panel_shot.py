@@ -26,6 +26,7 @@ def steps(a):
     s = bpy.context.scene.vdbake
     s.output_dir = os.path.join(a.work, "out") + os.sep
     s.source, s.bundled = "BUNDLED", "marble"
+    s.write_usd = True  # the panel then shows the layer it wrote
     ops = harness.module(name, "ops")
     window = bpy.context.window_manager.windows[0]
     area = next(x for x in window.screen.areas if x.type == "VIEW_3D")

@@ -304,7 +304,7 @@ def main():
     check(s.last_usd == usda and 'def Volume "flame"' in layer and all("./flame_%04d.vdb" % f in layer for f in range(1, 5)),
           "Also write USD: flame.usda written, its Volume time-sampled over frames 1-4, its path stored (%r)" % s.last_usd)
     shown = panel_labels(harness.module(name, "ui"))
-    check(("USD: " + usda) in shown, "the panel shows the .usda path (%s)" % shown)
+    check(("USD:" + usda) in shown.replace(" ", ""), "the panel shows the .usda path (%s)" % shown)
     fob = bpy.data.objects["flame"]
     fv = fob.data
     check(fv.is_sequence and fv.frame_start == 1 and fv.frame_offset == 0 and fv.frame_duration == 4,

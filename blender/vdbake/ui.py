@@ -56,18 +56,32 @@ def draw_executable_status(layout, always=False):
     return True
 
 
+def _tokens(text, per_line):
+    """(piece, glue) of `text`: words glued by a space; a word longer than a line (a path) cut
+    after its separators, its pieces glued by nothing."""
+    for word in text.split():
+        glue = " "
+        while len(word) > per_line:
+            cut = max(word.rfind("/", 0, per_line), word.rfind("\\", 0, per_line))
+            if cut <= 0:
+                break
+            yield word[:cut + 1], glue
+            word, glue = word[cut + 1:], ""
+        yield word, glue
+
+
 def draw_wrapped(layout, text, context, icon="NONE"):
     """`text` in lines that fit the region (Blender cuts a long label short)."""
     width = context.region.width if context.region else 300
     scale = context.preferences.system.ui_scale or 1.0  # 0 in background mode (no window)
     per_line = max(16, int(width / (7 * scale)) - 4)
-    words, line, lines = text.split(), "", []
-    for w in words:
-        if line and len(line) + 1 + len(w) > per_line:
+    line, lines = "", []
+    for piece, glue in _tokens(text, per_line):
+        if line and len(line) + len(glue) + len(piece) > per_line:
             lines.append(line)
-            line = w
+            line = piece
         else:
-            line = (line + " " + w) if line else w
+            line = (line + glue + piece) if line else piece
     lines.append(line)
     for i, l in enumerate(lines):
         layout.label(text=l, icon=icon if i == 0 else "BLANK1")
@@ -159,7 +173,8 @@ def draw_bake_settings(layout, context):
     col.prop(s, "resolution")
     col.prop(s, "frames")
     col.prop(s, "output_dir")
-    col.prop(s, "write_usd")
+    # The checkbox's label sits in the narrow value column: "Also write" goes in the label column.
+    col.row(heading="Also Write").prop(s, "write_usd", text="USD")
 
 
 def draw_live_header(layout, context):
