@@ -160,7 +160,7 @@ def main():
         coverage, vol_luma, vol_contrast = render_stats(png, br.PIXEL_DIFF)
         ref_luma, ref_contrast = slice_stats(slices[0])
         ratio = vol_luma / ref_luma if ref_luma > 0 else 0.0
-        contrast_ratio = vol_contrast / ref_contrast if ref_contrast > 0 else 0.0
+        contrast_ratio = vol_contrast / ref_contrast if ref_contrast > 1e-6 else 0.0  # a flat slice: nothing to read
         pv = ob.data.materials[0].node_tree.nodes.get("vdbake_volume")
         density = pv.inputs["Density"].default_value if pv else float("nan")
         look = ob.data.materials[0].get("vdbake_look", "?")
