@@ -141,25 +141,28 @@ def remove_unused(bake_dir):
         _kinds.pop(folder, None)
 
 
-_saved_paths = {}  # Volume name -> its link path, between save_pre and save_post
+_saved_paths = []  # (Volume, its link path), between save_pre and save_post
 
 
 @bpy.app.handlers.persistent
 def on_save_pre(*_args):
     _saved_paths.clear()
     for vol in bpy.data.volumes:
+        if vol.library is not None:
+            continue  # linked from another .blend: not ours to change (nor saved in this one)
         path = bpy.path.abspath(vol.filepath) if vol.filepath else ""
         if path and link_folder_of(path) and os.path.exists(original(path)):
-            _saved_paths[vol.name] = vol.filepath
+            _saved_paths.append((vol, vol.filepath))
             vol.filepath = _relative_like(original(path), vol.filepath)
 
 
 @bpy.app.handlers.persistent
 def on_save_post(*_args):
-    for name, path in _saved_paths.items():
-        vol = bpy.data.volumes.get(name)
-        if vol is not None:
+    for vol, path in _saved_paths:
+        try:
             vol.filepath = path
+        except ReferenceError:  # removed by another save_pre handler
+            pass
     _saved_paths.clear()
 
 
