@@ -77,8 +77,48 @@ def standby_proc(exe):
     return standby.proc if standby is not None and standby.proc.poll() is None else None
 
 
+def live_quality(scene, s, ident):
+    """A live preview keeps the Quality choice: Target Error passes its value (before the fix
+    every preview passed --quality draft), Recipe with a recipe whose [quality] holds
+    target_error passes no sampling flag (a draft against it is exit 2), and a preset previews
+    as a draft."""
+    from vdbake import live, params
+
+    def preview(key_ident, value, what):
+        before = len(live.HISTORY)
+        setattr(scene.vdbake_params, key_ident, value)
+        tracker = live.STATE["tracker"]
+        cmd = tracker.job.cmd if tracker is not None else []
+        yield from wait_for(lambda: live.STATE["tracker"] is None and live.STATE["pending"] is None, 60, what)
+        return cmd, len(live.HISTORY) > before
+
+    s.quality, s.target_error = "TARGET_ERROR", "0.1"
+    cmd, shown = yield from preview(ident, (3.0, 3.0, 3.0), "the Target Error preview")
+    check(shown and s.last_error == "" and "--target-error" in cmd and cmd[cmd.index("--target-error") + 1] == "0.1"
+          and "--quality" not in cmd, "Quality Target Error 0.1: the preview passes --target-error 0.1 (%s, %r)"
+          % (" ".join(cmd[2:]), s.last_error))
+    targeted = bpy.data.texts.new("targeted_live.toml")
+    targeted.from_string('name = "targeted"\n[domain]\nmin = [-1, -1, -1]\nmax = [1, 1, 1]\nresolution = 24\n'
+                         '[quality]\ntarget_error = 0.05\n'
+                         '[fields.n]\ntype = "fbm"\nfrequency = 3.0\n[grids.density]\nfield = "n"\n')
+    s.source, s.text, s.quality = "TEXT", targeted, "RECIPE"
+    s.overrides.clear()
+    bpy.ops.vdbake.load_params()
+    n_ident = {e["key"]: i for i, e in params.PARAMS}["fields.n.frequency"]
+    cmd, shown = yield from preview(n_ident, (4.0, 4.0, 4.0), "the Recipe preview of a target_error recipe")
+    check(shown and s.last_error == "" and "--quality" not in cmd and "--target-error" not in cmd,
+          "Quality Recipe, [quality] target_error: the preview passes no sampling flag (%s, %r)"
+          % (" ".join(cmd[2:]), s.last_error))
+    s.source, s.quality = "BUNDLED", "final"
+    s.overrides.clear()
+    bpy.ops.vdbake.load_params()
+    cmd, shown = yield from preview(ident, (2.75, 2.75, 2.75), "the preview with a preset")
+    check(shown and "--quality" in cmd and cmd[cmd.index("--quality") + 1] == "draft",
+          "Quality Final: the preview is a draft (%s)" % " ".join(cmd[2:]))
+
+
 def steps():
-    from vdbake import live, ops, params, runner
+    from vdbake import fresh_path, live, ops, params, runner
     exe = os.path.abspath(A.vdbake)
     scene = bpy.context.scene
     s = scene.vdbake
@@ -97,7 +137,8 @@ def steps():
     final = os.path.join(out, "marble", "marble.vdb")
     ob = bpy.data.objects.get("marble")
     check(ob is not None and os.path.isfile(final), "the final bake wrote marble/marble.vdb and made the object")
-    check(bpy.path.abspath(ob.data.filepath) == final, "the object reads the final bake")
+    check(fresh_path.original(bpy.path.abspath(ob.data.filepath)) == final, "the object reads the final bake (%s)"
+          % ob.data.filepath)
     final_digest = digest(final)
     final_mtime = os.stat(final).st_mtime_ns
     path0, voxels0 = loaded_density(ob)
@@ -171,7 +212,7 @@ def steps():
     check(bpy.data.objects.get("marble") == ob and len([o for o in bpy.data.objects if o.type == "VOLUME"]) == 1,
           "the preview reuses the volume object")
     path1, voxels1 = loaded_density(ob)
-    check(path1 == live_vdb, "Blender loaded the preview file (%s)" % path1)
+    check(fresh_path.original(path1) == live_vdb, "Blender loaded the preview file (%s)" % path1)
     check(voxels1 != voxels0, "the loaded grids changed (%s -> %s)" % (voxels0[:2], voxels1[:2]))
     check(not ob.select_get() and bpy.context.view_layer.objects.active is None, "the preview kept the selection")
     check(s.status.startswith("Live preview:") and s.last_error == "", "the panel reports the preview (%r)" % s.status)
@@ -184,7 +225,7 @@ def steps():
     setattr(scene.vdbake_params, ident, (1.5, 1.5, 1.5))
     yield from wait_for(lambda: len(live.HISTORY) > before, 60, "the live preview of the second edit")
     path2, voxels2 = loaded_density(ob)
-    check(path2 == live_vdb and voxels2 not in (voxels0, voxels1), "a second edit shows other voxels")
+    check(fresh_path.original(path2) == live_vdb and path2 != path1 and voxels2 not in (voxels0, voxels1), "a second edit shows other voxels")
     check(live.HISTORY[-1]["standby"], "the second edit's bake ran in the new standby")
 
     # A burst of edits (a slider drag): the first bakes at once, the rest wait for 50 ms of
@@ -221,12 +262,13 @@ def steps():
     yield from wait_for(lambda: live.STATE["tracker"] is None, 30, "the newer preview bake to exit")
     check(len(live.HISTORY) == before + 1, "only the newer edit reached the viewport (%d previews)"
           % (len(live.HISTORY) - before))
-    left = sorted(os.listdir(os.path.join(out, "marble_live")))
+    left = sorted(f for f in os.listdir(os.path.join(out, "marble_live")) if f != fresh_path.LINK_DIR)
     check(left == ["marble.vdb"], "no partial file or temporary left in marble_live/ (%s)" % left)
     path3, voxels3 = loaded_density(ob)
-    check(path3 == live_vdb and voxels3[1] == (23, 23, 23), "the viewport shows the newer 24^3 preview (%s)"
+    check(fresh_path.original(path3) == live_vdb and voxels3[1] == (23, 23, 23), "the viewport shows the newer 24^3 preview (%s)"
           % (voxels3[1],))
     check(digest(final) == final_digest, "the final bake's file is still untouched")
+    yield from live_quality(scene, s, ident)
 
     # Closing the standby: Live Preview off, a changed executable preference, the add-on
     # disabled; each time the waiting process exits 0 (its stdin closed before a command).
