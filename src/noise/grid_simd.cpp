@@ -15,6 +15,8 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include <algorithm>
+
 #include "noise/lattice_simd-inl.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -35,14 +37,34 @@ struct AxisTable {
 HWY_INLINE VU PreShift(VU k) { return hn::Xor(k, hn::ShiftRight<16>(k)); }
 constexpr uint32_t preShift(uint32_t k) { return k ^ (k >> 16); }
 
-/// Splits one axis' 8 coordinates and spreads them by `entryOf` (entry -> coordinate index).
-template <typename EntryOf>
-void BuildAxis(int axis, const double* coords, const NoiseTransform& xf, int entries,
-               EntryOf entryOf, AxisTable& t) {
+/// How an axis' 8 values spread over the 64 lane entries e = i & 63 of a leaf: x one per slab
+/// (entries 0..7 only), y by row ((e >> 3) & 7), z along each row (e & 7).
+enum class Spread { kSlab, kRow, kColumn };
+
+/// to[e] = from[j(e)], j as `spread` says; from holds the 8 values twice (16 entries). Block
+/// copies and fills, not an element loop: at AVX-512 that loop was a large part of an octave.
+template <typename T>
+HWY_INLINE void SpreadAxis(Spread spread, const T* from, T* to) {
+  switch (spread) {
+    case Spread::kSlab:
+      std::copy_n(from, 8, to);
+      return;
+    case Spread::kRow:
+      for (int j = 0; j < 8; ++j) std::fill_n(to + 8 * j, 8, from[j]);
+      return;
+    case Spread::kColumn:
+      for (int e = 0; e < 64; e += 16) std::copy_n(from, 16, to + e);
+      return;
+  }
+}
+
+/// Splits one axis' 8 coordinates and spreads them over the lane entries.
+void BuildAxis(int axis, const double* coords, const NoiseTransform& xf, Spread spread, AxisTable& t) {
   const DF df;
   const DI di;
   // 16 points (the 8 coordinates twice) so every target's vectors divide the count.
   constexpr size_t kN = detail::kPad;
+  static_assert(kN == 16, "SpreadAxis copies the 8 values twice");
   alignas(64) double pos[kN];
   for (size_t j = 0; j < kN; ++j) pos[j] = coords[j & 7];
   LatticeBatch<1> b;
@@ -62,14 +84,11 @@ void BuildAxis(int axis, const double* coords, const NoiseTransform& xf, int ent
     hn::StoreU(PreShift(k[0]), du, k0 + j);
     hn::StoreU(PreShift(k[1]), du, k1 + j);
   }
-  for (int e = 0; e < entries; ++e) {
-    const int j = entryOf(e);
-    t.f0[e] = f0[j];
-    t.f1[e] = f1[j];
-    t.w[e] = w[j];
-    t.k0[e] = k0[j];
-    t.k1[e] = k1[j];
-  }
+  SpreadAxis(spread, f0, t.f0);
+  SpreadAxis(spread, f1, t.f1);
+  SpreadAxis(spread, w, t.w);
+  SpreadAxis(spread, k0, t.k0);
+  SpreadAxis(spread, k1, t.k1);
 }
 
 /// The hash of every corner, voxel by voxel: the path for leaves whose x slabs share no lattice
@@ -224,9 +243,9 @@ bool PerlinGridLatticeFirst(const AxisTable& tx, const AxisTable& ty, const Axis
 /// order (z fastest).
 void PerlinGrid(const double* const axes[3], const NoiseTransform& xf, float* out) {
   AxisTable tx, ty, tz;
-  BuildAxis(0, axes[0], xf, 8, [](int e) { return e; }, tx);
-  BuildAxis(1, axes[1], xf, 64, [](int e) { return (e >> 3) & 7; }, ty);
-  BuildAxis(2, axes[2], xf, 64, [](int e) { return e & 7; }, tz);
+  BuildAxis(0, axes[0], xf, Spread::kSlab, tx);
+  BuildAxis(1, axes[1], xf, Spread::kRow, ty);
+  BuildAxis(2, axes[2], xf, Spread::kColumn, tz);
   const uint32_t seed = preShift(mixSeed(xf.seed));
   if (!PerlinGridLatticeFirst(tx, ty, tz, seed, out)) PerlinGridPerVoxel(tx, ty, tz, seed, out);
 }
