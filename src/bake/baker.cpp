@@ -142,7 +142,7 @@ class Baker {
     result.stats.assembleSeconds = std::chrono::duration<double>(end - evaluated).count();
     result.stats.domainVoxels = 1;
     for (int a = 0; a < 3; ++a)
-      result.stats.domainVoxels *= static_cast<uint64_t>(std::max<int64_t>(0, mRange.hi[a] - mRange.lo[a] + 1));
+      result.stats.domainVoxels *= static_cast<uint64_t>(mRange.extent(a));
     result.stats.voxelsEvaluated = leaves * kBlockSize;
     for (const LeafScratch& s : scratch)
       for (int k = 1; k <= kAdaptiveMaxLevel; ++k) result.stats.leavesAtLevel[k] += s.leavesAtLevel[k];
@@ -241,7 +241,7 @@ class Baker {
     for (int a = 0; a < 3; ++a)
       for (int j = 0; j < kBlockDim; ++j) {
         const int64_t index = static_cast<int64_t>(origin[a]) + j;
-        axis[a][j] = mDomain.min[a] + (static_cast<double>(index) + 0.5) * mDomain.voxelSize;
+        axis[a][j] = mDomain.voxelCentre(a, index);
         in[a][j] = index >= mRange.lo[a] && index <= mRange.hi[a];
         whole = whole && in[a][j];
       }
@@ -460,9 +460,7 @@ class Baker {
 
 openvdb::math::Transform::Ptr domainTransform(const Domain& domain) {
   auto xf = openvdb::math::Transform::createLinearTransform(domain.voxelSize);
-  xf->postTranslate(openvdb::Vec3d(domain.min[0] + 0.5 * domain.voxelSize,
-                                   domain.min[1] + 0.5 * domain.voxelSize,
-                                   domain.min[2] + 0.5 * domain.voxelSize));
+  xf->postTranslate(openvdb::Vec3d(domain.voxelCentre(0, 0), domain.voxelCentre(1, 0), domain.voxelCentre(2, 0)));
   return xf;
 }
 

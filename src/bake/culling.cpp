@@ -229,8 +229,8 @@ class Planner {
       // The voxel centres inside the node and the domain: the only points ever sampled.
       const int64_t i0 = std::max(first[a] * kCullNodeVoxels[kCullLevels - 1], mRange.lo[a]);
       const int64_t i1 = std::min(end[a] * kCullNodeVoxels[kCullLevels - 1] - 1, mRange.hi[a]);
-      box.lo[a] = d.min[a] + (static_cast<double>(i0) + 0.5) * d.voxelSize - mWhen.reach;
-      box.hi[a] = d.min[a] + (static_cast<double>(i1) + 0.5) * d.voxelSize + mWhen.reach;
+      box.lo[a] = d.voxelCentre(a, i0) - mWhen.reach;
+      box.hi[a] = d.voxelCentre(a, i1) + mWhen.reach;
     }
     box.bandLimitSpacing = mWhen.bandLimitSpacing;
     // A tile stands for every voxel of the node, so the node must lie wholly inside the range.
@@ -355,7 +355,7 @@ LeafCount countLeaves(const Recipe& recipe, const BakeTime& when, bool cull, con
 VoxelRange voxelsInBox(const Domain& d, const double lo[3], const double hi[3]) {
   VoxelRange r;
   for (int a = 0; a < 3; ++a) {
-    // Voxel i's centre is min + (i + 0.5) voxelSize.
+    // The inverse of Domain::voxelCentre: voxel i's centre is min + (i + 0.5) voxelSize.
     const double first = std::ceil((lo[a] - d.min[a]) / d.voxelSize - 0.5);
     const double last = std::floor((hi[a] - d.min[a]) / d.voxelSize - 0.5);
     if (std::isnan(first) || std::isnan(last)) return VoxelRange();  // NaN would pass std::clamp

@@ -74,6 +74,8 @@ struct VoxelRange {
     for (int a = 0; a < 3; ++a) r.hi[a] = d.dims[a] - 1;
     return r;
   }
+  /// Voxels along `axis`: hi - lo + 1, 0 when the range is empty there.
+  int64_t extent(int axis) const { return hi[axis] >= lo[axis] ? hi[axis] - lo[axis] + 1 : 0; }
 };
 
 /// The voxels whose centres lie in the world box [lo, hi], clamped to the domain; empty

@@ -38,7 +38,7 @@ uint64_t estimateBakeBytes(const Recipe& recipe, const VoxelRange& range) {
 BoundsEstimate estimateFromBounds(const Recipe& recipe, const VoxelRange& range, const LeafCount& count, bool half) {
   BoundsEstimate e;
   double voxels = 1;  // a double: dry runs take domains whose voxels overflow 64 bits
-  for (int a = 0; a < 3; ++a) voxels *= static_cast<double>(range.hi[a] - range.lo[a] + 1);
+  for (int a = 0; a < 3; ++a) voxels *= static_cast<double>(range.extent(a));
   e.activeVoxels = std::min(count.leavesKept * static_cast<double>(field::kBlockSize) + count.tileVoxels, voxels);
   for (const auto& g : recipe.grids)
     e.fileBytes += e.activeVoxels * static_cast<double>(gridValueBytes(g.kind)) * (half ? 0.5 : 1.0);

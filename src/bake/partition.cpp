@@ -51,7 +51,7 @@ std::optional<Candidate> bestSplit(const Domain& d, int count, int64_t alignment
 
 uint64_t rangeVoxels(const VoxelRange& r) {
   uint64_t v = 1;
-  for (int a = 0; a < 3; ++a) v *= static_cast<uint64_t>(std::max<int64_t>(0, r.hi[a] - r.lo[a] + 1));
+  for (int a = 0; a < 3; ++a) v *= static_cast<uint64_t>(r.extent(a));
   return v;
 }
 

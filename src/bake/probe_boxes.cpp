@@ -94,7 +94,7 @@ ProbePlan planProbes(const Recipe& recipe, const std::vector<int64_t>& frames, c
       for (int a = 0; a < 3; ++a) {
         box.range.lo[a] = blk.b[a] * plan.edge;
         box.range.hi[a] = std::min(box.range.lo[a] + plan.edge - 1, recipe.domain.dims[a] - 1);
-        voxels *= static_cast<uint64_t>(box.range.hi[a] - box.range.lo[a] + 1);
+        voxels *= static_cast<uint64_t>(box.range.extent(a));
       }
       plan.voxels += voxels;
       plan.boxes.push_back(box);

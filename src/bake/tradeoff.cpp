@@ -154,7 +154,7 @@ TradeoffReport measureTradeoff(const Recipe& recipe, const std::vector<TradeoffS
   TradeoffReport report;
   report.region = r;
   report.voxels = 1;
-  for (int a = 0; a < 3; ++a) report.voxels *= static_cast<uint64_t>(r.hi[a] - r.lo[a] + 1);
+  for (int a = 0; a < 3; ++a) report.voxels *= static_cast<uint64_t>(r.extent(a));
 
   const int k = options.referenceSamples;
   // The references are double throughout (double kernels as well as double sums), so the float

@@ -78,8 +78,8 @@ VoxelRange regionOf(const Recipe& recipe, const std::string& arg) {
       std::printf("the domain has %llu voxels (more than 96^3): measuring a centred box of %lld x %lld x %lld voxels "
                   "[%lld..%lld, %lld..%lld, %lld..%lld]; --region chooses another\n",
                   static_cast<unsigned long long>(recipe.domain.voxelCount()),
-                  static_cast<long long>(r.hi[0] - r.lo[0] + 1), static_cast<long long>(r.hi[1] - r.lo[1] + 1),
-                  static_cast<long long>(r.hi[2] - r.lo[2] + 1), static_cast<long long>(r.lo[0]),
+                  static_cast<long long>(r.extent(0)), static_cast<long long>(r.extent(1)),
+                  static_cast<long long>(r.extent(2)), static_cast<long long>(r.lo[0]),
                   static_cast<long long>(r.hi[0]), static_cast<long long>(r.lo[1]), static_cast<long long>(r.hi[1]),
                   static_cast<long long>(r.lo[2]), static_cast<long long>(r.hi[2]));
     return r;

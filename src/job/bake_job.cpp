@@ -33,10 +33,10 @@ namespace {
 void printDryRun(std::FILE* out, const Recipe& recipe, const VoxelRange& range, const LeafCount& count, bool half) {
   const BoundsEstimate e = estimateFromBounds(recipe, range, count, half);
   double rangeVoxels = 1;
-  for (int a = 0; a < 3; ++a) rangeVoxels *= static_cast<double>(range.hi[a] - range.lo[a] + 1);
+  for (int a = 0; a < 3; ++a) rangeVoxels *= static_cast<double>(range.extent(a));
   std::fprintf(out, "dry run of %s: %lld x %lld x %lld voxels (%.4g); the bounds leave %s %.17g of %.17g leaves\n",
-              recipe.name.c_str(), static_cast<long long>(range.hi[0] - range.lo[0] + 1),
-              static_cast<long long>(range.hi[1] - range.lo[1] + 1), static_cast<long long>(range.hi[2] - range.lo[2] + 1),
+              recipe.name.c_str(), static_cast<long long>(range.extent(0)),
+              static_cast<long long>(range.extent(1)), static_cast<long long>(range.extent(2)),
               rangeVoxels, count.exact ? "exactly" : "at most", count.leavesKept, count.leavesTotal);
   std::fprintf(out, "  active voxels <= %.17g per grid, memory <= %s, file <= %s before compression\n", e.activeVoxels,
               formatBytes(e.memoryBytes).c_str(), formatBytes(e.fileBytes).c_str());

@@ -16,7 +16,7 @@ bool refuseIfTooLarge(const Recipe& recipe, const VoxelRange& range, uint64_t li
   const uint64_t need = estimateBakeBytes(recipe, range);
   if (need <= limit) return need <= limit / 2;
   std::string dims;
-  for (int a = 0; a < 3; ++a) dims += (a ? " x " : "") + std::to_string(range.hi[a] - range.lo[a] + 1);
+  for (int a = 0; a < 3; ++a) dims += (a ? " x " : "") + std::to_string(range.extent(a));
   throw RecipeError(recipe.domainLocation + ": this bake may need up to " + formatBytes(static_cast<double>(need)) +
                     " (" + dims + " voxels, " + std::to_string(recipe.grids.size()) +
                     " grids) but the memory limit is " + formatBytes(static_cast<double>(limit)) +

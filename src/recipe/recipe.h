@@ -9,6 +9,7 @@
 
 #include "field/color_ramp.h"
 #include "field/program.h"
+#include "field/voxel_centre.h"
 #include "noise/precision.h"
 #include "recipe/grid_types.h"
 #include "recipe/render_look.h"
@@ -28,6 +29,8 @@ struct Domain {
   double max[3] = {0, 0, 0};
   double voxelSize = 0;
   int64_t dims[3] = {0, 0, 0};
+  /// The world position of voxel `i`'s centre along `axis` (field/voxel_centre.h).
+  double voxelCentre(int axis, int64_t i) const { return field::voxelCentre(min[axis], i, voxelSize); }
   uint64_t voxelCount() const {
     return static_cast<uint64_t>(dims[0]) * static_cast<uint64_t>(dims[1]) * static_cast<uint64_t>(dims[2]);
   }

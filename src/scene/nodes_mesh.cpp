@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "field/voxel_centre.h"
 #include "scene/mesh_sdf.h"
 #include "scene/scene_factories.h"
 #include "scene/sdf_mask.h"
@@ -17,7 +18,7 @@ field::FieldNodePtr makeMeshNode(const field::ParamValues& v, const field::Build
   o.voxelSize = v.has("voxel_size") ? v.number("voxel_size") : ctx.voxelSize;
   if (!(o.voxelSize > 0)) throw field::ParamError("voxel_size", "needs voxel_size: there is no domain to take it from");
   for (int a = 0; a < 3; ++a) {
-    o.origin[a] = ctx.domainMin[a] + 0.5 * o.voxelSize;
+    o.origin[a] = field::voxelCentre(ctx.domainMin[a], 0, o.voxelSize);
     o.translate[a] = v.vec3("translate")[a];
   }
   o.scale = v.number("scale");
