@@ -285,6 +285,7 @@ target_compile_definitions(vdbake_io PRIVATE VDBAKE_VERSION_STRING="${PROJECT_VE
 # farm parts, plan, spec and Slurm job sets, target errors and memory refusal.
 vdbake_room(job
   src/job/bake_request.cpp
+  src/job/bake_key.cpp
   src/job/farm_spec.cpp
   src/job/bake_accuracy.cpp
   src/job/bake_parts.cpp

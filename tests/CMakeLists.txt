@@ -59,6 +59,12 @@ target_compile_options(job_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(job_tests PRIVATE vdbake_job_light GTest::gtest_main)
 gtest_discover_tests(job_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# The bake key built from the request table: byte for byte the former key text.
+add_executable(bake_key_tests bake_key_test.cpp)
+target_compile_options(bake_key_tests PRIVATE ${VDBAKE_WARNINGS})
+target_link_libraries(bake_key_tests PRIVATE vdbake_job GTest::gtest_main)
+gtest_discover_tests(bake_key_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
 # vdbake tradeoff: the measurement and plot, and the command end to end.
 add_executable(tradeoff_tests tradeoff_test.cpp)
 target_compile_options(tradeoff_tests PRIVATE ${VDBAKE_WARNINGS})

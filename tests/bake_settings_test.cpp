@@ -1,18 +1,16 @@
-// The library interfaces the CLI maps its arguments to: the resolved settings and the bake key
-// built from them, the memory estimate of a box of the domain, the bounds' dry-run estimate,
+// The library interfaces the CLI maps its arguments to: the resolved settings (their bake key:
+// bake_key_test.cpp), the memory estimate of a box of the domain, the bounds' dry-run estimate,
 // the cull report, and the quality overrides of the recipe layer.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 #include "bake/bake_settings.h"
 #include "bake/cull_report.h"
 #include "bake/culling.h"
 #include "bake/memory_estimate.h"
-#include "bake/region.h"
 
 namespace vdbake {
 namespace {
@@ -38,52 +36,6 @@ field = "ball"
 ramp = [[0.0, "#000000"], [1.0, "#ffffff"]]
 )toml",
                      "two.toml", {});
-}
-
-TEST(BakeSettings, KeyTextKeepsTheFormerSpelling) {
-  // Existing bakes stay "up to date" only while the key is composed exactly as before the
-  // settings object existed: " quality Q precision P", then " sampling S", then " target T".
-  BakeSettings s;
-  EXPECT_EQ(s.keyText(), " quality  precision ");
-  s.asked.quality = "final";
-  s.asked.precision = "double";
-  EXPECT_EQ(s.keyText(), " quality final precision double");
-  s.asked = {};
-  s.asked.sampling = "ss2-band";
-  EXPECT_EQ(s.keyText(), " quality  precision  sampling ss2-band");
-  s.asked.sampling.clear();
-  s.target = "density=0.01";
-  EXPECT_EQ(s.keyText(), " quality  precision  target density=0.01");
-  // A farm part's --sampling beside the target it resolves: the single bake's key.
-  s.asked.sampling = "ss3-band";
-  EXPECT_EQ(s.keyText(), " quality  precision  target density=0.01");
-}
-
-TEST(BakeSettings, KeysOfScopesAreBuiltFromTheSettings) {
-  const Recipe r = twoGrids();
-  BakeSettings s;
-  s.asked.quality = "draft";
-  EXPECT_EQ(s.wholeKey(r), bakeKey(r, false, "all quality draft precision "));
-  const VoxelRange box{{0, 8, 0}, {15, 23, 16}};
-  EXPECT_EQ(s.regionKey(r, box), bakeKey(r, false, describeRange(box) + " quality draft precision "));
-  EXPECT_EQ(s.partKey(r, ".part02of04"), bakeKey(r, false, "part.part02of04 quality draft precision "));
-  // Every setting, scope and half changes the key; nothing the key ignores is in it.
-  std::set<std::string> keys = {s.wholeKey(r), s.regionKey(r, box), s.partKey(r, ".part02of04"),
-                                s.partKey(r, ".part03of04")};
-  BakeSettings h = s;
-  h.half = true;
-  keys.insert(h.wholeKey(r));
-  BakeSettings p = s;
-  p.asked.precision = "double";
-  keys.insert(p.wholeKey(r));
-  BakeSettings t = s;
-  t.target = "density=0.01";
-  keys.insert(t.wholeKey(r));
-  EXPECT_EQ(keys.size(), 7u);
-  // The resolved quality is not in the key (the arguments that chose it are).
-  BakeSettings q = s;
-  q.quality.supersample = 4;
-  EXPECT_EQ(q.wholeKey(r), s.wholeKey(r));
 }
 
 TEST(BakeSettings, RequestedSettingsResolveTheLeversOrRefuseThemTogether) {

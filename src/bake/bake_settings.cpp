@@ -1,29 +1,10 @@
 #include "bake/bake_settings.h"
 
 #include "bake/adaptive.h"
-#include "bake/region.h"
 #include "bake/target_error.h"
 #include "recipe/hash.h"
 
 namespace vdbake {
-
-std::string BakeSettings::keyText() const {
-  // An empty --sampling and no target add nothing, so keys made before either existed stay. A
-  // target names the sampling it resolved to: a farm part's --sampling beside it (the farm's
-  // resolution) keys as the single bake does.
-  return " quality " + asked.quality + " precision " + asked.precision +
-         (asked.sampling.empty() || !target.empty() ? "" : " sampling " + asked.sampling) + (target.empty() ? "" : " target " + target);
-}
-
-std::string BakeSettings::wholeKey(const Recipe& recipe) const { return bakeKey(recipe, half, "all" + keyText()); }
-
-std::string BakeSettings::regionKey(const Recipe& recipe, const VoxelRange& range) const {
-  return bakeKey(recipe, half, describeRange(range) + keyText());
-}
-
-std::string BakeSettings::partKey(const Recipe& recipe, const std::string& partSuffix) const {
-  return bakeKey(recipe, half, "part" + partSuffix + keyText());
-}
 
 std::string bakeKey(const Recipe& recipe, bool half, const std::string& scope) {
   const std::string s = recipe.hash + (half ? " half " : " full ") + "region " + scope + " " + VDBAKE_VERSION_STRING;

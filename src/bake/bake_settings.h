@@ -1,13 +1,12 @@
 // The settings a bake runs with, resolved once (from the command line, a farm's spec, a
-// target error's probe), and the bake key built from them: every caller that names a bake
-// (bake, its farm parts, farm's task list, the merge that carries a part's whole key) asks
-// this one object, so two spellings of one key cannot drift.
+// target error's probe). Every caller that names a bake (bake, its farm parts, farm's task list,
+// the merge that carries a part's whole key) keys it from this one object (job/bake_key.h), so
+// two spellings of one key cannot drift.
 #pragma once
 
 #include <stdexcept>
 #include <string>
 
-#include "bake/culling.h"
 #include "recipe/recipe.h"
 
 namespace vdbake {
@@ -26,15 +25,6 @@ struct BakeSettings {
   Quality quality;          ///< the sampling the bake runs with, resolved
   SamplingRequest asked;    ///< what chose it
   std::string target;       ///< a target error resolved for this bake (formatTargets), "" when none
-
-  /// What of the settings joins a key besides the recipe, half and the scope.
-  std::string keyText() const;
-  /// The key of a bake of the whole domain (also the key a farm's merged file carries).
-  std::string wholeKey(const Recipe& recipe) const;
-  /// The key of a --region bake: it names the voxels the region covers.
-  std::string regionKey(const Recipe& recipe, const VoxelRange& range) const;
-  /// The key of a farm part, its own (parts of one bake differ in it); `partSuffix`: ".part03of04".
-  std::string partKey(const Recipe& recipe, const std::string& partSuffix) const;
 };
 
 /// Sampling levers that cannot go together or do not exist (bad input: the CLI exits 2).
@@ -55,7 +45,8 @@ Quality samplingQuality(const Recipe& recipe, const std::string& name);
 BakeSettings requestedSettings(const Recipe& recipe, bool half, const SamplingRequest& asked);
 
 /// Identifies what a bake produces: recipe, overrides, options (half, the scope of the domain
-/// and the settings' key text) and program version. Two bakes with the same key produce the same file.
+/// and the settings' key text, job/bake_key.h) and program version. Two bakes with the same key
+/// produce the same file.
 std::string bakeKey(const Recipe& recipe, bool half, const std::string& scope);
 
 }  // namespace vdbake

@@ -21,6 +21,7 @@
 #include "io/usd_volume.h"
 #include "io/usda_writer.h"
 #include "job/bake_accuracy.h"
+#include "job/bake_key.h"
 #include "job/bake_parts.h"
 #include "job/frames.h"
 #include "job/memory_limit.h"
@@ -110,8 +111,8 @@ void runBake(const RecipeInput& input, const BakeRequest& r, BakeEventList& even
   // bake's, and its key names the voxels it covers. A farm part keys itself and records the
   // single bake's key, which its merge then carries.
   const std::string stemSuffix = part ? part->suffix : hasRegion ? ".region" : "";
-  const std::string wholeKey = !hasRegion ? settings.wholeKey(recipe) : settings.regionKey(recipe, range);
-  const std::string key = part ? settings.partKey(recipe, part->suffix) : wholeKey;
+  const std::string wholeKey = !hasRegion ? wholeBakeKey(recipe, settings) : regionBakeKey(recipe, settings, range);
+  const std::string key = part ? partBakeKey(recipe, settings, part->suffix) : wholeKey;
   openvdb::MetaMap extraMeta = part ? partMetadata(*part, wholeKey) : openvdb::MetaMap();
   for (const auto& [name, value] : accuracy.metadata()) extraMeta.insertMeta(name, openvdb::StringMetadata(value));
   const auto leaves = static_cast<uint64_t>(rangeLeaves(range));  // the progress total: a bake's range fits memory

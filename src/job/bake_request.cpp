@@ -75,14 +75,14 @@ std::vector<BakeOption> declare() {
        "Noise kernels: float (SIMD, default) or double (the reference kernels; the reference preset)", KeyRole::kSampling,
        kBake | kFarm, Forward::kParts, ""},
       {"target_error", "--target-error", "", OptionType::kString, std::nullopt, std::nullopt, none, 0, 0, false,
-       "Cheapest sampling whose density RMSE is <= E (probed first): E, or grid=E,... for other grids", KeyRole::kSampling,
+       "Cheapest sampling whose density RMSE is <= E (probed first): E, or grid=E,... for other grids", KeyRole::kTarget,
        kBake | kFarm, Forward::kParts,
        "(resolved once, here: every part gets the choice as --sampling beside it and reads the farm's probe results, so "
        "its key and accuracy metadata are the single bake's)"},
       {"sampling", "--sampling", "", OptionType::kString, std::nullopt, std::nullopt, none, 0, 0, false,
        "A sampling given explicitly, as --target-error chooses it: ssK or ssK-band (k^3 samples a voxel, K = 1..5), "
        "adaptive[-band][@TOL] (docs/accuracy.md); farm tasks get it",
-       KeyRole::kSampling, kBake, Forward::kParts, ""},
+       KeyRole::kSamplingGiven, kBake, Forward::kParts, ""},
       {"region", "--region", "", OptionType::kString, std::nullopt, std::nullopt, none, 0, 0, false,
        "Bake only the world box x0,y0,z0,x1,y1,z1 (same voxels as the full bake there) into NAME.region.vdb",
        KeyRole::kScope, kBake, Forward::kNone, ""},
@@ -159,7 +159,9 @@ const char* keyRoleText(KeyRole role) {
   switch (role) {
     case KeyRole::kNone: return "no";
     case KeyRole::kHalf: return "half or full";
-    case KeyRole::kSampling: return "as given (sampling)";
+    case KeyRole::kSampling:
+    case KeyRole::kSamplingGiven:
+    case KeyRole::kTarget: return "as given (sampling)";
     case KeyRole::kScope: return "the voxels covered";
     case KeyRole::kRecipe: return "through the recipe";
   }

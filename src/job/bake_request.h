@@ -46,13 +46,16 @@ enum class Forward {
   kPlan,           ///< written per task by the plan (-o, --frames, --parts, --part, --threads)
 };
 
-/// How an option enters the bake key (bake/bake_settings.h): keys of earlier bakes stay the same.
+/// How an option enters the bake key (job/bake_key.h builds the key from these roles, in table
+/// order): keys of earlier bakes stay the same.
 enum class KeyRole {
-  kNone,      ///< not in the key: it changes how, not what, is baked (threads, culling, memory ...)
-  kHalf,      ///< half or full floats
-  kSampling,  ///< a sampling lever, as given (the key text's quality/precision/sampling/target)
-  kScope,     ///< which voxels: whole domain, region or part
-  kRecipe,    ///< through the recipe's hash (overrides, frames of an animation)
+  kNone,           ///< not in the key: it changes how, not what, is baked (threads, culling, memory ...)
+  kHalf,           ///< half or full floats
+  kSampling,       ///< a sampling lever as given: " NAME VALUE" in the key text, always (even empty)
+  kSamplingGiven,  ///< " NAME VALUE" only when given and no target error was resolved (which names it)
+  kTarget,         ///< the resolved target error: " target TARGETS" when there is one
+  kScope,          ///< which voxels: whole domain, region or part
+  kRecipe,         ///< through the recipe's hash (overrides, frames of an animation)
 };
 const char* keyRoleText(KeyRole role);  ///< a phrase for docs
 

@@ -7,6 +7,7 @@
 
 #include "bake/memory_estimate.h"
 #include "job/bake_accuracy.h"
+#include "job/bake_key.h"
 #include "job/bake_parts.h"
 #include "job/request_error.h"
 #include "job/frames.h"
@@ -51,7 +52,7 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
   BakeSettings settings = requestedSettings(recipe, r.flag("half") || recipe.half,
                                             {r.text("quality"), r.text("precision"), r.text("sampling"), r.text("target_error")});
   if (!r.text("sampling").empty()) settings.target = r.text("target_error");  // the farm's resolution: keyed by its target
-  const std::string wholeKey = settings.wholeKey(recipe);
+  const std::string wholeKey = wholeBakeKey(recipe, settings);
   const std::vector<std::string> options = spec.partOptions();
   // A merge holds the output and one part. The worst case (every voxel active) is what makes a
   // sparse frame too big for one node, so the merge asks for the bounds pass's bound instead:
@@ -82,7 +83,7 @@ FarmPlan buildFarmPlan(const Recipe& recipe, const FarmSpec& spec) {
       t.outputs = {outputPaths(recipe, spec.outDir, frame, part.suffix).vdb};
       t.memoryBytes = withOverhead(estimateBakeBytes(recipe, part.range));
       t.cpus = spec.cpusPerTask > 0 ? spec.cpusPerTask : cpusFor(rangeVoxels(part.range));
-      t.key = settings.partKey(recipe, part.suffix);
+      t.key = partBakeKey(recipe, settings, part.suffix);
       merge.inputs.push_back(t.outputs[0]);
       merge.after.push_back(t.id);
       plan.tasks.push_back(std::move(t));
