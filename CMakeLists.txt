@@ -288,6 +288,7 @@ vdbake_room(job
   src/job/bake_key.cpp
   src/job/farm_spec.cpp
   src/job/bake_accuracy.cpp
+  src/job/target_resolution.cpp
   src/job/bake_parts.cpp
   src/job/frames.cpp
   src/job/memory_limit.cpp

@@ -135,7 +135,7 @@ if(VDBAKE_BENCH)
   # they time bakes, so no ctest test runs them.
   add_executable(accuracy_bench bench/accuracy_bench.cpp)
   target_compile_options(accuracy_bench PRIVATE ${VDBAKE_WARNINGS})
-  target_link_libraries(accuracy_bench PRIVATE vdbake_io vdbake_scene)
+  target_link_libraries(accuracy_bench PRIVATE vdbake_job)
   add_executable(bench_nodes bench/bench_nodes.cpp)
   target_compile_options(bench_nodes PRIVATE ${VDBAKE_WARNINGS})
   target_compile_definitions(bench_nodes PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -261,7 +261,7 @@ gtest_discover_tests(adaptive_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 add_executable(target_error_tests target_error_test.cpp)
 target_compile_options(target_error_tests PRIVATE ${VDBAKE_WARNINGS})
-target_link_libraries(target_error_tests PRIVATE vdbake_io vdbake_scene GTest::gtest_main)
+target_link_libraries(target_error_tests PRIVATE vdbake_job GTest::gtest_main)
 target_compile_definitions(target_error_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(target_error_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS heavy TIMEOUT 900)
 add_test(NAME cli_target_error COMMAND ${CMAKE_SOURCE_DIR}/tests/target_error_cli.sh $<TARGET_FILE:vdbake>

@@ -15,6 +15,7 @@
 #include "bake/probe_boxes.h"
 #include "bake/target_error.h"
 #include "io/probe_cache.h"
+#include "job/target_resolution.h"
 
 namespace vdbake {
 namespace {
@@ -194,12 +195,12 @@ TEST(TargetError, SidecarSparesASecondProbe) {
   const Recipe recipe = loadRecipe(VDBAKE_SOURCE_DIR "/recipes/clouds.toml", {"domain.resolution=32"});
   const std::string dir = ::testing::TempDir() + "/vdbake_probe_sidecar";
   std::filesystem::remove_all(dir);
-  ResolveOptions o;
+  job::ResolveOptions o;
   o.cacheDir = dir;
   const std::vector<ErrorTarget> target = {ErrorTarget{"density", 0.05}};
-  const TargetResolution first = resolveTargetError(recipe, {0}, target, o);
+  const TargetResolution first = job::resolveTargetError(recipe, {0}, target, o);
   EXPECT_FALSE(first.figures.fromCache);
-  const TargetResolution second = resolveTargetError(recipe, {0}, target, o);
+  const TargetResolution second = job::resolveTargetError(recipe, {0}, target, o);
   EXPECT_TRUE(second.figures.fromCache);
   EXPECT_EQ(second.choice.candidate, first.choice.candidate);
   EXPECT_EQ(second.choice.grids[0].estimate, first.choice.grids[0].estimate);

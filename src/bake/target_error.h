@@ -116,7 +116,7 @@ struct TargetResolution {
 
 /// Throws RecipeError when a target names a grid the recipe does not have: checked before
 /// probing, so a misspelt grid does not cost a probe. (The resolution with its sidecar,
-/// resolveTargetError, is io/probe_cache.h: the sidecar is written through the io layer.)
+/// resolveTargetError, is job/target_resolution.h.)
 void checkTargetGrids(const Recipe& recipe, const std::vector<ErrorTarget>& targets);
 
 /// Text of the targets, for bake keys and messages: "density=0.001,temperature=0.01".

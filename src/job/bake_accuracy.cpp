@@ -3,8 +3,9 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "job/request_error.h"
 #include "io/probe_cache.h"
+#include "job/request_error.h"
+#include "job/target_resolution.h"
 
 namespace vdbake::job {
 namespace {

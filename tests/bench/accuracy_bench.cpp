@@ -29,7 +29,7 @@
 #include "bake/baker.h"
 #include "bake/cost_model.h"
 #include "bake/target_error.h"
-#include "io/probe_cache.h"
+#include "job/target_resolution.h"
 
 namespace {
 
@@ -107,7 +107,7 @@ int targets(int res, int rounds, const std::vector<double>& es, const std::vecto
     std::vector<std::pair<double, std::string>> chosen;
     for (double e : es) {
       try {
-        const TargetResolution res1 = resolveTargetError(r, {firstFrame(r)}, {ErrorTarget{"density", e}}, ResolveOptions{});
+        const TargetResolution res1 = job::resolveTargetError(r, {firstFrame(r)}, {ErrorTarget{"density", e}}, job::ResolveOptions{});
         chosen.push_back({e, res1.choice.candidate});
         std::printf("probe\t%s\t%g\t%s\t%.3g\t%.2f\n", r.name.c_str(), e, res1.choice.candidate.c_str(),
                     res1.choice.grids[0].estimate, res1.figures.seconds);
