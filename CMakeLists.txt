@@ -179,6 +179,7 @@ vdbake_room(field
   src/field/color_ramp.cpp
   src/field/blackbody.cpp
   src/field/param_json.cpp
+  src/field/kind_listing.cpp
 )
 vdbake_room(recipe
   src/recipe/toml_util.cpp
@@ -191,6 +192,7 @@ vdbake_room(recipe
   src/recipe/recipe_json.cpp
   src/recipe/render_look.cpp
   src/recipe/recipe_edit.cpp
+  src/recipe/grid_type_listing.cpp
 )
 target_link_libraries(vdbake_recipe PUBLIC tomlplusplus::tomlplusplus)
 
@@ -277,6 +279,7 @@ vdbake_room(io
   src/io/usd_volume.cpp
   src/io/nanovdb_budget.cpp
   src/io/vdb_sequence.cpp
+  src/io/vdb_info.cpp
 )
 target_link_libraries(vdbake_io PUBLIC ${VDBAKE_OPENVDB} OpenEXR::OpenEXR OpenEXR::Iex PNG::PNG)
 target_compile_definitions(vdbake_io PRIVATE VDBAKE_VERSION_STRING="${PROJECT_VERSION}")
@@ -298,6 +301,9 @@ vdbake_room(job
   src/job/job_files.cpp
   src/job/bake_events.cpp
   src/job/bake_job.cpp
+  src/job/tradeoff_job.cpp
+  src/job/convert_job.cpp
+  src/job/nanovdb_request.cpp
 )
 target_compile_definitions(vdbake_job PRIVATE VDBAKE_VERSION="${PROJECT_VERSION}")
 

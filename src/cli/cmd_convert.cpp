@@ -1,130 +1,16 @@
-// vdbake convert: .vdb files already baked -> .nvdb beside each, and/or a .usda layer of them.
+// vdbake convert: maps its arguments to a convert request (job/convert_job.h writes .nvdb files
+// beside .vdb files already baked, and/or a .usda layer of them).
 
-#include <cstdio>
-#include <filesystem>
 #include <memory>
-#include <string>
-#include <vector>
 
-#include "bake/memory_estimate.h"
 #include "cli/commands.h"
 #include "cli/nanovdb_option.h"
-#include "io/nanovdb_budget.h"
-#include "io/nanovdb_writer.h"
-#include "io/output_set.h"
-#include "io/usd_volume.h"
-#include "io/vdb_file.h"
-#include "io/vdb_sequence.h"
-#include "util/vdb_check.h"
+#include "job/convert_job.h"
 
 namespace vdbake::cli {
-namespace {
-
-struct ConvertArgs {
-  std::vector<std::string> inputs;
-  bool nanovdb = false;
-  std::string codec;
-  bool usd = false;
-  std::string usdPath;  ///< -o for the layer; default NAME.usda beside the files
-};
-
-std::string withExtension(const std::string& path, const char* ext) {
-  return std::filesystem::path(path).replace_extension(ext).string();
-}
-
-/// Every grid type and fpN's budgets are checked on every file's metadata before anything is
-/// converted: bad input anywhere writes nothing.
-void checkNanoInputs(const VdbSequence& seq, NanoCodec codec) {
-  for (const auto& f : seq.files) {
-    checkVdbFile(f.path);
-    openvdb::io::File file(f.path);
-    file.open(/*delayLoad=*/true);
-    const openvdb::GridPtrVecPtr grids = file.readAllGridMetadata();
-    const openvdb::MetaMap::Ptr meta = file.getMetadata();
-    file.close();
-    try {
-      checkNanoVdbGrids(*grids, f.path);
-    } catch (const NanoVdbInputError& e) {
-      throw UsageError(e.what());
-    }
-    if (codec == NanoCodec::kFpN && nanoBudgetsOf(*meta).grids.empty())
-      throw UsageError(f.path + ": --nanovdb-codec fpN takes its tolerance from the bake's --target-error, and this file "
-                       "records none (vdbake:target_error, vdbake:expected_error); bake with --target-error E, or use "
-                       "fp16, fp8 or fp4");
-  }
-}
-
-void printNanoReport(const std::string& path, NanoCodec codec, const NanoWriteReport& r, const NanoBudgets& budgets) {
-  std::printf("wrote %s (%s): %s, %.3f s\n", path.c_str(), nanoCodecName(codec), formatBytes(static_cast<double>(r.bytes)).c_str(),
-              r.seconds);
-  for (const auto& g : r.grids) {
-    std::printf("  %s %s: %s, max error %.3g, RMSE %.3g", g.grid.c_str(), g.stored.c_str(),
-                formatBytes(static_cast<double>(g.bytes)).c_str(), g.maxError, g.rmse);
-    if (g.stored == "fpN") std::printf(" (tolerance %.3g)", g.tolerance);
-    for (const auto& b : budgets.grids)
-      if (codec == NanoCodec::kFpN && b.grid == g.grid)
-        std::printf("; budget sqrt(%.3g^2 - %.3g^2) = %.3g (E from vdbake:target_error, s from %s)", b.target, b.sampling,
-                    b.added, b.samplingKey.c_str());
-    std::printf("\n");
-  }
-}
-
-int runConvert(const ConvertArgs& args) {
-  if (!args.nanovdb && !args.usd) throw UsageError("convert needs --nanovdb or --usd (or both)");
-  if (!args.codec.empty() && !args.nanovdb) throw UsageError("--nanovdb-codec needs --nanovdb");
-  if (!args.usdPath.empty() && !args.usd) throw UsageError("--usd-out needs --usd");
-  const NanoCodec codec = nanoCodecOption(args.codec);
-  VdbSequence seq;
-  try {
-    seq = findVdbSequence(args.inputs);
-  } catch (const SequenceError& e) {
-    throw UsageError(e.what());
-  }
-  if (seq.dir.empty()) seq.dir = ".";
-  if (args.nanovdb) checkNanoInputs(seq, codec);
-  // The layer is built (every file's grids compared) before anything is written, too.
-  std::optional<UsdVolumeLayer> layer;
-  std::string layerPath;
-  if (args.usd) {
-    std::vector<UsdVolumeFrame> frames;
-    for (const auto& f : seq.files) frames.push_back({f.frame, f.path});
-    UsdLayerSettings settings = usdSettingsOfVdb(seq.files.front().path, seq.stem);
-    settings.animated = seq.numbered && (settings.animated || seq.files.size() > 1);
-    try {
-      layer = usdLayerFromFiles(settings, frames);
-      layerPath = args.usdPath.empty() ? (std::filesystem::path(seq.dir) / (settings.name + ".usda")).string() : args.usdPath;
-      usdaText(*layer, layerPath);  // a path USD cannot carry fails here, before any write
-    } catch (const UsdInputError& e) {
-      throw UsageError(e.what());
-    } catch (const UsdPathError& e) {
-      throw UsageError(e.what());
-    }
-  }
-  OutputSet set;
-  std::vector<std::pair<std::string, NanoWriteReport>> reports;
-  std::vector<NanoBudgets> budgets;
-  if (args.nanovdb) {
-    for (const auto& f : seq.files) {
-      const VdbContents in = readVdb(f.path);
-      const std::string out = withExtension(f.path, ".nvdb");
-      budgets.push_back(nanoBudgetsOf(*in.meta));
-      reports.emplace_back(out, writeNanoVdb(set.add(out), in.grids, nanoWriteOptions(codec, budgets.back())));
-    }
-  }
-  if (layer) writeUsda(set.add(layerPath), *layer);
-  set.commitAll();
-  for (size_t i = 0; i < reports.size(); ++i) printNanoReport(reports[i].first, codec, reports[i].second, budgets[i]);
-  if (layer)
-    std::printf("wrote %s: Volume %s, %zu field%s, %zu frame%s\n", layerPath.c_str(), usdIdentifier(layer->name).c_str(),
-                layer->fields.size(), layer->fields.size() == 1 ? "" : "s", layer->frames.size(),
-                layer->frames.size() == 1 ? "" : "s");
-  return kExitOk;
-}
-
-}  // namespace
 
 Command addConvertCommand(CLI::App& app) {
-  auto args = std::make_shared<ConvertArgs>();
+  auto args = std::make_shared<job::ConvertRequest>();
   auto* cmd = app.add_subcommand("convert", "Write NanoVDB (.nvdb) or a USD layer (.usda) for .vdb files already baked");
   cmd->add_option("inputs", args->inputs,
                   "A .vdb, several, a directory holding one frame sequence, or a pattern (out/flame_####.vdb, out/flame_*.vdb)")
@@ -133,7 +19,10 @@ Command addConvertCommand(CLI::App& app) {
   addNanoCodecOption(*cmd, args->codec);
   cmd->add_flag("--usd", args->usd, "Write NAME.usda: a Volume prim with one OpenVDBAsset per grid, time-sampled per frame");
   cmd->add_option("--usd-out", args->usdPath, "Where the .usda goes (default: NAME.usda beside the .vdb files)");
-  return {cmd, [args]() { return runConvert(*args); }};
+  return {cmd, [args]() {
+    job::runConvert(*args, stdout);
+    return kExitOk;
+  }};
 }
 
 }  // namespace vdbake::cli

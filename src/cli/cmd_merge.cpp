@@ -10,6 +10,7 @@
 #include "cli/compression_option.h"
 #include "cli/nanovdb_option.h"
 #include "io/merge_parts.h"
+#include "job/nanovdb_request.h"
 
 namespace vdbake::cli {
 namespace {
@@ -37,7 +38,7 @@ int runMerge(const MergeArgs& args) {
   options.removeParts = args.removeParts;
   options.compression = compressionOf(args.compression);
   if (!args.nanoCodec.empty() && !args.nanovdb) throw UsageError("--nanovdb-codec needs --nanovdb");
-  if (args.nanovdb) options.nanovdb = nanoCodecOption(args.nanoCodec);
+  if (args.nanovdb) options.nanovdb = job::requestedNanoCodec(args.nanoCodec);
   MergeReport r;
   try {
     const std::vector<std::string> parts =

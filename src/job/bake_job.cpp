@@ -25,6 +25,7 @@
 #include "job/bake_parts.h"
 #include "job/frames.h"
 #include "job/memory_limit.h"
+#include "job/nanovdb_request.h"
 #include "job/request_error.h"
 
 namespace vdbake::job {
@@ -79,9 +80,7 @@ void runBake(const RecipeInput& input, const BakeRequest& r, BakeEventList& even
       r.integer("part") ? std::optional<PartChoice>(choosePart(*partition, r.integer("part"))) : std::nullopt;
   const std::string& codecName = r.text("nanovdb_codec");
   if (!codecName.empty() && !r.flag("nanovdb")) throw RequestError("--nanovdb-codec needs --nanovdb");
-  const std::optional<NanoCodec> named = codecName.empty() ? NanoCodec::kFloat : nanoCodecNamed(codecName);
-  if (!named) throw RequestError("--nanovdb-codec " + codecName + ": no such codec; the codecs are " + nanoCodecNames());
-  const NanoCodec nanoCodec = *named;
+  const NanoCodec nanoCodec = requestedNanoCodec(codecName);
   // A part is a piece of a frame: its merge writes the .nvdb, the farm the .usda.
   if (part && r.flag("nanovdb")) throw RequestError("--nanovdb with --part: a farm part never writes .nvdb; merge --nanovdb does");
   if (part && r.flag("usd")) throw RequestError("--usd with --part: a farm writes the .usda with its job set");
