@@ -1,5 +1,5 @@
 // Every node kind of the registry with its parameters, as `vdbake list` shows them: aligned
-// text, Markdown (the node reference of docs/recipes.md) or
+// text, Markdown (the node reference of docs/recipes.md, under its "## Node kinds" heading) or
 // the `kinds` array of `list --json` (the Blender add-on's property types).
 #pragma once
 
