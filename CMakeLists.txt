@@ -295,6 +295,7 @@ vdbake_room(job
   src/job/bake_parts.cpp
   src/job/frames.cpp
   src/job/memory_limit.cpp
+  src/job/nanovdb_request.cpp
   src/job/farm_plan.cpp
   src/job/farm_job.cpp
   src/job/slurm_scripts.cpp
@@ -303,7 +304,6 @@ vdbake_room(job
   src/job/bake_job.cpp
   src/job/tradeoff_job.cpp
   src/job/convert_job.cpp
-  src/job/nanovdb_request.cpp
 )
 target_compile_definitions(vdbake_job PRIVATE VDBAKE_VERSION="${PROJECT_VERSION}")
 

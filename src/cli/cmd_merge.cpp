@@ -38,7 +38,7 @@ int runMerge(const MergeArgs& args) {
   options.removeParts = args.removeParts;
   options.compression = compressionOf(args.compression);
   if (!args.nanoCodec.empty() && !args.nanovdb) throw UsageError("--nanovdb-codec needs --nanovdb");
-  if (args.nanovdb) options.nanovdb = job::requestedNanoCodec(args.nanoCodec);
+  if (args.nanovdb) options.nanovdb = job::namedNanoCodec(args.nanoCodec);
   MergeReport r;
   try {
     const std::vector<std::string> parts =

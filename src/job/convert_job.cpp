@@ -71,7 +71,7 @@ void runConvert(const ConvertRequest& args, std::FILE* out) {
   if (!args.nanovdb && !args.usd) throw RequestError("convert needs --nanovdb or --usd (or both)");
   if (!args.codec.empty() && !args.nanovdb) throw RequestError("--nanovdb-codec needs --nanovdb");
   if (!args.usdPath.empty() && !args.usd) throw RequestError("--usd-out needs --usd");
-  const NanoCodec codec = requestedNanoCodec(args.codec);
+  const NanoCodec codec = namedNanoCodec(args.codec);
   VdbSequence seq;
   try {
     seq = findVdbSequence(args.inputs);
