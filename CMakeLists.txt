@@ -249,8 +249,6 @@ vdbake_room(bake
   src/bake/target_error.cpp
 )
 target_link_libraries(vdbake_bake PUBLIC ${VDBAKE_OPENVDB})
-# The bake key names the program version (src/bake/bake_settings.cpp).
-target_compile_definitions(vdbake_bake PRIVATE VDBAKE_VERSION_STRING="${PROJECT_VERSION}")
 vdbake_room(io
   src/io/atomic_file.cpp
   src/io/checked_writer.cpp

@@ -63,6 +63,7 @@ gtest_discover_tests(job_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 add_executable(bake_key_tests bake_key_test.cpp)
 target_compile_options(bake_key_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(bake_key_tests PRIVATE vdbake_job GTest::gtest_main)
+target_compile_definitions(bake_key_tests PRIVATE VDBAKE_VERSION="${PROJECT_VERSION}")
 gtest_discover_tests(bake_key_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # vdbake tradeoff: the measurement and plot, and the command end to end.

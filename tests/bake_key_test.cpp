@@ -1,8 +1,8 @@
 // The bake key built from the bake request table (job/bake_key.h). A finished bake stays up to
-// date only while its key is byte for byte what it was, so the key text is checked against the
-// former composition (BakeSettings::keyText at e3f135e, copied below) over every combination of
-// the levers, and every option the table gives a key role must move the key: an option added to
-// the table with a key role fails here until the key reads it.
+// date only while its key is byte for byte what it was, so the key is checked against the former
+// composition (BakeSettings::keyText and bakeKey at e3f135e, copied below) over every combination
+// of the levers and scopes, and every option the table gives a key role must move the key: an
+// option added to the table with a key role fails here until the key reads it.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -11,6 +11,7 @@
 #include "bake/region.h"
 #include "job/bake_key.h"
 #include "job/bake_request.h"
+#include "recipe/hash.h"
 
 namespace vdbake::job {
 namespace {
@@ -28,6 +29,11 @@ std::string formerKeyText(const BakeSettings& s) {
   return " quality " + s.asked.quality + " precision " + s.asked.precision +
          (s.asked.sampling.empty() || !s.target.empty() ? "" : " sampling " + s.asked.sampling) +
          (s.target.empty() ? "" : " target " + s.target);
+}
+
+/// The key as it was composed from the text (bake/bake_settings.cpp's bakeKey, e3f135e).
+std::string formerKey(const Recipe& r, bool half, const std::string& scope) {
+  return toHex(fnv1a64(r.hash + (half ? " half " : " full ") + "region " + scope + " " + VDBAKE_VERSION));
 }
 
 TEST(BakeKey, TextIsTheFormerSpelling) {
@@ -62,9 +68,9 @@ TEST(BakeKey, EveryCombinationKeysAsBefore) {
             s.target = target;
             const std::string former = formerKeyText(s);
             EXPECT_EQ(settingsKeyText(s), former);
-            EXPECT_EQ(wholeBakeKey(r, s), bakeKey(r, half, "all" + former));
-            EXPECT_EQ(regionBakeKey(r, s, box), bakeKey(r, half, describeRange(box) + former));
-            EXPECT_EQ(partBakeKey(r, s, ".part02of04"), bakeKey(r, half, "part.part02of04" + former));
+            EXPECT_EQ(wholeBakeKey(r, s), formerKey(r, half, "all" + former));
+            EXPECT_EQ(regionBakeKey(r, s, box), formerKey(r, half, describeRange(box) + former));
+            EXPECT_EQ(partBakeKey(r, s, ".part02of04"), formerKey(r, half, "part.part02of04" + former));
             ++checked;
           }
   EXPECT_EQ(checked, 72);

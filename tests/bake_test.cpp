@@ -206,10 +206,10 @@ TEST_F(Bake, FileRoundTripKeepsVoxelsAndMetadata) {
   const auto dir = std::filesystem::temp_directory_path() / "vdbake_roundtrip";
   std::filesystem::create_directories(dir);
   const OutputPaths paths = outputPaths(r, dir.string(), 0);
-  const std::string key = bakeKey(r, false, "");
+  const std::string key = "0123456789abcdef";  // job/bake_key.h makes real ones
   writeBakeOutputs(r, res, paths, key, false, 0, r.quality);
   EXPECT_TRUE(outputsUpToDate(paths, key));
-  EXPECT_FALSE(outputsUpToDate(paths, bakeKey(r, true, "")));
+  EXPECT_FALSE(outputsUpToDate(paths, "0123456789abcdee"));
   const VdbContents back = readVdb(paths.vdb);
   EXPECT_EQ(back.meta->metaValue<std::string>(meta::kRecipe), r.text);
   for (const auto& g : back.grids) {

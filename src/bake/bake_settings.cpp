@@ -2,14 +2,8 @@
 
 #include "bake/adaptive.h"
 #include "bake/target_error.h"
-#include "recipe/hash.h"
 
 namespace vdbake {
-
-std::string bakeKey(const Recipe& recipe, bool half, const std::string& scope) {
-  const std::string s = recipe.hash + (half ? " half " : " full ") + "region " + scope + " " + VDBAKE_VERSION_STRING;
-  return toHex(fnv1a64(s));
-}
 
 Quality samplingQuality(const Recipe& recipe, const std::string& name) {
   Quality adaptive;

@@ -44,9 +44,4 @@ Quality samplingQuality(const Recipe& recipe, const std::string& name);
 /// (cli/bake_accuracy.h, resolveBakeAccuracy).
 BakeSettings requestedSettings(const Recipe& recipe, bool half, const SamplingRequest& asked);
 
-/// Identifies what a bake produces: recipe, overrides, options (half, the scope of the domain
-/// and the settings' key text, job/bake_key.h) and program version. Two bakes with the same key
-/// produce the same file.
-std::string bakeKey(const Recipe& recipe, bool half, const std::string& scope);
-
 }  // namespace vdbake

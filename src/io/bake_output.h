@@ -6,7 +6,6 @@
 #include <utility>
 #include <vector>
 
-#include "bake/bake_settings.h"  // bakeKey: the key outputsUpToDate compares
 #include "bake/baker.h"
 #include "io/nanovdb_writer.h"
 #include "io/vdb_compression.h"

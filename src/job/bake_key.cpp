@@ -4,6 +4,7 @@
 
 #include "bake/region.h"
 #include "job/bake_request.h"
+#include "recipe/hash.h"
 
 namespace vdbake::job {
 namespace {
@@ -20,6 +21,11 @@ std::string keyedValue(const BakeSettings& s, const BakeOption& o) {
 }
 
 }  // namespace
+
+std::string bakeKey(const Recipe& recipe, bool half, const std::string& scope) {
+  const std::string s = recipe.hash + (half ? " half " : " full ") + "region " + scope + " " + VDBAKE_VERSION;
+  return toHex(fnv1a64(s));
+}
 
 std::string settingsKeyText(const BakeSettings& settings) {
   std::string text;

@@ -1,8 +1,10 @@
-// The bake key of a bake's settings, built from the bake request table (job/bake_request.cpp):
-// each option's KeyRole says how it enters the key (half or full, the scope's voxels, the recipe
-// hash, or a word of the settings' text), and the settings' text is its options' words in table
-// order. The text is byte for byte what keys held before the table existed, so no finished bake
-// is baked again (tests/bake_key_test.cpp fails when it changes or misses a keyed option).
+// The bake key: what identifies the files a bake produces (io/bake_output.h's outputsUpToDate
+// compares it), built here alone from the settings and the bake request table
+// (job/bake_request.cpp): each option's KeyRole says how it enters the key (half or full, the
+// scope's voxels, the recipe hash, or a word of the settings' text), and the settings' text is
+// its options' words in table order. The key is byte for byte what keys were before the table
+// built it, so no finished bake is baked again (tests/bake_key_test.cpp fails when it changes or
+// misses a keyed option).
 #pragma once
 
 #include <string>
@@ -13,6 +15,9 @@
 
 namespace vdbake::job {
 
+/// Identifies what a bake produces: recipe, overrides, options (half, the scope of the domain
+/// and the settings' key text) and program version. Two bakes with the same key produce the same file.
+std::string bakeKey(const Recipe& recipe, bool half, const std::string& scope);
 /// What of the settings joins a key besides the recipe, half and the scope:
 /// " quality Q precision P", then " target T" or " sampling S" when there is one.
 std::string settingsKeyText(const BakeSettings& settings);
