@@ -56,17 +56,32 @@ def draw_executable_status(layout, always=False):
     return True
 
 
+def _tokens(text, per_line):
+    """(piece, glue) of `text`: words glued by a space; a word longer than a line (a path) cut
+    after its separators, its pieces glued by nothing."""
+    for word in text.split():
+        glue = " "
+        while len(word) > per_line:
+            cut = max(word.rfind("/", 0, per_line), word.rfind("\\", 0, per_line))
+            if cut <= 0:
+                break
+            yield word[:cut + 1], glue
+            word, glue = word[cut + 1:], ""
+        yield word, glue
+
+
 def draw_wrapped(layout, text, context, icon="NONE"):
     """`text` in lines that fit the region (Blender cuts a long label short)."""
     width = context.region.width if context.region else 300
-    per_line = max(16, int(width / (7 * context.preferences.system.ui_scale)) - 4)
-    words, line, lines = text.split(), "", []
-    for w in words:
-        if line and len(line) + 1 + len(w) > per_line:
+    scale = context.preferences.system.ui_scale or 1.0  # 0 in background mode (no window)
+    per_line = max(16, int(width / (7 * scale)) - 4)
+    line, lines = "", []
+    for piece, glue in _tokens(text, per_line):
+        if line and len(line) + len(glue) + len(piece) > per_line:
             lines.append(line)
-            line = w
+            line = piece
         else:
-            line = (line + " " + w) if line else w
+            line = (line + glue + piece) if line else piece
     lines.append(line)
     for i, l in enumerate(lines):
         layout.label(text=l, icon=icon if i == 0 else "BLANK1")
@@ -91,6 +106,9 @@ class VDBAKE_PG_settings(bpy.types.PropertyGroup):
     frames: bpy.props.StringProperty(name="Frames", description="12 or 10-20; empty: every frame of the recipe")
     output_dir: bpy.props.StringProperty(name="Output", subtype="DIR_PATH",
                                          description="Bakes go to OUTPUT/NAME/; empty: //vdbake/ (a temporary folder for an unsaved .blend)")
+    write_usd: bpy.props.BoolProperty(name="Also write USD",
+                                      description="Write NAME.usda beside the bake (vdbake bake --usd): a USD Volume prim "
+                                                  "with one OpenVDBAsset per grid, time-sampled for a sequence (docs/outputs.md)")
     live_preview: bpy.props.BoolProperty(name="Live Preview", description="Re-bake a draft on every parameter edit",
                                          update=lambda self, context: live.on_toggle(self, context))
     live_resolution: bpy.props.IntProperty(name="Max Resolution", default=bake.LIVE_RESOLUTION_CAP, min=8, max=512,
@@ -102,6 +120,7 @@ class VDBAKE_PG_settings(bpy.types.PropertyGroup):
     last_error_line: bpy.props.StringProperty()
     last_output: bpy.props.StringProperty()
     last_slices: bpy.props.StringProperty()  # the last bake's EXR slices, one path a line
+    last_usd: bpy.props.StringProperty()  # the .usda the last bake wrote, or ""
     loaded_recipe: bpy.props.StringProperty()
 
 
@@ -135,6 +154,8 @@ def draw_main(layout, context):
         draw_wrapped(layout, "Unsaved .blend: bakes go to a temporary folder", context, icon="INFO")
     if s.status:
         draw_wrapped(layout, s.status, context, icon="INFO")
+    if s.last_usd:
+        draw_wrapped(layout, "USD: " + s.last_usd, context, icon="FILE")
     if s.last_error:
         box = layout.box()
         box.alert = True
@@ -152,6 +173,8 @@ def draw_bake_settings(layout, context):
     col.prop(s, "resolution")
     col.prop(s, "frames")
     col.prop(s, "output_dir")
+    # The checkbox's label sits in the narrow value column: "Also write" goes in the label column.
+    col.row(heading="Also Write").prop(s, "write_usd", text="USD")
 
 
 def draw_live_header(layout, context):
