@@ -302,6 +302,7 @@ vdbake_room(job
   src/job/bake_job.cpp
   src/job/tradeoff_job.cpp
   src/job/convert_job.cpp
+  src/job/slice_job.cpp
 )
 target_compile_definitions(vdbake_job PRIVATE VDBAKE_VERSION="${PROJECT_VERSION}")
 

@@ -1,81 +1,16 @@
-// vdbake slice: an EXR (and optionally PNG) slice through an existing .vdb.
+// vdbake slice: maps its arguments to a slice request (job/slice_job.h writes the EXR, and the
+// PNG when asked, through a grid of an existing .vdb).
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <memory>
-#include <string>
 
 #include "cli/commands.h"
 #include "cli/vdb_input.h"
-#include "io/atomic_file.h"
-#include "io/image_writers.h"
-#include "io/output_set.h"
-#include "io/slice.h"
-#include "util/suggest.h"
+#include "job/slice_job.h"
 
 namespace vdbake::cli {
-namespace {
-
-struct SliceArgs {
-  std::string file;
-  std::string grid;
-  std::string axis = "z";
-  double at = std::nan("");
-  std::string out;
-  std::string png;
-};
-
-/// The box to slice: the baked domain when the file says it, else the grid's active voxels.
-openvdb::CoordBBox sliceBox(const VdbContents& c, const openvdb::GridBase& grid) {
-  if ((*c.meta)[meta::kDomainMin] && (*c.meta)[meta::kDomainMax]) {
-    const auto lo = c.meta->metaValue<openvdb::Vec3d>(meta::kDomainMin);
-    const auto hi = c.meta->metaValue<openvdb::Vec3d>(meta::kDomainMax);
-    const double vs = grid.voxelSize()[0];
-    const openvdb::Vec3d a = grid.worldToIndex(lo + openvdb::Vec3d(0.5 * vs));
-    const openvdb::Vec3d b = grid.worldToIndex(hi - openvdb::Vec3d(0.5 * vs));
-    return openvdb::CoordBBox(openvdb::Coord::round(a), openvdb::Coord::round(b));
-  }
-  return grid.evalActiveVoxelBoundingBox();
-}
-
-int runSlice(const SliceArgs& args) {
-  const int axis = args.axis[0] - 'x';
-  const VdbContents c = openVdbArgument(args.file);
-  openvdb::GridPtrVec chosen;
-  std::vector<std::string> names;
-  for (const auto& g : c.grids) {
-    names.push_back(g->getName());
-    if (g->getName() == args.grid) chosen.push_back(g);
-  }
-  if (chosen.empty()) throw UsageError(args.file + " has no grid `" + args.grid + "`" + didYouMean(args.grid, names));
-  const openvdb::CoordBBox box = sliceBox(c, *chosen.front());
-  if (box.empty()) throw UsageError("grid `" + args.grid + "` is empty; nothing to slice");
-  const auto& xf = chosen.front()->transform();
-  const double lo = xf.indexToWorld(box.min().asVec3d() - openvdb::Vec3d(0.5))[axis];
-  const double hi = xf.indexToWorld(box.max().asVec3d() + openvdb::Vec3d(0.5))[axis];
-  const double at = std::isnan(args.at) ? 0.5 * (lo + hi) : args.at;
-  if (at < lo || at > hi)
-    throw UsageError("--at " + std::to_string(at) + " lies outside the grid along " + args.axis + " [" +
-                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  const SliceImage img = sliceGrids(chosen, box, axis, at);
-  // EXR and PNG are replaced together: a failed PNG leaves no new EXR.
-  OutputSet set;
-  writeExr(set.add(args.out), img);
-  if (!args.png.empty()) writePng(set.add(args.png), img.width, img.height, tonemap(img));
-  set.commitAll();
-  // Written to stdout itself (-o /dev/stdout), the image must not get the summary mixed in.
-  FILE* summary = writesInPlace(args.out) || (!args.png.empty() && writesInPlace(args.png)) ? stderr : stdout;
-  std::fprintf(summary, "wrote %s (%d x %d, channels", args.out.c_str(), img.width, img.height);
-  for (const auto& ch : img.channels) std::fprintf(summary, " %s", ch.c_str());
-  std::fprintf(summary, ")\n");
-  return kExitOk;
-}
-
-}  // namespace
 
 Command addSliceCommand(CLI::App& app) {
-  auto args = std::make_shared<SliceArgs>();
+  auto args = std::make_shared<job::SliceRequest>();
   auto* cmd = app.add_subcommand("slice", "Write an EXR slice of a grid of a .vdb");
   cmd->add_option("file", args->file, "A .vdb file")->required();
   cmd->add_option("--grid", args->grid, "Grid name (density, color, ...)")->required();
@@ -83,7 +18,10 @@ Command addSliceCommand(CLI::App& app) {
   cmd->add_option("--at", args->at, "World coordinate along the axis (default: the middle)");
   cmd->add_option("-o,--out", args->out, "Output .exr")->required();
   cmd->add_option("--png", args->png, "Also write a tonemapped PNG here");
-  return {cmd, [args]() { return runSlice(*args); }};
+  return {cmd, [args]() {
+    job::writeSlice(*args, openVdbArgument(args->file));
+    return kExitOk;
+  }};
 }
 
 }  // namespace vdbake::cli
