@@ -1,6 +1,6 @@
-// A fixed cost model of a bake: samples x octaves x kernel cost per kind (FieldNode::cost), so
-// choices made from it (bake/target_error.h) do not depend on the machine or its load. Units:
-// one 3D float Perlin octave evaluated once.
+// A fixed cost model of a bake: samples x octaves x kernel cost per kind (FieldNode::cost), plus
+// each voxel's and grid's own work, so choices made from it (bake/target_error.h) do not depend
+// on the machine or its load. Units: one 3D float Perlin octave evaluated once.
 #pragma once
 
 #include <cstdint>
@@ -19,7 +19,9 @@ constexpr double kDoubleKernelCost = 8.0;
 constexpr double kModelUnitsPerSecond = 1e8;
 
 /// Modelled cost of one voxel of `recipe` at `quality`: k^3 samples, each the program's
-/// sampleCost at the band limit the quality implies, times kDoubleKernelCost for double kernels.
+/// sampleCost at the band limit the quality implies plus each grid's read of its field(s), times
+/// kDoubleKernelCost for double kernels; plus the voxel's own work and each grid's value
+/// (field/kernel_costs.h).
 double voxelCost(const Recipe& recipe, const Quality& quality);
 
 /// voxelCost times `voxels`.

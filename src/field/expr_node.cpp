@@ -11,6 +11,7 @@
 
 #include "field/expr_bounds.h"
 #include "field/expr_parser.h"
+#include "field/kernel_costs.h"
 
 namespace vdbake::field {
 
@@ -362,9 +363,11 @@ ExprBoundsProgram boundsProgramOf(const ExprCode& program) {
 class ExprNode final : public FieldNode {
  public:
   explicit ExprNode(ExprCode program)
-      : mProgram(std::move(program)), mBoundsProgram(boundsProgramOf(mProgram)) {
+      : mProgram(std::move(program)), mBoundsProgram(boundsProgramOf(mProgram)), mCost(costOf(mProgram)) {
     mDependencies = mProgram.fields;
   }
+
+  double cost(double) const override { return mCost; }
 
   Interval bounds(const BoundsContext& box) const override {
     return exprProgramBounds(mBoundsProgram, box);
@@ -412,8 +415,25 @@ class ExprNode final : public FieldNode {
     return registers + operand.index * kBlockSize;
   }
 
+  /// The cost model's units (field/kernel_costs.h): a node's pass plus each op, a library call
+  /// (sin, exp, pow, ...) costing several plain ones.
+  static double costOf(const ExprCode& program) {
+    double c = kernel_cost::kExprNode;
+    for (const Instr& instr : program.instrs)
+      c += instr.kind == Instr::Kind::kApply && isLibraryCall(instr.op) ? kernel_cost::kExprCall : kernel_cost::kExprOp;
+    return c;
+  }
+  static bool isLibraryCall(ExprOp op) {
+    switch (op) {
+      case ExprOp::kSin: case ExprOp::kCos: case ExprOp::kTan: case ExprOp::kAsin: case ExprOp::kAcos:
+      case ExprOp::kAtan: case ExprOp::kAtan2: case ExprOp::kExp: case ExprOp::kLog: case ExprOp::kPow: return true;
+      default: return false;
+    }
+  }
+
   ExprCode mProgram;
   ExprBoundsProgram mBoundsProgram;
+  double mCost;
 };
 
 }  // namespace

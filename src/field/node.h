@@ -43,9 +43,10 @@ class FieldNode {
   /// Modelled cost of one sample, in Perlin-octave units (one 3D Perlin evaluation = 1), with
   /// the band limit at `bandLimitSpacing` (0: none). A fixed model, never a timing: the
   /// accuracy-on-demand chooser (bake/cost_model.h) ranks settings by it, so it must not depend
-  /// on the machine. The default is a node doing a few arithmetic operations per sample.
-  virtual double cost(double /*bandLimitSpacing*/) const { return kArithmeticCost; }
-  static constexpr double kArithmeticCost = 0.05;
+  /// on the machine. The default is a node doing a few arithmetic operations per sample
+  /// (kernel_cost::kPatternNode, field/kernel_costs.h: defined out of line, so a re-fit of the
+  /// constants rebuilds only the files that use them).
+  virtual double cost(double bandLimitSpacing) const;
 
  protected:
   std::vector<int> mDependencies;

@@ -35,10 +35,16 @@ class WorleyNode final : public FieldNode {
     const noise::WorleyRange r = noise::worleyOutputRange(mParams);
     return {r.lo, r.hi};
   }
-  double cost(double) const override { return kWorleyCost; }
+  double cost(double) const override {  // field/kernel_costs.h: F1 alone is the cheapest search
+    switch (mParams.output) {
+      case noise::WorleyOutput::kF1: return kernel_cost::kWorley;
+      case noise::WorleyOutput::kCellId:
+      case noise::WorleyOutput::kCellValue: return kernel_cost::kWorleyCell;
+      default: return kernel_cost::kWorleyF2;
+    }
+  }
 
  private:
-  static constexpr double kWorleyCost = kernel_cost::kWorley;  // 27 cells searched (field/kernel_costs.h)
   WorleyParams mParams;
   noise::NoiseTransform mTransform;
 };

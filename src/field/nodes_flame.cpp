@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "field/fractal.h"
+#include "field/kernel_costs.h"
 #include "field/param_builders.h"
 #include "field/registry.h"
 
@@ -36,8 +37,9 @@ class FlameNode final : public FieldNode {
     mDistortY.seed = distort.seed + kDistortSeedY;
   }
 
-  double cost(double spacing) const override {  // three fBm: two distortions and the noise
-    return 2 * fractalSampleCost(FractalKind::kFbm, mDistortX, spacing) + fractalSampleCost(FractalKind::kFbm, mNoise, spacing);
+  double cost(double spacing) const override {  // three fBm (two distortions, the noise) and the shape
+    return 2 * fractalSampleCost(FractalKind::kFbm, mDistortX, spacing) + fractalSampleCost(FractalKind::kFbm, mNoise, spacing) +
+           kernel_cost::kFlameShape;
   }
 
   void evaluate(const BlockContext& ctx, double* out) const override {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "field/kernel_costs.h"
 #include "field/param_builders.h"
 #include "field/registry.h"
 #include "noise/sine.h"
@@ -68,6 +69,7 @@ inline double parity(double v) {
 class CheckerNode final : public FieldNode {
  public:
   CheckerNode(int dims, double size) : mDims(dims), mInvSize(1.0 / size) {}
+  double cost(double) const override { return kernel_cost::kCheckerAxis * mDims; }  // two floors an axis
   void evaluate(const BlockContext& ctx, double* out) const override {
     const BlockPositions& p = ctx.positions();
     for (size_t i = 0; i < kBlockSize; ++i) {

@@ -58,7 +58,7 @@ class WarpNode final : public FieldNode {
   /// The source evaluated at the displaced points, plus three fBm displacements (or the
   /// vector fields', which the program counts as dependencies).
   double cost(double spacing) const override {
-    double c = mProgram ? mProgram->fieldCost(mSource, spacing) : kArithmeticCost;
+    double c = mProgram ? mProgram->fieldCost(mSource, spacing) : FieldNode::cost(spacing);
     if (mVector.empty())
       for (const FractalSpec& d : mDisplacement) c += fractalSampleCost(FractalKind::kFbm, d, spacing);
     return c;

@@ -158,6 +158,8 @@ std::vector<Interval> boundsInOrder(const std::vector<FieldNodePtr>& nodes, cons
 
 }  // namespace
 
+double FieldNode::cost(double) const { return kernel_cost::kPatternNode; }
+
 double Program::sampleCost(double bandLimitSpacing) const {
   double sum = kernel_cost::kSampleOverhead;  // a sample's positions, buffers and grid values
   for (int i : mOrder) sum += mNodes[i]->cost(bandLimitSpacing);

@@ -8,9 +8,10 @@
 //     reference and the median CPU seconds of the bake (plan, evaluate, assemble; no file); then
 //     for each E the --target-error choice (probed as `bake` probes, no sidecar; the first frame
 //     of an animated recipe), its RMSE and CPU seconds.
-//   accuracy_bench costs RES ROUNDS RECIPE...
-//     per recipe: the cost model's units per voxel of one sample, every octave, float kernels, and
-//     the median CPU ns per evaluated voxel of that bake.
+//   accuracy_bench costs RES ROUNDS [--samples K] [--cull] RECIPE...
+//     per recipe: the cost model's units per voxel at K^3 samples (default 1), every octave, float
+//     kernels, and the median CPU ns per evaluated voxel of that bake (plan, evaluate, assemble),
+//     every leaf evaluated unless --cull (then the bounds pass skips what it proves empty).
 // Output: tab-separated lines; a line starting with # is a comment.
 
 #include <openvdb/openvdb.h>
@@ -50,10 +51,11 @@ double cpuSeconds() {
 }
 
 /// Bakes with one thread; stats.seconds is then the bake's CPU seconds.
-BakeResult bakeAt(const Recipe& r, const Quality& q) {
+BakeResult bakeAt(const Recipe& r, const Quality& q, bool cull = true) {
   const double start = cpuSeconds();
   BakeOptions o;
   o.threads = 1;
+  o.cull = cull;
   o.frame = firstFrame(r);
   o.quality = q;
   BakeResult b = bake(r, o);
@@ -140,7 +142,7 @@ int targets(int res, int rounds, const std::vector<double>& es, const std::vecto
   return 0;
 }
 
-int costs(int res, int rounds, const std::vector<std::string>& recipes) {
+int costs(int res, int rounds, int samples, bool cull, const std::vector<std::string>& recipes) {
   std::vector<Recipe> rs;
   std::vector<std::string> paths;
   for (const std::string& path : recipes) try {
@@ -151,10 +153,12 @@ int costs(int res, int rounds, const std::vector<std::string>& recipes) {
     }
   Quality q;
   q.preset = "custom";
+  q.supersample = samples;
   std::vector<std::vector<double>> ns(rs.size());
+  if (!rs.empty()) bakeAt(rs[0], q, cull);  // untimed: the process's first bake pays its start-up
   for (int round = 0; round < rounds; ++round)
     for (size_t i = 0; i < rs.size(); ++i) {
-      const BakeResult b = bakeAt(rs[i], q);
+      const BakeResult b = bakeAt(rs[i], q, cull);
       ns[i].push_back(1e9 * b.stats.seconds / static_cast<double>(std::max<uint64_t>(1, b.stats.voxelsEvaluated)));
     }
   for (size_t i = 0; i < rs.size(); ++i)
@@ -170,12 +174,22 @@ int main(int argc, char** argv) {
   try {
     if (mode == "targets" && argc > 5)
       return targets(std::atoi(argv[2]), std::atoi(argv[3]), parseList(argv[4]), std::vector<std::string>(argv + 5, argv + argc));
-    if (mode == "costs" && argc > 4)
-      return costs(std::atoi(argv[2]), std::atoi(argv[3]), std::vector<std::string>(argv + 4, argv + argc));
+    if (mode == "costs" && argc > 4) {
+      int samples = 1, i = 4;
+      bool cull = false;
+      for (; i < argc; ++i) {
+        const std::string flag = argv[i];
+        if (flag == "--samples" && i + 1 < argc) samples = std::atoi(argv[++i]);
+        else if (flag == "--cull") cull = true;
+        else break;
+      }
+      if (samples >= 1 && samples <= 6 && i < argc)
+        return costs(std::atoi(argv[2]), std::atoi(argv[3]), samples, cull, std::vector<std::string>(argv + i, argv + argc));
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "accuracy_bench: %s\n", e.what());
     return 1;
   }
-  std::fprintf(stderr, "usage: accuracy_bench targets RES ROUNDS E1,E2,... RECIPE... | costs RES ROUNDS RECIPE...\n");
+  std::fprintf(stderr, "usage: accuracy_bench targets RES ROUNDS E1,E2,... RECIPE... | costs RES ROUNDS [--samples K] [--cull] RECIPE...\n");
   return 2;
 }
