@@ -157,9 +157,10 @@ TEST(TargetErrorPowerLaw, PlacesSs3AndSs5OnTheFallThroughSs2AndSs4) {
   EXPECT_NEAR(powerLawEstimate(3, 0.5, 0.25), 1.0 / 3, 1e-12);
   EXPECT_EQ(powerLawEstimate(3, 0.2, 0.3), 0.2);
   EXPECT_EQ(powerLawEstimate(5, 0.2, 0.3), 0.3);
-  // Faster than k^-2 is clamped to it: never more optimistic than the midpoint rule.
+  // Faster than k^-2: beyond ss4 clamped to it (an extrapolation never more optimistic than the
+  // midpoint rule); between ss2 and ss4 the measured line itself (k^-6 here), inside the bracket.
   EXPECT_NEAR(powerLawEstimate(5, 1.0, 1.0 / 64), 1.0 / 64 * 16.0 / 25, 1e-12);
-  EXPECT_NEAR(powerLawEstimate(3, 1.0, 1.0 / 64), 4.0 / 9, 1e-12);
+  EXPECT_NEAR(powerLawEstimate(3, 1.0, 1.0 / 64), std::pow(2.0 / 3, 6), 1e-12);
 }
 
 /// Whole-domain density RMSE against `ref`, inactive = 0.
@@ -189,7 +190,7 @@ TEST(TargetErrorPowerLaw, MatchesMeasuredSs3AndSs5OnBundledRecipes) {
       double e[6];
       for (int k = 2; k <= 5; ++k) e[k] = rmse(r, ref, bakeWith(r, uniform(k, band)));
       for (int k : {3, 5}) {
-        // Within the safety margin (1.5x) of measured either way: never so optimistic that a
+        // Within 1.5x of measured either way: never so optimistic that a
         // promise breaks, never so pessimistic that ss3 or ss5 is never chosen.
         const double est = powerLawEstimate(k, e[2], e[4]);
         EXPECT_GT(est, e[k] / 1.4) << name << " band " << band << " ss" << k << ": estimate " << est << ", measured " << e[k];

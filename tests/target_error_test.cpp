@@ -82,7 +82,7 @@ TEST_P(TargetErrorPromise, ChosenSettingMeetsTargetOnWholeDomain) {
     } catch (const RecipeError& err) {
       // Refused: then truly no candidate's bound meets it (or it is below the reference's gap).
       bool anyMeets = false;
-      for (const auto& c : figures.candidates) anyMeets = anyMeets || c.grids[density].rmse * kSafetyMargin <= e;
+      for (const auto& c : figures.candidates) anyMeets = anyMeets || c.grids[density].bound <= e;
       EXPECT_TRUE(!anyMeets || e < figures.referenceGap[density].rmse) << GetParam() << " E=" << e << ": " << err.what();
       EXPECT_NE(std::string(err.what()).find("smallest reachable error"), std::string::npos);
       continue;
@@ -100,7 +100,7 @@ TEST_P(TargetErrorPromise, ChosenSettingMeetsTargetOnWholeDomain) {
       if (c.name == choice.candidate) chosenCost = c.voxelCost;
     for (const auto& c : figures.candidates)
       if (c.voxelCost < chosenCost) {
-        EXPECT_GT(c.grids[density].rmse * kSafetyMargin, e) << GetParam() << ": " << c.name;
+        EXPECT_GT(c.grids[density].bound, e) << GetParam() << ": " << c.name;
       }
   }
   EXPECT_GE(chosen, 3) << GetParam() << ": too few reachable targets to test";
@@ -121,6 +121,17 @@ TEST(TargetError, CandidatesAreRankedByTheCostModelAndCheapestFirst) {
   for (size_t i = 10; i < c.size(); ++i) EXPECT_GT(c[i].quality.adaptiveTolerance, 0.0) << c[i].name;
   // Samples x octaves: 5^3 samples of every octave cost 125 times one sample of every octave.
   EXPECT_DOUBLE_EQ(c[9].voxelCost, 125 * voxelCost(recipe, c[1].quality));
+}
+
+TEST(TargetError, SamplingBoundIsTheEstimatePlusTStandardErrors) {
+  // Every block probed: no sampling error. Equal boxes: no spread.
+  EXPECT_DOUBLE_EQ(samplingBound({1, 2, 3, 6}, 4), 12.0);
+  EXPECT_DOUBLE_EQ(samplingBound({2, 2, 2, 2}, 64), 128.0);
+  // 4 boxes of 64 blocks: mean 3, sample variance 14/3, t(0.95, 3) = 2.353, correction 1 - 4/64.
+  EXPECT_NEAR(samplingBound({1, 2, 3, 6}, 64), 64 * 3 + 2.353 * 64 * std::sqrt(0.9375 * (14.0 / 3) / 4), 1e-9);
+  // One box standing for several blocks: no spread to measure, the fixed margin.
+  EXPECT_DOUBLE_EQ(samplingBound({5}, 8), 40 * kSingleBoxMargin);
+  EXPECT_DOUBLE_EQ(samplingBound({}, 8), 0.0);
 }
 
 TEST(TargetError, ParsesTargets) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <iterator>
 #include <memory>
 #include <thread>
 
@@ -90,22 +91,55 @@ BoxError total(const std::vector<BoxError>& leaves, size_t grids) {
   return t;
 }
 
+namespace {
+
+/// Student's t, one-sided at kBoundConfidence = 0.95, by degrees of freedom 1..15 (more: 15's, a
+/// little above the limit 1.645).
+double studentT95(size_t degrees) {
+  static const double kT[] = {6.314, 2.920, 2.353, 2.132, 2.015, 1.943, 1.895, 1.860,
+                              1.833, 1.812, 1.796, 1.782, 1.771, 1.761, 1.753};
+  return kT[std::min<size_t>(std::max<size_t>(degrees, 1), std::size(kT)) - 1];
+}
+
+}  // namespace
+
+double samplingBound(const std::vector<double>& sse, double blocks) {
+  const double n = static_cast<double>(sse.size());
+  if (sse.empty()) return 0;
+  double mean = 0;
+  for (double s : sse) mean += s / n;
+  const double estimate = blocks * mean;
+  const double unsampled = std::max(0.0, 1.0 - n / blocks);  // finite population correction
+  if (unsampled == 0) return estimate;
+  if (sse.size() < 2) return estimate * kSingleBoxMargin;
+  double var = 0;
+  for (double s : sse) var += (s - mean) * (s - mean) / (n - 1);
+  return estimate + studentT95(sse.size() - 1) * blocks * std::sqrt(unsampled * var / n);
+}
+
 std::vector<GridFigure> figuresOf(const Recipe& recipe, const ProbePlan& plan, const std::vector<BoxError>& perBox) {
   std::vector<GridFigure> out;
   const double voxels = static_cast<double>(recipe.domain.voxelCount());
   for (size_t g = 0; g < recipe.grids.size(); ++g) {
     GridFigure f;
     f.grid = recipe.grids[g].name;
-    for (int64_t frame : plan.frames) {
-      std::array<double, 3> sse = {0, 0, 0};
-      double flips = 0;
+    for (size_t i = 0; i < plan.frames.size(); ++i) {
+      std::array<double, 3> sse = {0, 0, 0}, bound = {0, 0, 0};
+      std::array<std::vector<double>, 3> perBoxSse;
+      double flips = 0, blocks = 0;
       for (size_t b = 0; b < plan.boxes.size(); ++b) {
-        if (plan.boxes[b].frame != frame) continue;
+        if (plan.boxes[b].frame != plan.frames[i]) continue;
         const BoxError& e = perBox[b];
-        for (int a = 0; a < 3; ++a) sse[a] += plan.boxes[b].weight * e.sse[g][a];
+        for (int a = 0; a < 3; ++a) {
+          sse[a] += plan.boxes[b].weight * e.sse[g][a];
+          perBoxSse[a].push_back(e.sse[g][a]);
+        }
         flips += plan.boxes[b].weight * static_cast<double>(e.flips[g]);
+        blocks += plan.boxes[b].weight;  // equal weights: together, the frame's non-empty blocks
       }
+      for (int a = 0; a < 3; ++a) bound[a] = samplingBound(perBoxSse[a], blocks);
       f.rmse = std::max(f.rmse, std::sqrt(*std::max_element(sse.begin(), sse.end()) / voxels));
+      f.bound = std::max(f.bound, std::sqrt(*std::max_element(bound.begin(), bound.end()) / voxels));
       f.flips = std::max(f.flips, flips);
     }
     out.push_back(f);

@@ -20,8 +20,23 @@ namespace vdbake {
 struct GridFigure {
   std::string grid;
   double rmse = 0;   ///< whole-domain estimate, the worst probed frame
+  /// The estimate's upper confidence bound, from the spread of the boxes (samplingBound): what the
+  /// probe can promise; the worst probed frame.
+  double bound = 0;
   double flips = 0;  ///< voxels expected to cross the grid's threshold (gained + lost), worst frame; 0 without one
 };
+
+/// The confidence of GridFigure::bound: one-sided, Student's t at the boxes' degrees of freedom.
+constexpr double kBoundConfidence = 0.95;
+
+/// The upper bound on a whole-domain SSE estimated from n equally weighted boxes drawn from
+/// `blocks` blocks (sse[b]: box b's SSE; the estimate is blocks x their mean): the estimate plus
+/// t(kBoundConfidence, n - 1) standard errors, the error of a mean of n values drawn without
+/// replacement from `blocks` (finite population correction 1 - n / blocks, so a probe covering
+/// every block has none). With one box of several blocks nothing measures the spread: the
+/// estimate times kSingleBoxMargin.
+double samplingBound(const std::vector<double>& sse, double blocks);
+constexpr double kSingleBoxMargin = 2.25;  ///< on the SSE: 1.5 on the RMSE, the margin before bounds were measured
 
 /// Per recipe grid, over some voxels: squared error sums per channel, and threshold flips.
 struct BoxError {

@@ -172,8 +172,11 @@ std::vector<TargetCandidate> targetCandidates(const Recipe& recipe) {
 
 double powerLawEstimate(int k, double e2, double e4) {
   if (!(e4 < e2)) return k < 4 ? e2 : e4;
+  // Between two measured points (k = 3) the measured slope itself; beyond them (k = 5) never steeper
+  // than the midpoint rule's order.
+  if (k < 4) return e4 > 0 ? e2 * std::pow(2.0 / k, std::log2(e2 / e4)) : e2 * std::pow(2.0 / k, 2.0);
   const double p = e4 > 0 ? std::clamp(std::log2(e2 / e4), 0.0, 2.0) : 2.0;
-  return k < 4 ? e2 * std::pow(2.0 / k, p) : e4 * std::pow(4.0 / k, p);
+  return e4 * std::pow(4.0 / k, p);
 }
 
 ProbeFigures measureProbes(const Recipe& recipe, const std::vector<int64_t>& frames, int threads) {
@@ -221,7 +224,10 @@ ProbeFigures measureProbes(const Recipe& recipe, const std::vector<int64_t>& fra
       std::vector<GridFigure> grids = measured[{2, band}];
       const std::vector<GridFigure>& at4 = measured[{4, band}];
       for (size_t g = 0; g < grids.size(); ++g) {
-        grids[g].rmse = powerLawEstimate(k, grids[g].rmse, at4[g].rmse);
+        // The bound of the measured neighbour (ss2 for ss3, ss4 for ss5), moved along the same law.
+      const double neighbour = k < 4 ? grids[g].rmse : at4[g].rmse, neighbourBound = k < 4 ? grids[g].bound : at4[g].bound;
+      grids[g].rmse = powerLawEstimate(k, grids[g].rmse, at4[g].rmse);
+      grids[g].bound = neighbour > 0 ? neighbourBound * grids[g].rmse / neighbour : neighbourBound;
         grids[g].flips = powerLawEstimate(k, grids[g].flips, at4[g].flips);
       }
       f.candidates.push_back({c.name, grids, c.voxelCost, "power law"});
@@ -256,8 +262,8 @@ TargetChoice chooseCandidate(const Recipe& recipe, const ProbeFigures& figures, 
   std::vector<std::string> smallestBy(targets.size());
   for (size_t i = 0; i < targets.size(); ++i) {
     for (const auto& c : figures.candidates)
-      if (c.grids[grids[i]].rmse * kSafetyMargin < smallest[i]) {
-        smallest[i] = c.grids[grids[i]].rmse * kSafetyMargin;
+      if (c.grids[grids[i]].bound < smallest[i]) {
+        smallest[i] = c.grids[grids[i]].bound;
         smallestBy[i] = c.name;
       }
     smallest[i] = std::max(smallest[i], figures.referenceGap[grids[i]].rmse);
@@ -272,7 +278,7 @@ TargetChoice chooseCandidate(const Recipe& recipe, const ProbeFigures& figures, 
   for (size_t c : byCost(figures)) {
     bool meets = true;
     for (size_t i = 0; i < targets.size(); ++i)
-      meets = meets && figures.candidates[c].grids[grids[i]].rmse * kSafetyMargin <= targets[i].rmse;
+      meets = meets && figures.candidates[c].grids[grids[i]].bound <= targets[i].rmse;
     if (!meets) continue;
     TargetChoice choice;
     choice.candidate = figures.candidates[c].name;
@@ -280,7 +286,7 @@ TargetChoice chooseCandidate(const Recipe& recipe, const ProbeFigures& figures, 
       if (cand.name == choice.candidate) choice.quality = cand.quality;
     for (size_t i = 0; i < targets.size(); ++i) {
       const GridFigure& g = figures.candidates[c].grids[grids[i]];
-      choice.grids.push_back({targets[i].grid, targets[i].rmse, g.rmse, g.rmse * kSafetyMargin, g.flips});
+      choice.grids.push_back({targets[i].grid, targets[i].rmse, g.rmse, g.bound, g.flips});
     }
     return choice;
   }
@@ -288,7 +294,7 @@ TargetChoice chooseCandidate(const Recipe& recipe, const ProbeFigures& figures, 
   for (size_t i = 0; i < targets.size(); ++i)
     reachable += (i ? ", " : "") + targets[i].grid + " " + fmt(smallest[i]) + " (" + smallestBy[i] + ")";
   throw RecipeError("--target-error " + formatTargets(targets) + ": no candidate setting reaches it; the smallest reachable error is " +
-                    reachable + ", probe estimate x safety margin " + fmt(kSafetyMargin));
+                    reachable + " (the probe's 95% bound)");
 }
 
 void checkTargetGrids(const Recipe& recipe, const std::vector<ErrorTarget>& targets) {
@@ -314,8 +320,8 @@ std::string describeResolution(const TargetResolution& r, bool run) {
   std::string s = "target error " + formatTargets(r.targets) + ": chose " + r.choice.candidate + " (" + samples + ", " +
                   (r.choice.quality.bandLimit ? "band limited" : "every octave") + ", float kernels)\n";
   for (const auto& g : r.choice.grids)
-    s += "  " + g.grid + ": probe estimate " + fmt(g.estimate) + " RMS x safety margin " + fmt(kSafetyMargin) + " = " +
-         fmt(g.bound) + " <= " + fmt(g.target) + "; about " + fmt(g.flips, "%.0f") + " voxels expected to cross the threshold\n";
+    s += "  " + g.grid + ": probe estimate " + fmt(g.estimate) + " RMS, its 95% bound from the boxes' spread " + fmt(g.bound) +
+         " <= " + fmt(g.target) + "; about " + fmt(g.flips, "%.0f") + " voxels expected to cross the threshold\n";
   s += "  probe: " + std::to_string(f.plan.boxes.size()) + " boxes of " + std::to_string(f.plan.edge) + "^3 at " +
        std::to_string(f.plan.frames.size()) + " frame(s), " + std::to_string(f.plan.voxels) + " voxels, modelled cost " +
        fmt(f.modelledCost / kModelUnitsPerSecond, "%.2f") + " core-s (cap " + fmt(f.capCost / kModelUnitsPerSecond, "%.2f") +
@@ -323,7 +329,8 @@ std::string describeResolution(const TargetResolution& r, bool run) {
   if (f.plan.shrunk)
     s += "  the budget bound: boxes of " + std::to_string(f.plan.edge) + "^3 instead of 16^3, " +
          std::to_string(f.plan.boxes.size() / std::max<size_t>(1, f.plan.frames.size())) + " per frame\n";
-  s += "  candidates (cheapest first; ss3, ss5 on the power law through ss2 and ss4; adaptive scored per leaf), estimated RMS of";
+  s += "  candidates (cheapest first; ss3, ss5 on the power law through ss2 and ss4; adaptive scored per leaf), estimated RMS "
+       "(95% bound) of";
   for (const auto& t : r.targets) s += " " + t.grid;
   s += ":";
   for (size_t i : byCost(f)) {
@@ -331,7 +338,7 @@ std::string describeResolution(const TargetResolution& r, bool run) {
     s += " " + c.name;
     for (const auto& t : r.targets)
       for (const auto& g : c.grids)
-        if (g.grid == t.grid) s += " " + fmt(g.rmse);
+        if (g.grid == t.grid) s += " " + fmt(g.rmse) + " (" + fmt(g.bound) + ")";
     s += ";";
   }
   s += "\n  reference 4^3 vs 6^3 double:";

@@ -1,7 +1,8 @@
 // Accuracy on demand: "this bake, no worse than E RMS against the exact cell average, as fast as
 // possible". Each candidate setting's error is estimated on a few small probe boxes
 // (bake/probe_boxes.h) against a finer double-kernel reference, and the cheapest candidate in the
-// fixed cost model (bake/cost_model.h) whose estimate times kSafetyMargin is <= E wins. Resolve
+// fixed cost model (bake/cost_model.h) whose bound (the estimate's upper 95% confidence bound from
+// the spread of the boxes: bake/box_error.h) is <= E wins. Resolve
 // once (resolveTargetError), then pass the chosen Quality to every frame and every farm part.
 // No CLI here.
 #pragma once
@@ -28,9 +29,6 @@ struct ErrorTarget {
 /// message (no flag name: the caller adds its own) on anything else or E <= 0.
 std::vector<ErrorTarget> parseErrorTargets(const std::string& text);
 
-/// The estimate must be this many times smaller than E: covers the probe's sampling error (a
-/// few boxes stand for the whole domain). On RMSE, not MSE.
-constexpr double kSafetyMargin = 1.5;
 /// The probe may cost this share of the cheapest bake it can choose, in the cost model...
 constexpr double kProbeShare = 0.2;
 /// ...or this many seconds of one core at kModelUnitsPerSecond, whichever is more.
@@ -58,9 +56,10 @@ constexpr double kAdaptiveTolerances[] = {1e-1, 5e-2, 2e-2, 1e-2, 5e-3, 2e-3, 1e
 std::vector<TargetCandidate> targetCandidates(const Recipe& recipe);
 
 /// Error at k = 3 or 5 samples per axis from the errors measured at 2 and 4: the error falls
-/// monotonically with k as k^-p, p = log2(e2 / e4) clamped to [0, 2] (2: the midpoint rule's
-/// order on a smooth field, the fastest stratified sampling converges), so ss3 lies on the
-/// log-log line between them and ss5 one step beyond ss4. Without a fall (e4 >= e2): e2 for 3, e4 for 5.
+/// monotonically with k as k^-p, p = log2(e2 / e4), so ss3 lies on the log-log line between them;
+/// ss5 one step beyond ss4 on it with p clamped to [0, 2] (2: the midpoint rule's order on a
+/// smooth field, the fastest stratified sampling converges: an extrapolation is never steeper).
+/// Without a fall (e4 >= e2): e2 for 3, e4 for 5.
 double powerLawEstimate(int k, double e2, double e4);
 
 
@@ -93,7 +92,7 @@ struct GridChoice {
   std::string grid;
   double target = 0;
   double estimate = 0;  ///< the candidate's probe estimate
-  double bound = 0;     ///< estimate x kSafetyMargin: the error this bake promises
+  double bound = 0;     ///< the estimate's confidence bound (GridFigure::bound): the error this bake promises
   double flips = 0;
 };
 

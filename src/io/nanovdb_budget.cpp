@@ -15,7 +15,7 @@ std::string text(const openvdb::MetaMap& m, const char* key) {
 }
 
 /// A grid's figure in "density RMSE <= 0.00066 (probe), ..." (vdbake:expected_error: the bound
-/// the probe promised, estimate x safety margin) or "density RMSE 0.0004 <= 0.001 (verify, ...)"
+/// the probe promised, its 95% confidence bound) or "density RMSE 0.0004 <= 0.001 (verify, ...)"
 /// (vdbake:measured_error, `bake --verify`'s measurement on boxes disjoint from the probe's);
 /// -1 when the text has none.
 double errorFigure(const std::string& s, const std::string& grid) {

@@ -31,7 +31,7 @@ bool readDouble(std::istream& in, double* v) {
 }
 
 void writeFigures(std::ostream& out, const char* tag, const std::string& name, const std::vector<GridFigure>& grids) {
-  for (const auto& g : grids) out << tag << ' ' << name << ' ' << g.grid << ' ' << hex(g.rmse) << ' ' << hex(g.flips) << '\n';
+  for (const auto& g : grids) out << tag << ' ' << name << ' ' << g.grid << ' ' << hex(g.rmse) << ' ' << hex(g.bound) << ' ' << hex(g.flips) << '\n';
 }
 
 }  // namespace
@@ -39,7 +39,7 @@ void writeFigures(std::ostream& out, const char* tag, const std::string& name, c
 std::string probeCacheKey(const Recipe& recipe, const std::vector<int64_t>& probedFrames, const std::string& targets) {
   std::string s = recipe.hash + " targets " + targets + " frames";
   for (int64_t f : probedFrames) s += " " + std::to_string(f);
-  s += " margin " + hex(kSafetyMargin) + " share " + hex(kProbeShare) + " floor " + hex(kProbeFloorSeconds) + " rate " +
+  s += " bound " + hex(kBoundConfidence) + " share " + hex(kProbeShare) + " floor " + hex(kProbeFloorSeconds) + " rate " +
        hex(kModelUnitsPerSecond) + " " + VDBAKE_VERSION_STRING;
   return toHex(fnv1a64(s));
 }
@@ -106,7 +106,7 @@ bool readProbeCache(const std::string& path, const std::string& key, const Recip
     } else if (tag == "gap" || tag == "est") {
       std::string name;
       GridFigure g;
-      if (!(in >> name >> g.grid) || !readDouble(in, &g.rmse) || !readDouble(in, &g.flips)) return false;
+      if (!(in >> name >> g.grid) || !readDouble(in, &g.rmse) || !readDouble(in, &g.bound) || !readDouble(in, &g.flips)) return false;
       std::vector<GridFigure>* into = &f.referenceGap;
       if (tag == "est") {
         if (f.candidates.empty() || f.candidates.back().name != name) return false;
