@@ -119,8 +119,15 @@ TEST(TargetError, CandidatesAreRankedByTheCostModelAndCheapestFirst) {
   EXPECT_EQ(c.front().name, "ss1-band");
   EXPECT_EQ(c[9].name, "ss5");
   for (size_t i = 10; i < c.size(); ++i) EXPECT_GT(c[i].quality.adaptiveTolerance, 0.0) << c[i].name;
-  // Samples x octaves: 5^3 samples of every octave cost 125 times one sample of every octave.
-  EXPECT_DOUBLE_EQ(c[9].voxelCost, 125 * voxelCost(recipe, c[1].quality));
+  // A voxel's own work V plus k^3 samples' S: ss5 - ss1 is 124 S, ss2 - ss1 is 7 S; V > 0.
+  const auto cost = [&](const char* name) {
+    for (const auto& cand : c)
+      if (cand.name == name) return cand.voxelCost;
+    return -1.0;
+  };
+  const double s1 = cost("ss1"), s2 = cost("ss2"), s5 = cost("ss5");
+  EXPECT_NEAR(s5 - s1, 124.0 / 7.0 * (s2 - s1), 1e-9 * s5);
+  EXPECT_GT(s1 - (s2 - s1) / 7.0, 0.0);
 }
 
 TEST(TargetError, SamplingBoundIsTheEstimatePlusTStandardErrors) {
