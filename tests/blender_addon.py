@@ -21,7 +21,6 @@ import os
 import subprocess
 import sys
 import time
-import traceback
 
 import bpy
 
@@ -85,6 +84,45 @@ def render(path, samples=8, size=96):
     px = list(img.pixels[:])
     bpy.data.images.remove(img)
     return px
+
+
+class Recorder:
+    """A stand-in for a panel's layout: keeps the label texts a draw function makes."""
+
+    def __init__(self, labels):
+        object.__setattr__(self, "labels", labels)
+
+    def label(self, text="", **_kw):
+        self.labels.append(text)
+
+    def __getattr__(self, _name):
+        return lambda *_a, **_kw: Recorder(self.labels)
+
+
+def panel_labels(ui):
+    """The main panel's labels as drawn now, wrapped lines joined again."""
+    labels = []
+    ui.draw_main(Recorder(labels), bpy.context)
+    return " ".join(labels)
+
+
+def saved_paths(fresh, vol, path, link, work):
+    """A saved .blend points at the bake's own file, the open session at its link again; a link
+    folder of an ended process goes at the next import, this process's stay (undo)."""
+    blend = os.path.join(work, "saved.blend")
+    bpy.ops.wm.save_as_mainfile(filepath=blend, copy=True, relative_remap=False)
+    check(bpy.path.abspath(vol.filepath) == link, "after saving, the volume reads its link again (%s)" % vol.filepath)
+    probe = ("import bpy\nprint('SAVED', [bpy.path.abspath(v.filepath) for v in bpy.data.volumes])\n")
+    out = subprocess.run([sys.executable, "-c", "import bpy\nbpy.ops.wm.open_mainfile(filepath=%r)\n%s" % (blend, probe)]
+                         if harness.EXTENSIONS else ["blender", "-b", "--factory-startup", "-noaudio", blend,
+                                                     "--python-expr", probe], capture_output=True, text=True)
+    line = next((l for l in out.stdout.splitlines() if l.startswith("SAVED")), "")
+    check(line == "SAVED %s" % [path], "the saved .blend points at the bake's own file (%s)" % (line or out.stderr[-300:]))
+    ended = subprocess.Popen(["true"])
+    ended.wait()
+    stale = os.path.join(os.path.dirname(fresh.link_folder_of(link)), "%d.1" % ended.pid)
+    os.makedirs(stale)
+    return stale
 
 
 def quality_menu(s, text, src, name):
@@ -161,8 +199,12 @@ def main():
     ob = bpy.context.view_layer.objects.active
     check(ob is not None and ob.type == "VOLUME" and ob.name == "marble", "the active object is the Volume `marble`")
     vol = ob.data
-    path = bpy.path.abspath(vol.filepath)
-    check(os.path.isfile(path) and path.endswith(os.path.join("out", "marble", "marble.vdb")), "volume reads out/marble/marble.vdb")
+    fresh = harness.module(name, "fresh_path")
+    link1 = bpy.path.abspath(vol.filepath)
+    path = fresh.original(link1)
+    check(path.endswith(os.path.join("out", "marble", "marble.vdb")) and os.path.isfile(link1) and os.path.samefile(link1, path)
+          and fresh.link_folder_of(link1) is not None,
+          "volume reads out/marble/marble.vdb through a link in out/marble/.vdbake-links/ (%s)" % link1)
     ev = ob.evaluated_get(bpy.context.evaluated_depsgraph_get()).data
     ev.grids.load()
     grids = {g.name: g.data_type for g in ev.grids}
@@ -212,21 +254,19 @@ def main():
           "the re-bake reused the volume object")
     second = digest(path)
     check(second != first, "the re-baked file changed")
+    link2 = bpy.path.abspath(vol.filepath)
+    check(fresh.link_folder_of(link2) not in (None, fresh.link_folder_of(link1)) and os.path.samefile(link2, path),
+          "the re-bake points the volume at a path Blender has not read (%s)" % link2)
     px2 = render(os.path.join(a.work, "marble2.png"))
     diff = sum(abs(x - y) for x, y in zip(px1, px2)) / len(px1)
-    # Blender 4.5 and 5.0 keep rendering the first file's voxels after the importer's reload
-    # (path cleared, grids unloaded, set again; a new Volume datablock did not help either): a
-    # known bug of the add-on there (docs/blender.md, status), reported, not counted, until fixed.
-    if bpy.app.version >= (4, 5, 0) and diff <= 0.005:
-        print("  KNOWN the render did not change after the re-bake (mean |difference| %.4f; "
-              "docs/blender.md)" % diff)
-    else:
-        check(diff > 0.005, "the render changed (mean |difference| %.4f)" % diff)
+    # Fails in 4.5 and 5.0 when the volume keeps its path: Blender caches files by path.
+    check(diff > 0.005, "the render changed (mean |difference| %.4f)" % diff)
+    stale = saved_paths(fresh, vol, path, link2, a.work)
 
     # A bad value and a broken recipe: errors with their location; the last good volume stays.
     expect_error(lambda: bpy.ops.vdbake.bake(quality="draft", resolution=48, overrides=[{"name": "fields.turb.octaves=-3"}]),
                  "--set fields.turb.octaves=-3", "bad parameter value")
-    check(digest(path) == second and bpy.path.abspath(ob.data.filepath) == path, "bad value: the last good volume stays")
+    check(digest(path) == second and bpy.path.abspath(ob.data.filepath) == link2, "bad value: the last good volume stays")
     text = bpy.data.texts.new("broken.toml")
     src = open(os.path.join(a.source, "recipes", "marble.toml")).read()
     text.from_string(src.replace("octaves = 6", "octaves = \"six\""))
@@ -241,6 +281,8 @@ def main():
     text.from_string(src.replace("frequency = 2.0", "frequency = 3.0"))
     r = bpy.ops.vdbake.bake(quality="draft", resolution=48)
     check(r == {"FINISHED"} and digest(path) not in (first, second), "a Text recipe bakes on stdin")
+    check(not os.path.exists(stale) and os.path.isdir(fresh.link_folder_of(link1)),
+          "an import removes an ended process's link folder, keeps this one's (undo may need them)")
     check(s.last_error == "", "a good bake clears the last error")
 
     # Apply to recipe on the Text: vdbake set rewrites the value in place.
@@ -255,8 +297,14 @@ def main():
     # A looping sequence: scene frame N shows file N, and past the end the loop repeats.
     s.source = "BUNDLED"
     s.bundled = "flame"
-    r = bpy.ops.vdbake.bake(quality="draft", resolution=24, overrides=[{"name": "animation.frames=[1, 4]"}])
+    r = bpy.ops.vdbake.bake(quality="draft", resolution=24, overrides=[{"name": "animation.frames=[1, 4]"}], usd=True)
     check(r == {"FINISHED"}, "flame sequence baked")
+    usda = os.path.join(s.output_dir, "flame", "flame.usda")
+    layer = open(usda).read() if os.path.isfile(usda) else ""
+    check(s.last_usd == usda and 'def Volume "flame"' in layer and all("./flame_%04d.vdb" % f in layer for f in range(1, 5)),
+          "Also write USD: flame.usda written, its Volume time-sampled over frames 1-4, its path stored (%r)" % s.last_usd)
+    shown = panel_labels(harness.module(name, "ui"))
+    check(("USD:" + usda) in shown.replace(" ", ""), "the panel shows the .usda path (%s)" % shown)
     fob = bpy.data.objects["flame"]
     fv = fob.data
     check(fv.is_sequence and fv.frame_start == 1 and fv.frame_offset == 0 and fv.frame_duration == 4,
@@ -297,8 +345,12 @@ def main():
                      '[grids.temperature]\nfield = "heat"\n[[preview]]\naxis = "z"\nat = 0.04\n')
     s.source = "TEXT"
     s.text = temp
+    s.write_usd = True  # the panel's checkbox: the scene's setting
     r = bpy.ops.vdbake.bake(quality="draft")
     check(r == {"FINISHED"}, "temperature-only recipe baked")
+    check(s.last_usd == os.path.join(s.output_dir, "hot", "hot.usda") and os.path.isfile(s.last_usd),
+          "the scene's Also write USD passes --usd (%r)" % s.last_usd)
+    s.write_usd = False
     hot = [p for p in s.last_slices.split("\n") if p]
     r = bpy.ops.vdbake.open_slices(filepath=hot[0] if hot else "")
     img = next((i for i in bpy.data.images if hot and bpy.path.abspath(i.filepath) == hot[0]), None)
@@ -358,6 +410,8 @@ def main():
     except (TypeError, RuntimeError, KeyError) as e:  # e.g. a vdbake without bake_options: fail, go on
         check(False, "the Quality menu: %s: %s" % (type(e).__name__, e))
     s.quality, s.resolution, s.source = "RECIPE", 0, "BUNDLED"
+    check(s.last_usd == "" and not os.path.exists(os.path.join(s.output_dir, "targeted", "targeted.usda")),
+          "without Also write USD no .usda is written and none is shown (%r)" % s.last_usd)
 
     # Cancel: SIGTERM leaves no file and no temporary behind.
     cancel_dir = os.path.join(a.work, "cancel")
@@ -382,11 +436,4 @@ def main():
     print("blender_addon: all checks passed")
 
 
-try:
-    main()
-    harness.finish(0)
-except SystemExit as e:
-    harness.finish(e.code or 0)
-except BaseException:
-    traceback.print_exc()
-    harness.finish(1)
+harness.run(main)
