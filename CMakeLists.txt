@@ -179,6 +179,7 @@ vdbake_room(field
   src/field/color_ramp.cpp
   src/field/blackbody.cpp
   src/field/param_json.cpp
+  src/field/kind_listing.cpp
 )
 vdbake_room(recipe
   src/recipe/toml_util.cpp
@@ -191,6 +192,7 @@ vdbake_room(recipe
   src/recipe/recipe_json.cpp
   src/recipe/render_look.cpp
   src/recipe/recipe_edit.cpp
+  src/recipe/grid_type_listing.cpp
 )
 target_link_libraries(vdbake_recipe PUBLIC tomlplusplus::tomlplusplus)
 
@@ -247,8 +249,6 @@ vdbake_room(bake
   src/bake/target_error.cpp
 )
 target_link_libraries(vdbake_bake PUBLIC ${VDBAKE_OPENVDB})
-# The bake key names the program version (src/bake/bake_settings.cpp).
-target_compile_definitions(vdbake_bake PRIVATE VDBAKE_VERSION_STRING="${PROJECT_VERSION}")
 vdbake_room(io
   src/io/atomic_file.cpp
   src/io/checked_writer.cpp
@@ -277,6 +277,7 @@ vdbake_room(io
   src/io/usd_volume.cpp
   src/io/nanovdb_budget.cpp
   src/io/vdb_sequence.cpp
+  src/io/vdb_info.cpp
 )
 target_link_libraries(vdbake_io PUBLIC ${VDBAKE_OPENVDB} OpenEXR::OpenEXR OpenEXR::Iex PNG::PNG)
 target_compile_definitions(vdbake_io PRIVATE VDBAKE_VERSION_STRING="${PROJECT_VERSION}")
@@ -285,8 +286,10 @@ target_compile_definitions(vdbake_io PRIVATE VDBAKE_VERSION_STRING="${PROJECT_VE
 # farm parts, plan, spec and Slurm job sets, target errors and memory refusal.
 vdbake_room(job
   src/job/bake_request.cpp
+  src/job/bake_key.cpp
   src/job/farm_spec.cpp
   src/job/bake_accuracy.cpp
+  src/job/target_resolution.cpp
   src/job/bake_parts.cpp
   src/job/frames.cpp
   src/job/memory_limit.cpp
@@ -297,6 +300,9 @@ vdbake_room(job
   src/job/job_files.cpp
   src/job/bake_events.cpp
   src/job/bake_job.cpp
+  src/job/tradeoff_job.cpp
+  src/job/convert_job.cpp
+  src/job/slice_job.cpp
 )
 target_compile_definitions(vdbake_job PRIVATE VDBAKE_VERSION="${PROJECT_VERSION}")
 

@@ -59,6 +59,13 @@ target_compile_options(job_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(job_tests PRIVATE vdbake_job_light GTest::gtest_main)
 gtest_discover_tests(job_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# The bake key built from the request table: byte for byte the former key text.
+add_executable(bake_key_tests bake_key_test.cpp)
+target_compile_options(bake_key_tests PRIVATE ${VDBAKE_WARNINGS})
+target_link_libraries(bake_key_tests PRIVATE vdbake_job GTest::gtest_main)
+target_compile_definitions(bake_key_tests PRIVATE VDBAKE_VERSION="${PROJECT_VERSION}")
+gtest_discover_tests(bake_key_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
 # vdbake tradeoff: the measurement and plot, and the command end to end.
 add_executable(tradeoff_tests tradeoff_test.cpp)
 target_compile_options(tradeoff_tests PRIVATE ${VDBAKE_WARNINGS})
@@ -129,7 +136,7 @@ if(VDBAKE_BENCH)
   # they time bakes, so no ctest test runs them.
   add_executable(accuracy_bench bench/accuracy_bench.cpp)
   target_compile_options(accuracy_bench PRIVATE ${VDBAKE_WARNINGS})
-  target_link_libraries(accuracy_bench PRIVATE vdbake_io vdbake_scene)
+  target_link_libraries(accuracy_bench PRIVATE vdbake_job)
   add_executable(bench_nodes bench/bench_nodes.cpp)
   target_compile_options(bench_nodes PRIVATE ${VDBAKE_WARNINGS})
   target_compile_definitions(bench_nodes PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -259,7 +266,7 @@ gtest_discover_tests(adaptive_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 add_executable(target_error_tests target_error_test.cpp)
 target_compile_options(target_error_tests PRIVATE ${VDBAKE_WARNINGS})
-target_link_libraries(target_error_tests PRIVATE vdbake_io vdbake_scene GTest::gtest_main)
+target_link_libraries(target_error_tests PRIVATE vdbake_job GTest::gtest_main)
 target_compile_definitions(target_error_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(target_error_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS heavy TIMEOUT 900)
 add_test(NAME cli_target_error COMMAND ${CMAKE_SOURCE_DIR}/tests/target_error_cli.sh $<TARGET_FILE:vdbake>

@@ -15,6 +15,7 @@
 #include "bake/probe_boxes.h"
 #include "bake/target_error.h"
 #include "io/probe_cache.h"
+#include "job/target_resolution.h"
 
 namespace vdbake {
 namespace {
@@ -82,7 +83,7 @@ TEST_P(TargetErrorPromise, ChosenSettingMeetsTargetOnWholeDomain) {
     } catch (const RecipeError& err) {
       // Refused: then truly no candidate's bound meets it (or it is below the reference's gap).
       bool anyMeets = false;
-      for (const auto& c : figures.candidates) anyMeets = anyMeets || c.grids[density].rmse * kSafetyMargin <= e;
+      for (const auto& c : figures.candidates) anyMeets = anyMeets || c.grids[density].bound <= e;
       EXPECT_TRUE(!anyMeets || e < figures.referenceGap[density].rmse) << GetParam() << " E=" << e << ": " << err.what();
       EXPECT_NE(std::string(err.what()).find("smallest reachable error"), std::string::npos);
       continue;
@@ -100,7 +101,7 @@ TEST_P(TargetErrorPromise, ChosenSettingMeetsTargetOnWholeDomain) {
       if (c.name == choice.candidate) chosenCost = c.voxelCost;
     for (const auto& c : figures.candidates)
       if (c.voxelCost < chosenCost) {
-        EXPECT_GT(c.grids[density].rmse * kSafetyMargin, e) << GetParam() << ": " << c.name;
+        EXPECT_GT(c.grids[density].bound, e) << GetParam() << ": " << c.name;
       }
   }
   EXPECT_GE(chosen, 3) << GetParam() << ": too few reachable targets to test";
@@ -119,8 +120,26 @@ TEST(TargetError, CandidatesAreRankedByTheCostModelAndCheapestFirst) {
   EXPECT_EQ(c.front().name, "ss1-band");
   EXPECT_EQ(c[9].name, "ss5");
   for (size_t i = 10; i < c.size(); ++i) EXPECT_GT(c[i].quality.adaptiveTolerance, 0.0) << c[i].name;
-  // Samples x octaves: 5^3 samples of every octave cost 125 times one sample of every octave.
-  EXPECT_DOUBLE_EQ(c[9].voxelCost, 125 * voxelCost(recipe, c[1].quality));
+  // A voxel's own work V plus k^3 samples' S: ss5 - ss1 is 124 S, ss2 - ss1 is 7 S; V > 0.
+  const auto cost = [&](const char* name) {
+    for (const auto& cand : c)
+      if (cand.name == name) return cand.voxelCost;
+    return -1.0;
+  };
+  const double s1 = cost("ss1"), s2 = cost("ss2"), s5 = cost("ss5");
+  EXPECT_NEAR(s5 - s1, 124.0 / 7.0 * (s2 - s1), 1e-9 * s5);
+  EXPECT_GT(s1 - (s2 - s1) / 7.0, 0.0);
+}
+
+TEST(TargetError, SamplingBoundIsTheEstimatePlusTStandardErrors) {
+  // Every block probed: no sampling error. Equal boxes: no spread.
+  EXPECT_DOUBLE_EQ(samplingBound({1, 2, 3, 6}, 4), 12.0);
+  EXPECT_DOUBLE_EQ(samplingBound({2, 2, 2, 2}, 64), 128.0);
+  // 4 boxes of 64 blocks: mean 3, sample variance 14/3, t(0.95, 3) = 2.353, correction 1 - 4/64.
+  EXPECT_NEAR(samplingBound({1, 2, 3, 6}, 64), 64 * 3 + 2.353 * 64 * std::sqrt(0.9375 * (14.0 / 3) / 4), 1e-9);
+  // One box standing for several blocks: no spread to measure, the fixed margin.
+  EXPECT_DOUBLE_EQ(samplingBound({5}, 8), 40 * kSingleBoxMargin);
+  EXPECT_DOUBLE_EQ(samplingBound({}, 8), 0.0);
 }
 
 TEST(TargetError, ParsesTargets) {
@@ -194,12 +213,12 @@ TEST(TargetError, SidecarSparesASecondProbe) {
   const Recipe recipe = loadRecipe(VDBAKE_SOURCE_DIR "/recipes/clouds.toml", {"domain.resolution=32"});
   const std::string dir = ::testing::TempDir() + "/vdbake_probe_sidecar";
   std::filesystem::remove_all(dir);
-  ResolveOptions o;
+  job::ResolveOptions o;
   o.cacheDir = dir;
   const std::vector<ErrorTarget> target = {ErrorTarget{"density", 0.05}};
-  const TargetResolution first = resolveTargetError(recipe, {0}, target, o);
+  const TargetResolution first = job::resolveTargetError(recipe, {0}, target, o);
   EXPECT_FALSE(first.figures.fromCache);
-  const TargetResolution second = resolveTargetError(recipe, {0}, target, o);
+  const TargetResolution second = job::resolveTargetError(recipe, {0}, target, o);
   EXPECT_TRUE(second.figures.fromCache);
   EXPECT_EQ(second.choice.candidate, first.choice.candidate);
   EXPECT_EQ(second.choice.grids[0].estimate, first.choice.grids[0].estimate);

@@ -20,6 +20,7 @@
 #include "io/usd_volume.h"
 #include "io/usda_writer.h"
 #include "job/bake_accuracy.h"
+#include "job/bake_key.h"
 #include "job/bake_parts.h"
 #include "job/frames.h"
 #include "job/memory_limit.h"
@@ -33,10 +34,10 @@ namespace {
 void printDryRun(std::FILE* out, const Recipe& recipe, const VoxelRange& range, const LeafCount& count, bool half) {
   const BoundsEstimate e = estimateFromBounds(recipe, range, count, half);
   double rangeVoxels = 1;
-  for (int a = 0; a < 3; ++a) rangeVoxels *= static_cast<double>(range.hi[a] - range.lo[a] + 1);
+  for (int a = 0; a < 3; ++a) rangeVoxels *= static_cast<double>(range.extent(a));
   std::fprintf(out, "dry run of %s: %lld x %lld x %lld voxels (%.4g); the bounds leave %s %.17g of %.17g leaves\n",
-              recipe.name.c_str(), static_cast<long long>(range.hi[0] - range.lo[0] + 1),
-              static_cast<long long>(range.hi[1] - range.lo[1] + 1), static_cast<long long>(range.hi[2] - range.lo[2] + 1),
+              recipe.name.c_str(), static_cast<long long>(range.extent(0)),
+              static_cast<long long>(range.extent(1)), static_cast<long long>(range.extent(2)),
               rangeVoxels, count.exact ? "exactly" : "at most", count.leavesKept, count.leavesTotal);
   std::fprintf(out, "  active voxels <= %.17g per grid, memory <= %s, file <= %s before compression\n", e.activeVoxels,
               formatBytes(e.memoryBytes).c_str(), formatBytes(e.fileBytes).c_str());
@@ -106,8 +107,8 @@ void runBake(const RecipeInput& input, const BakeRequest& r, BakeEventList& even
   // bake's, and its key names the voxels it covers. A farm part keys itself and records the
   // single bake's key, which its merge then carries.
   const std::string stemSuffix = part ? part->suffix : hasRegion ? ".region" : "";
-  const std::string wholeKey = !hasRegion ? settings.wholeKey(recipe) : settings.regionKey(recipe, range);
-  const std::string key = part ? settings.partKey(recipe, part->suffix) : wholeKey;
+  const std::string wholeKey = !hasRegion ? wholeBakeKey(recipe, settings) : regionBakeKey(recipe, settings, range);
+  const std::string key = part ? partBakeKey(recipe, settings, part->suffix) : wholeKey;
   openvdb::MetaMap extraMeta = part ? partMetadata(*part, wholeKey) : openvdb::MetaMap();
   for (const auto& [name, value] : accuracy.metadata()) extraMeta.insertMeta(name, openvdb::StringMetadata(value));
   const auto leaves = static_cast<uint64_t>(rangeLeaves(range));  // the progress total: a bake's range fits memory
