@@ -37,6 +37,8 @@ constexpr double kBoundConfidence = 0.95;
 /// estimate times kSingleBoxMargin.
 double samplingBound(const std::vector<double>& sse, double blocks);
 constexpr double kSingleBoxMargin = 2.25;  ///< on the SSE: 1.5 on the RMSE, the margin before bounds were measured
+/// An adaptive candidate's bound is at least its estimate times this (target_error.cpp says why).
+constexpr double kAdaptiveRmseMargin = 1.5;
 
 /// Per recipe grid, over some voxels: squared error sums per channel, and threshold flips.
 struct BoxError {

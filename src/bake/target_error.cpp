@@ -109,7 +109,12 @@ CandidateFigures adaptiveFigures(const Recipe& recipe, const ProbePlan& plan, co
     }
     cost /= weight;
   }
-  return CandidateFigures{c.name, figuresOf(recipe, plan, perBox), cost, "per leaf"};
+  // The boxes' spread cannot see a leaf whose pilot under-reads its roughness when no box holds
+  // such a leaf (clouds at 48^3, E = 1e-3: adaptive-band@0.002 bound 9.3e-4, measured 1.67e-3),
+  // so an adaptive candidate keeps the margin every candidate had before bounds were measured.
+  std::vector<GridFigure> figures = figuresOf(recipe, plan, perBox);
+  for (GridFigure& f : figures) f.bound = std::max(f.bound, kAdaptiveRmseMargin * f.rmse);
+  return CandidateFigures{c.name, std::move(figures), cost, "per leaf"};
 }
 
 std::string fmt(double v, const char* format = "%.3g") {
