@@ -111,6 +111,27 @@ TEST_P(TargetErrorPromise, ChosenSettingMeetsTargetOnWholeDomain) {
 
 INSTANTIATE_TEST_SUITE_P(Bundled, TargetErrorPromise, ::testing::Values("marble", "clouds", "cells"));
 
+// An adaptive candidate's error is heavier-tailed than its boxes show (a leaf whose pilot
+// under-reads its roughness may lie in no box: clouds at 48^3 promised 9.3e-4 and measured 1.67e-3),
+// so its bound never falls below the old margin over its estimate; uniform ones keep the spread's.
+TEST(TargetError, AdaptiveCandidatesKeepTheMarginOverTheirEstimate) {
+  openvdb::initialize();
+  const Recipe recipe = loadRecipe(VDBAKE_SOURCE_DIR "/recipes/clouds.toml", {"domain.resolution=32"});
+  const ProbeFigures figures = measureProbes(recipe, {0}, 0);
+  int adaptive = 0, uniformBelowMargin = 0;
+  for (const auto& c : figures.candidates)
+    for (const auto& g : c.grids) {
+      if (c.name.rfind("adaptive", 0) == 0) {
+        ++adaptive;
+        EXPECT_GE(g.bound, kAdaptiveRmseMargin * g.rmse * (1 - 1e-12)) << c.name << " " << g.grid;
+      } else if (g.bound < kAdaptiveRmseMargin * g.rmse) {
+        ++uniformBelowMargin;
+      }
+    }
+  EXPECT_GT(adaptive, 0);
+  EXPECT_GT(uniformBelowMargin, 0) << "no uniform candidate's bound is tighter than the margin: the rule is not adaptive-only";
+}
+
 TEST(TargetError, CandidatesAreRankedByTheCostModelAndCheapestFirst) {
   const Recipe recipe = loadRecipe(VDBAKE_SOURCE_DIR "/recipes/marble.toml", {"domain.resolution=32"});
   const auto c = targetCandidates(recipe);
