@@ -257,7 +257,7 @@ set_tests_properties(blender_addon_live PROPERTIES TIMEOUT 300 LABELS blender SK
 
 # Accuracy on demand (bake --target-error): whole-domain checks of the chosen settings on the
 # bundled recipes at 64^3. Heavy: outside the sanitizer run.
-# Adaptive sampling and the probe's power law (bake/adaptive.h, bake/target_error.h): small bakes.
+# Adaptive sampling (bake/adaptive.h): small bakes.
 add_executable(adaptive_tests adaptive_test.cpp)
 target_compile_options(adaptive_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(adaptive_tests PRIVATE vdbake_io vdbake_scene GTest::gtest_main)

@@ -1,13 +1,10 @@
-// Adaptive sampling (bake/adaptive.h) and the candidates between the probe's measured ones
-// (bake/target_error.h powerLawEstimate): an adaptive bake is, leaf by leaf, exactly the uniform
+// Adaptive sampling (bake/adaptive.h): an adaptive bake is, leaf by leaf, exactly the uniform
 // bake of the sampling its pilot chose (culling and band limiting included), the same at any
-// thread count and in parts; the pilot spends more samples where the field varies; and the
-// power law the probe places ss3 and ss5 on matches their measured whole-domain error.
+// thread count and in parts; the pilot spends more samples where the field varies.
 
 #include <gtest/gtest.h>
 #include <openvdb/openvdb.h>
 
-#include <cmath>
 #include <map>
 #include <optional>
 #include <string>
@@ -148,56 +145,6 @@ TEST(AdaptiveBake, SamplingNamesParse) {
   EXPECT_EQ(samplingQuality(r, adaptiveName(5e-4, false)).adaptiveTolerance, 5e-4);
   for (const char* bad : {"ss6", "ss0", "adaptive@", "adaptive@-1", "adaptive@x", "adaptive-bands"})
     EXPECT_THROW(samplingQuality(r, bad), SettingsError) << bad;
-}
-
-TEST(TargetErrorPowerLaw, PlacesSs3AndSs5OnTheFallThroughSs2AndSs4) {
-  // k^-2 exactly: both on the line; k^-1: between; no fall: the neighbour's figure (monotone).
-  EXPECT_NEAR(powerLawEstimate(3, 4.0 / 4, 4.0 / 16), 4.0 / 9, 1e-12);
-  EXPECT_NEAR(powerLawEstimate(5, 4.0 / 4, 4.0 / 16), 4.0 / 25, 1e-12);
-  EXPECT_NEAR(powerLawEstimate(3, 0.5, 0.25), 1.0 / 3, 1e-12);
-  EXPECT_EQ(powerLawEstimate(3, 0.2, 0.3), 0.2);
-  EXPECT_EQ(powerLawEstimate(5, 0.2, 0.3), 0.3);
-  // Faster than k^-2: beyond ss4 clamped to it (an extrapolation never more optimistic than the
-  // midpoint rule); between ss2 and ss4 the measured line itself (k^-6 here), inside the bracket.
-  EXPECT_NEAR(powerLawEstimate(5, 1.0, 1.0 / 64), 1.0 / 64 * 16.0 / 25, 1e-12);
-  EXPECT_NEAR(powerLawEstimate(3, 1.0, 1.0 / 64), std::pow(2.0 / 3, 6), 1e-12);
-}
-
-/// Whole-domain density RMSE against `ref`, inactive = 0.
-double rmse(const Recipe& r, const BakeResult& ref, const BakeResult& test) {
-  size_t g = 0;
-  while (r.grids[g].name != "density") ++g;
-  double sse = 0;
-  for (int z = 0; z < r.domain.dims[2]; ++z)
-    for (int y = 0; y < r.domain.dims[1]; ++y)
-      for (int x = 0; x < r.domain.dims[0]; ++x) {
-        const double d = voxel(test, g, {x, y, z}).first - voxel(ref, g, {x, y, z}).first;
-        sse += d * d;
-      }
-  return std::sqrt(sse / static_cast<double>(r.domain.voxelCount()));
-}
-
-TEST(TargetErrorPowerLaw, MatchesMeasuredSs3AndSs5OnBundledRecipes) {
-  // The probe measures ss2 and ss4 only; the estimates of ss3 and ss5 must be close to what they
-  // measure (whole 24^3 domain against 6^3, float kernels: their rounding is far below these errors).
-  // Measured here: within 1.2x either way but ss5 of cells (estimate 1.38x its measured 4.3e-3)
-  // and of marble without band limit (0.77x its measured 1.09e-3).
-  openvdb::initialize();
-  for (const char* name : {"marble", "clouds", "cells"}) {
-    const Recipe r = loadRecipe(std::string(VDBAKE_SOURCE_DIR "/recipes/") + name + ".toml", {"domain.resolution=24"});
-    const BakeResult ref = bakeWith(r, uniform(6, false));
-    for (bool band : {false, true}) {
-      double e[6];
-      for (int k = 2; k <= 5; ++k) e[k] = rmse(r, ref, bakeWith(r, uniform(k, band)));
-      for (int k : {3, 5}) {
-        // Within 1.5x of measured either way: never so optimistic that a
-        // promise breaks, never so pessimistic that ss3 or ss5 is never chosen.
-        const double est = powerLawEstimate(k, e[2], e[4]);
-        EXPECT_GT(est, e[k] / 1.4) << name << " band " << band << " ss" << k << ": estimate " << est << ", measured " << e[k];
-        EXPECT_LT(est, e[k] * 1.5) << name << " band " << band << " ss" << k << ": estimate " << est << ", measured " << e[k];
-      }
-    }
-  }
 }
 
 }  // namespace

@@ -71,9 +71,10 @@ grep -q "vdbake:measured_error = density RMSE" "$OUT/vinfo.log" && grep -q "vdba
 expect2 "--verify needs --target-error" bake "$R" --set domain.resolution=32 --verify -o "$OUT/x"
 # Too tight: a fine sine only in the blocks the probe's Morton spread skips, a linear ramp
 # elsewhere, so the probe finds one sample a voxel exact and verification does not. 64^3 is 512
-# blocks of 8^3 (the cost cap makes the boxes 8^3, 16 of them: checked below); the probe takes the
-# blocks at Morton index 16 + 32 i (x, y, z all even: the low three bits), verification those at
-# 15 + 32 i of the rest (x, y, z all odd), where the sine is.
+# blocks of 8^3 (the cost cap makes the boxes 8^3, 15 of them: checked below); the probe takes the
+# blocks at Morton index floor((2i + 1) 512 / 30), none of them 15 mod 16; verification takes 16
+# of the other 497, the first eight at 15 + 32 i, where the sine is: block x 3 mod 4, y and z odd
+# (the Morton index's low four bits).
 cat >"$OUT/tight.toml" <<'EOF2'
 [domain]
 min = [-1, -1, -1]
@@ -81,7 +82,7 @@ max = [1, 1, 1]
 resolution = 64
 [fields.f]
 type = "expr"
-expr = "floor(4 * (x + 1)) % 2 == 1 && floor(4 * (y + 1)) % 2 == 1 && floor(4 * (z + 1)) % 2 == 1 ? 0.5 + 0.3 * sin(80 * x) * sin(80 * y) * sin(80 * z) : 0.5 + 0.01 * x"
+expr = "floor(4 * (x + 1)) % 4 == 3 && floor(4 * (y + 1)) % 2 == 1 && floor(4 * (z + 1)) % 2 == 1 ? 0.5 + 0.3 * sin(80 * x) * sin(80 * y) * sin(80 * z) : 0.5 + 0.01 * x"
 [grids.density]
 field = "f"
 EOF2
@@ -89,8 +90,8 @@ set +e
 "$VDBAKE" bake "$OUT/tight.toml" --target-error 1e-3 --verify -o "$OUT/tight" >"$OUT/tight.log" 2>"$OUT/tight.err"
 rc=$?
 set -e
-grep -q "probe: 16 boxes of 8^3" "$OUT/tight.log" \
-  || { cat "$OUT/tight.log"; echo "the probe's boxes are not the 16 of 8^3 the rough blocks are placed against"; exit 1; }
+grep -q "probe: 15 boxes of 8^3" "$OUT/tight.log" \
+  || { cat "$OUT/tight.log"; echo "the probe's boxes are not the 15 of 8^3 the rough blocks are placed against"; exit 1; }
 [ "$rc" -eq 1 ] || { cat "$OUT/tight.log" "$OUT/tight.err"; echo "--verify of a too tight target: exit $rc, not 1"; exit 1; }
 [ "$(wc -l <"$OUT/tight.err")" -eq 1 ] && grep -q "^error: --verify: density RMSE measured .* exceeds the target 0.001" "$OUT/tight.err" \
   || { cat "$OUT/tight.err"; echo "--verify failure is not one line naming the target"; exit 1; }

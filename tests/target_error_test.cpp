@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "bake/baker.h"
@@ -130,6 +131,37 @@ TEST(TargetError, AdaptiveCandidatesKeepTheMarginOverTheirEstimate) {
     }
   EXPECT_GT(adaptive, 0);
   EXPECT_GT(uniformBelowMargin, 0) << "no uniform candidate's bound is tighter than the margin: the rule is not adaptive-only";
+}
+
+// The error need not fall with k: a step on the voxel centres is hit by the centre sample of every
+// odd k and by none of an even k's (the flame's burner plane at 48^3). The probe measures every
+// uniform candidate, so ss3 and ss5 are seen above ss2 and ss4 (on a line through ss2 and ss4
+// they would lie between them, and ss3 would be chosen where it breaks the target).
+TEST(TargetError, ProbeMeasuresEveryUniformCandidateWhereTheErrorIsNotMonotone) {
+  openvdb::initialize();
+  const auto path = std::filesystem::temp_directory_path() / "vdbake_step_on_centres.toml";
+  {
+    std::ofstream out(path);
+    out << "name = \"step\"\n[domain]\nmin = [0, 0, 0]\nmax = [1, 1, 1]\nresolution = 16\n"
+           "[fields.s]\ntype = \"expr\"\nexpr = \"z >= 0.53125 ? 1 : 0\"\n"  // centres of layer 8 of 16
+           "[grids.density]\nfield = \"s\"\n";
+  }
+  const Recipe recipe = loadRecipe(path.string(), {});
+  const ProbeFigures figures = measureProbes(recipe, {0}, 0);
+  std::map<std::string, double> rmse;
+  for (const auto& c : figures.candidates) {
+    if (c.name.rfind("adaptive", 0) != 0) {
+      EXPECT_EQ(c.source, "measured") << c.name;
+    }
+    rmse[c.name] = c.grids[0].rmse;
+  }
+  // One layer of 16 off by half the step (ss1), a sixth (ss3), a tenth (ss5); ss2 and ss4 exact.
+  EXPECT_NEAR(rmse["ss1"], 0.5 / 4, 1e-6);
+  EXPECT_NEAR(rmse["ss3"], 1.0 / 6 / 4, 1e-6);
+  EXPECT_NEAR(rmse["ss5"], 0.1 / 4, 1e-6);
+  EXPECT_LT(rmse["ss2"], 1e-6);
+  EXPECT_LT(rmse["ss4"], 1e-6);
+  std::filesystem::remove(path);
 }
 
 TEST(TargetError, CandidatesAreRankedByTheCostModelAndCheapestFirst) {

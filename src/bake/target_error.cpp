@@ -175,15 +175,6 @@ std::vector<TargetCandidate> targetCandidates(const Recipe& recipe) {
   return out;
 }
 
-double powerLawEstimate(int k, double e2, double e4) {
-  if (!(e4 < e2)) return k < 4 ? e2 : e4;
-  // Between two measured points (k = 3) the measured slope itself; beyond them (k = 5) never steeper
-  // than the midpoint rule's order.
-  if (k < 4) return e4 > 0 ? e2 * std::pow(2.0 / k, std::log2(e2 / e4)) : e2 * std::pow(2.0 / k, 2.0);
-  const double p = e4 > 0 ? std::clamp(std::log2(e2 / e4), 0.0, 2.0) : 2.0;
-  return e4 * std::pow(4.0 / k, p);
-}
-
 ProbeFigures measureProbes(const Recipe& recipe, const std::vector<int64_t>& frames, int threads) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<TargetCandidate> candidates = targetCandidates(recipe);
@@ -223,19 +214,8 @@ ProbeFigures measureProbes(const Recipe& recipe, const std::vector<int64_t>& fra
     const bool band = c.quality.bandLimit;
     if (c.quality.adaptiveTolerance > 0) {
       f.candidates.push_back(adaptiveFigures(recipe, f.plan, perBox, c));
-    } else if (measured.count({k, band})) {
-      f.candidates.push_back({c.name, measured[{k, band}], c.voxelCost, "measured"});
     } else {
-      std::vector<GridFigure> grids = measured[{2, band}];
-      const std::vector<GridFigure>& at4 = measured[{4, band}];
-      for (size_t g = 0; g < grids.size(); ++g) {
-        // The bound of the measured neighbour (ss2 for ss3, ss4 for ss5), moved along the same law.
-      const double neighbour = k < 4 ? grids[g].rmse : at4[g].rmse, neighbourBound = k < 4 ? grids[g].bound : at4[g].bound;
-      grids[g].rmse = powerLawEstimate(k, grids[g].rmse, at4[g].rmse);
-      grids[g].bound = neighbour > 0 ? neighbourBound * grids[g].rmse / neighbour : neighbourBound;
-        grids[g].flips = powerLawEstimate(k, grids[g].flips, at4[g].flips);
-      }
-      f.candidates.push_back({c.name, grids, c.voxelCost, "power law"});
+      f.candidates.push_back({c.name, measured.at({k, band}), c.voxelCost, "measured"});
     }
   }
   f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -334,7 +314,7 @@ std::string describeResolution(const TargetResolution& r, bool run) {
   if (f.plan.shrunk)
     s += "  the budget bound: boxes of " + std::to_string(f.plan.edge) + "^3 instead of 16^3, " +
          std::to_string(f.plan.boxes.size() / std::max<size_t>(1, f.plan.frames.size())) + " per frame\n";
-  s += "  candidates (cheapest first; ss3, ss5 on the power law through ss2 and ss4; adaptive scored per leaf), estimated RMS "
+  s += "  candidates (cheapest first; uniform ones measured, adaptive scored per leaf), estimated RMS "
        "(95% bound) of";
   for (const auto& t : r.targets) s += " " + t.grid;
   s += ":";

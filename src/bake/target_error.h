@@ -44,9 +44,12 @@ struct TargetCandidate {
   double voxelCost = 0;  ///< in the cost model; adaptive: its most (4^3 samples), the probe measures its own
 };
 
-/// The samples per axis the probe bakes on its boxes; ss3 and ss5 are placed on the power law
-/// through them (powerLawEstimate), adaptive settings scored from their per-leaf errors.
-constexpr int kMeasuredSamples[] = {1, 2, 4};
+/// The samples per axis the probe bakes on its boxes: every uniform candidate's, since the error
+/// need not fall monotonically with k (a step on the voxel centres, as the flame's burner plane at
+/// 48^3, is hit by the centre sample of every odd k: ss2 3.2e-3, ss3 5.1e-3, ss4 4.7e-4, ss5
+/// 3.0e-3), so no candidate is placed between measured ones. Adaptive settings are scored from
+/// the per-leaf errors of these bakes.
+constexpr int kMeasuredSamples[] = {1, 2, 3, 4, 5};
 /// The tolerances of the adaptive candidates (bake/adaptive.h), loosest first.
 constexpr double kAdaptiveTolerances[] = {1e-1, 5e-2, 2e-2, 1e-2, 5e-3, 2e-3, 1e-3, 5e-4, 2e-4, 1e-4, 5e-5, 2e-5};
 
@@ -55,20 +58,13 @@ constexpr double kAdaptiveTolerances[] = {1e-1, 5e-2, 2e-2, 1e-2, 5e-3, 2e-3, 1e
 /// kAdaptiveTolerances, band limited and not (their cost is the probe's).
 std::vector<TargetCandidate> targetCandidates(const Recipe& recipe);
 
-/// Error at k = 3 or 5 samples per axis from the errors measured at 2 and 4: the error falls
-/// monotonically with k as k^-p, p = log2(e2 / e4), so ss3 lies on the log-log line between them;
-/// ss5 one step beyond ss4 on it with p clamped to [0, 2] (2: the midpoint rule's order on a
-/// smooth field, the fastest stratified sampling converges: an extrapolation is never steeper).
-/// Without a fall (e4 >= e2): e2 for 3, e4 for 5.
-double powerLawEstimate(int k, double e2, double e4);
-
 
 struct CandidateFigures {
   std::string name;
   std::vector<GridFigure> grids;  ///< recipe grid order
   double voxelCost = 0;           ///< cost model units per evaluated voxel (adaptive: its probed mix of levels)
-  /// How the figures were made: "measured" (baked on the boxes), "power law" (ss3, ss5:
-  /// powerLawEstimate), "per leaf" (adaptive: each probed leaf's error at the level its pilot chose).
+  /// How the figures were made: "measured" (baked on the boxes), "per leaf" (adaptive: each probed
+  /// leaf's error at the level its pilot chose).
   std::string source = "measured";
 };
 

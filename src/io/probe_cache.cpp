@@ -39,8 +39,12 @@ void writeFigures(std::ostream& out, const char* tag, const std::string& name, c
 std::string probeCacheKey(const Recipe& recipe, const std::vector<int64_t>& probedFrames, const std::string& targets) {
   std::string s = recipe.hash + " targets " + targets + " frames";
   for (int64_t f : probedFrames) s += " " + std::to_string(f);
+  // Everything that shapes the figures besides the recipe: a sidecar of another probe method is
+  // probed again, not read (the program version alone does not move when only the probe changes).
   s += " bound " + hex(kBoundConfidence) + " share " + hex(kProbeShare) + " floor " + hex(kProbeFloorSeconds) + " rate " +
-       hex(kModelUnitsPerSecond) + " " + VDBAKE_VERSION_STRING;
+       hex(kModelUnitsPerSecond) + " adaptive margin " + hex(kAdaptiveRmseMargin) + " measured";
+  for (int k : kMeasuredSamples) s += " " + std::to_string(k);
+  s += " " + std::string(VDBAKE_VERSION_STRING);
   return toHex(fnv1a64(s));
 }
 
