@@ -58,7 +58,6 @@ constexpr double kAdaptiveTolerances[] = {1e-1, 5e-2, 2e-2, 1e-2, 5e-3, 2e-3, 1e
 /// kAdaptiveTolerances, band limited and not (their cost is the probe's).
 std::vector<TargetCandidate> targetCandidates(const Recipe& recipe);
 
-
 struct CandidateFigures {
   std::string name;
   std::vector<GridFigure> grids;  ///< recipe grid order
