@@ -118,11 +118,16 @@ def saved_paths(fresh, vol, path, link, work):
                                                      "--python-expr", probe], capture_output=True, text=True)
     line = next((l for l in out.stdout.splitlines() if l.startswith("SAVED")), "")
     check(line == "SAVED %s" % [path], "the saved .blend points at the bake's own file (%s)" % (line or out.stderr[-300:]))
-    ended = subprocess.Popen(["true"])
-    ended.wait()
-    stale = os.path.join(os.path.dirname(fresh.link_folder_of(link)), "%d.1" % ended.pid)
+    # pid_max is one above the largest pid the kernel hands out: no process has it, ever.
+    with open("/proc/sys/kernel/pid_max") as f:
+        ended = int(f.read())
+    links = os.path.dirname(fresh.link_folder_of(link))
+    stale = os.path.join(links, "%s-%d.1" % (fresh.HOST, ended))
+    # Another host's folder of the same pid stays: its process cannot be asked from here.
+    elsewhere = os.path.join(links, "elsewhere-%d.1" % ended)
     os.makedirs(stale)
-    return stale
+    os.makedirs(elsewhere)
+    return stale, elsewhere
 
 
 def quality_menu(s, text, src, name):
@@ -261,7 +266,7 @@ def main():
     diff = sum(abs(x - y) for x, y in zip(px1, px2)) / len(px1)
     # Fails in 4.5 and 5.0 when the volume keeps its path: Blender caches files by path.
     check(diff > 0.005, "the render changed (mean |difference| %.4f)" % diff)
-    stale = saved_paths(fresh, vol, path, link2, a.work)
+    stale, elsewhere = saved_paths(fresh, vol, path, link2, a.work)
 
     # A bad value and a broken recipe: errors with their location; the last good volume stays.
     expect_error(lambda: bpy.ops.vdbake.bake(quality="draft", resolution=48, overrides=[{"name": "fields.turb.octaves=-3"}]),
@@ -283,6 +288,7 @@ def main():
     check(r == {"FINISHED"} and digest(path) not in (first, second), "a Text recipe bakes on stdin")
     check(not os.path.exists(stale) and os.path.isdir(fresh.link_folder_of(link1)),
           "an import removes an ended process's link folder, keeps this one's (undo may need them)")
+    check(os.path.isdir(elsewhere), "an import keeps another host's link folder (its process cannot be asked)")
     check(s.last_error == "", "a good bake clears the last error")
 
     # Apply to recipe on the Text: vdbake set rewrites the value in place.

@@ -6,19 +6,24 @@ shared by the whole process and keyed by the file's path, and never drop a file'
 trees, not the file's entry). A re-bake written to the same path would show the first bake's
 voxels until Blender restarts, whatever the Volume does (a new datablock, unloading its grids,
 clearing its path: all tried, none helps). So every import points the Volume at links to the
-bake's files in a folder of its own, `BAKE_DIR/.vdbake-links/PID.N/`, with names and frame numbers
-unchanged: a path string no Blender process has seen, in every version (one code path).
+bake's files in a folder of its own, `BAKE_DIR/.vdbake-links/HOST-PID.N/`, with names and frame
+numbers unchanged: a path string no Blender process has seen, in every version (one code path).
 
 The links are symlinks (a later CLI re-bake is what they show), else hard links, else copies
 (a file system without either). Saved .blend files never point at them: `on_save_pre` points
 every Volume back at the bake's own files and `on_save_post` at the links again, so a saved
 file opens anywhere the bake does. The folders are the session's: this process keeps its
 newest `KEEP` unused ones (an undo step may point back at one), and removes those left by
-processes that have ended. Copies are removed as soon as no Volume uses them (disk space)."""
+processes of this host that have ended. A folder of another host (a bake folder on a shared
+disk), or on Windows of any other process, goes only when `STALE_SECONDS` old: whether its
+process lives cannot be asked from here. Copies are removed as soon as no Volume uses them (disk
+space)."""
 
 import itertools
 import os
+import re
 import shutil
+import socket
 import sys
 import time
 
@@ -26,22 +31,28 @@ import bpy
 
 LINK_DIR = ".vdbake-links"
 KEEP = 32  # Blender's default number of undo steps
-STALE_SECONDS = 2 * 24 * 3600  # Windows: another process's folder is stale when this old
+STALE_SECONDS = 2 * 24 * 3600  # another host's folder, or another process's on Windows: stale when this old
+# This machine's name as a folder name may hold it (no separators; '-' ends it before the pid).
+HOST = re.sub(r"[^A-Za-z0-9_.]", "_", socket.gethostname()) or "host"
 _counter = itertools.count(1)
 # link folder -> "symlink" | "hardlink" | "copy", for this process's folders
 _kinds = {}
 
 
-def _folder_number(name):
-    """(pid, n) of a link folder's name PID.N, or None."""
-    pid, dot, n = name.partition(".")
-    return (int(pid), int(n)) if dot and pid.isdigit() and n.isdigit() else None
+def _folder_owner(name):
+    """(host, pid, n) of a link folder's name HOST-PID.N, or None. Host None: a name PID.N, as
+    folders were named before hosts were (taken as this host's)."""
+    host, dash, rest = name.rpartition("-")
+    pid, dot, n = rest.partition(".")
+    if not (dot and pid.isdigit() and n.isdigit()):
+        return None
+    return (host if dash else None, int(pid), int(n))
 
 
 def link_folder_of(path):
     """The link folder `path` lies in, or None when it is a bake's own file."""
     folder = os.path.dirname(os.path.abspath(path))
-    if os.path.basename(os.path.dirname(folder)) == LINK_DIR and _folder_number(os.path.basename(folder)):
+    if os.path.basename(os.path.dirname(folder)) == LINK_DIR and _folder_owner(os.path.basename(folder)):
         return folder
     return None
 
@@ -76,7 +87,7 @@ def fresh_paths(paths):
     folder = None
     try:
         while folder is None:
-            folder = os.path.join(base, "%d.%d" % (os.getpid(), next(_counter)))
+            folder = os.path.join(base, "%s-%d.%d" % (HOST, os.getpid(), next(_counter)))
             try:
                 os.makedirs(folder)
             except FileExistsError:  # an earlier process with this pid: take the next number
@@ -121,15 +132,21 @@ def remove_unused(bake_dir):
     mine = []
     for name in names:
         folder = os.path.join(base, name)
-        numbers = _folder_number(name)
-        if folder in used or numbers is None:
+        owner = _folder_owner(name)
+        if folder in used or owner is None:
             continue
-        pid, number = numbers
-        if pid == os.getpid():
+        host, pid, number = owner
+        here = host is None or host == HOST
+        if here and pid == os.getpid():
             mine.append((number, folder))
             continue
-        alive = _process_alive(pid)
-        if alive is False or (alive is None and time.time() - os.path.getmtime(folder) > STALE_SECONDS):
+        alive = _process_alive(pid) if here else None
+        if alive is None:
+            try:
+                alive = time.time() - os.path.getmtime(folder) <= STALE_SECONDS
+            except OSError:  # removed meanwhile by its own session
+                continue
+        if not alive:
             shutil.rmtree(folder, ignore_errors=True)
     mine.sort()
     kept = 0

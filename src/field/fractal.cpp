@@ -97,7 +97,8 @@ struct OctavePoints {
   noise::LeafGrid leaf;
 };
 
-/// Octave o's shaped basis at `points`, bit for bit, through the leaf-grid path where there is one.
+/// Octave o's shaped basis at `points`, through the leaf-grid path where there is one (bit for bit
+/// the per-point path for Perlin and value noise; simplex's skews once per leaf: noise.h).
 void sampleOctave(const OctavePoints& points, int o, double* n) {
   const FractalSpec& s = points.spec;
   if (!points.grid) return shapedOctave(s, points.octaves, o, points.p, points.e, n);

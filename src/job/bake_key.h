@@ -2,9 +2,9 @@
 // compares it), built here alone from the settings and the bake request table
 // (job/bake_request.cpp): each option's KeyRole says how it enters the key (half or full, the
 // scope's voxels, the recipe hash, or a word of the settings' text), and the settings' text is
-// its options' words in table order. The key is byte for byte what keys were before the table
-// built it, so no finished bake is baked again (tests/bake_key_test.cpp fails when it changes or
-// misses a keyed option).
+// its options' words in table order. The text is byte for byte what it was before the table built
+// it (tests/bake_key_test.cpp fails when it changes or misses a keyed option); the program version
+// in the key is what re-bakes finished bakes when a release changes what they would hold.
 #pragma once
 
 #include <string>
