@@ -105,7 +105,8 @@ TEST(AdaptiveBake, SameVoxelsAtAnyThreadCountAndInParts) {
 }
 
 TEST(AdaptiveBake, RoughLeavesGetMoreSamplesThanSmoothOnes) {
-  // A field flat on one side (x < 0) and a fine sine on the other: the pilot refines only the latter.
+  // A field flat on one side (x < 0) and a fine sine on the other: the pilot refines only the
+  // latter, and the flat leaves beside it (their halo sees the kink at x = 0).
   openvdb::initialize();
   const Recipe r = parseRecipe(R"toml(
 [domain]
@@ -124,12 +125,55 @@ field = "f"
   int64_t dims[3];
   leafDims(r.domain, dims);
   int smoothSide[5] = {}, roughSide[5] = {};
-  for (const auto& [leaf, rough] : a.leafRoughness)
-    ++((leaf % static_cast<uint64_t>(dims[0])) < 2 ? smoothSide : roughSide)[adaptiveLevel(rough, q.adaptiveTolerance)];
+  for (const auto& [leaf, rough] : a.leafRoughness) {
+    const uint64_t column = leaf % static_cast<uint64_t>(dims[0]);  // x from -1: 0 and 1 flat, 2 and 3 rough
+    if (column != 1) ++(column == 0 ? smoothSide : roughSide)[adaptiveLevel(rough, q.adaptiveTolerance)];
+  }
+  EXPECT_GT(smoothSide[1], 0);
   EXPECT_EQ(smoothSide[2] + smoothSide[4], 0);
   EXPECT_EQ(roughSide[1], 0);
   EXPECT_GT(roughSide[4], 0);
   EXPECT_LT(a.stats.samplesEvaluated, bakeWith(r, uniform(4, false)).stats.samplesEvaluated);
+}
+
+TEST(AdaptiveBake, AFlatLeafBesideAnEdgeIsReadAcrossItsFace) {
+  // Density 1 for x < 0.26, below the threshold beyond: the edge lies inside voxel x = 8, the first
+  // of the second leaf column, before its centre, so every centre of that leaf reads below the
+  // threshold (a flat pilot) while its cell averages along x = 8 are 0.32. Only the halo, the
+  // first leaf's values across the face, shows the edge.
+  openvdb::initialize();
+  const Recipe r = parseRecipe(R"toml(
+[domain]
+min = [0, 0, 0]
+max = [1, 1, 1]
+resolution = 32
+[fields.f]
+type = "expr"
+expr = "x < 0.26 ? 1 : 0.005"
+[grids.density]
+field = "f"
+threshold = 0.01
+)toml",
+                               "edge.toml", {}, ".");
+  const Quality q = adaptiveQuality(1e-3, false);
+  const BakeResult a = bakeWith(r, q, 0, true);
+  int64_t dims[3];
+  leafDims(r.domain, dims);
+  size_t beside = 0;
+  for (const auto& [leaf, rough] : a.leafRoughness)
+    if (leaf % static_cast<uint64_t>(dims[0]) == 1) {
+      EXPECT_EQ(adaptiveLevel(rough, q.adaptiveTolerance), kAdaptiveMaxLevel) << "leaf " << leaf << " roughness " << rough;
+      ++beside;
+    }
+  EXPECT_EQ(beside, static_cast<size_t>(dims[1] * dims[2]));
+  // Its voxels along the edge are the 4^3 bake's: 1 of 4 sub-samples along x lies before it.
+  const BakeResult four = bakeWith(r, uniform(4, false));
+  for (int y = 0; y < r.domain.dims[1]; y += 5)
+    for (int z = 0; z < r.domain.dims[2]; z += 7) {
+      const openvdb::Coord c(8, y, z);
+      EXPECT_EQ(voxel(a, 0, c), voxel(four, 0, c)) << c;
+      EXPECT_FLOAT_EQ(voxel(a, 0, c).first, 0.25f * 1 + 0.75f * 0.005f) << c;
+    }
 }
 
 TEST(AdaptiveBake, SamplingNamesParse) {

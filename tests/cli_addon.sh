@@ -12,7 +12,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "cli_addon: FAIL: $*" >&2; exit 1; }
 
-[[ $("$vdbake" --version) == "vdbake 0.1.2" ]] || fail "--version"
+[[ $("$vdbake" --version) == "vdbake 0.1.3" ]] || fail "--version"
 
 "$vdbake" list --json > "$work/list.json"
 python3 - "$work/list.json" <<'PY' || fail "list --json"

@@ -47,7 +47,7 @@ heavy() {  # NAME ARGS...: loads the module and OpenVDB, exit 0
 }
 
 light version --version
-[ "$(cat run.out)" = "vdbake 0.1.2" ] || fail version_text "printed: $(cat run.out)"
+[ "$(cat run.out)" = "vdbake 0.1.3" ] || fail version_text "printed: $(cat run.out)"
 light list list
 grep -q '^level_set' run.out && grep -q '^mesh' run.out || fail list_scene_kinds "level_set or mesh missing from list"
 light list_json list --json

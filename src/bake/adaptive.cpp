@@ -16,20 +16,30 @@ int adaptiveLevel(double roughness, double tolerance) {
   return kAdaptiveMaxLevel;
 }
 
-double leafRoughness(const std::vector<const double*>& channels) {
+double leafRoughness(const std::vector<const double*>& channels, const std::vector<const double*>& halos) {
   constexpr int n = field::kBlockDim;
-  // Second difference along one axis at index j of 0..7, centred one voxel inside at the faces.
-  const auto centre = [](int j) { return std::clamp(j, 1, n - 2); };
   double worst = 0;
-  for (const double* v : channels) {
-    const auto at = [v](int x, int y, int z) { return v[(x << 6) | (y << 3) | z]; };
+  for (size_t c = 0; c < channels.size(); ++c) {
+    const double* v = channels[c];
+    const double* halo = halos[c];
+    // The value one step from voxel p along `axis` (dir -1 or +1), from the halo beyond a face.
+    const auto step = [v, halo](const int p[3], int axis, int dir) {
+      int q[3] = {p[0], p[1], p[2]};
+      q[axis] += dir;
+      if (q[axis] < 0 || q[axis] >= n) {
+        const int u = axis == 0 ? p[1] : p[0], w = axis == 2 ? p[1] : p[2];
+        return halo[haloIndex(axis, dir > 0, u, w)];
+      }
+      return v[(q[0] << 6) | (q[1] << 3) | q[2]];
+    };
     double sum = 0;
     for (int x = 0; x < n; ++x)
       for (int y = 0; y < n; ++y)
         for (int z = 0; z < n; ++z) {
-          const int cx = centre(x), cy = centre(y), cz = centre(z);
-          const double lap = at(cx - 1, y, z) - 2 * at(cx, y, z) + at(cx + 1, y, z) + at(x, cy - 1, z) - 2 * at(x, cy, z) +
-                             at(x, cy + 1, z) + at(x, y, cz - 1) - 2 * at(x, y, cz) + at(x, y, cz + 1);
+          const int p[3] = {x, y, z};
+          const double centre = v[(x << 6) | (y << 3) | z];
+          double lap = 0;
+          for (int a = 0; a < 3; ++a) lap += step(p, a, -1) - 2 * centre + step(p, a, +1);
           const double e = lap / 24.0;
           sum += e * e;
         }

@@ -59,6 +59,8 @@ struct LeafScratch {
   field::BlockPositions positions;
   field::BlockPositions subPositions;  ///< supersampling: one sub-sample of every voxel
   std::vector<double> average;         ///< supersampling: per channel, the mean of the sub-samples
+  field::BlockPositions haloPositions;  ///< adaptive pilot: the halo (bake/adaptive.h), then padding
+  std::vector<double> halo;            ///< adaptive pilot: per channel, its kHaloSize halo values
   std::vector<double> thresholded;     ///< adaptive pilot: channels as the grids keep them (below threshold: 0)
   std::array<uint64_t, kAdaptiveMaxLevel + 1> leavesAtLevel{};  ///< adaptive: leaves per samples-per-axis
 };
@@ -150,8 +152,8 @@ class Baker {
     result.stats.samplesEvaluated = leaves * kBlockSize * k * k * k;
     if (adaptive()) {
       result.stats.samplesEvaluated = 0;
-      for (uint64_t level = 1; level <= kAdaptiveMaxLevel; ++level)  // above one sample, the pilot's too
-        result.stats.samplesEvaluated += result.stats.leavesAtLevel[level] * kBlockSize * (level * level * level + (level > 1));
+      for (uint64_t level = 1; level <= kAdaptiveMaxLevel; ++level)  // the halo's block, and above one sample the pilot's
+        result.stats.samplesEvaluated += result.stats.leavesAtLevel[level] * kBlockSize * (level * level * level + (level > 1) + 1);
     }
     result.stats.leavesEvaluated = leaves;
     result.stats.cull = plan.stats;
@@ -272,7 +274,9 @@ class Baker {
     LeafMask inside;
     leafPositions(origin, pos, inside);
     if (adaptive() || mRecordRoughness) {
-      // The pilot: one sample per voxel; the leaf's roughness picks its sampling (bake/adaptive.h).
+      // The pilot: one sample per voxel and the halo; the leaf's roughness picks its sampling
+      // (bake/adaptive.h). The halo first: the pilot's values stay in scratch.values.
+      sampleHalo(origin, scratch);
       sampleChannels(pos, 1, scratch);
       const double roughness = pilotRoughness(scratch);
       if (mRecordRoughness) mRoughness[slot] = roughness;
@@ -345,20 +349,52 @@ class Baker {
     return out;
   }
 
-  /// The pilot's roughness of the leaf in scratch.values: its channels as the grids keep them
-  /// (a thresholded grid's voxels below the threshold are 0, as the error counts them).
+  /// The halo of the leaf at `origin` (bake/adaptive.h), one sample per voxel, into scratch.halo.
+  /// One block: the 384 halo positions, then the first 128 again (evaluated, not used).
+  void sampleHalo(const openvdb::Coord& origin, LeafScratch& scratch) const {
+    field::BlockPositions& pos = scratch.haloPositions;
+    double* const axes[3] = {pos.x, pos.y, pos.z};
+    for (int a = 0; a < 3; ++a) {
+      const int b = a == 0 ? 1 : 0, c = a == 2 ? 1 : 2;  // the face's axes, in increasing order
+      for (int side = 0; side < 2; ++side)
+        for (int u = 0; u < kBlockDim; ++u)
+          for (int v = 0; v < kBlockDim; ++v) {
+            const int i = haloIndex(a, side, u, v);
+            axes[a][i] = mDomain.voxelCentre(a, static_cast<int64_t>(origin[a]) + (side ? kBlockDim : -1));
+            axes[b][i] = mDomain.voxelCentre(b, static_cast<int64_t>(origin[b]) + u);
+            axes[c][i] = mDomain.voxelCentre(c, static_cast<int64_t>(origin[c]) + v);
+          }
+    }
+    for (size_t i = kHaloSize; i < kBlockSize; ++i) {
+      pos.x[i] = pos.x[i - kHaloSize];
+      pos.y[i] = pos.y[i - kHaloSize];
+      pos.z[i] = pos.z[i - kHaloSize];
+    }
+    sampleAt(pos, 1, scratch);
+    scratch.halo.resize(scratch.values.size() * kHaloSize);
+    for (size_t ch = 0; ch < scratch.values.size(); ++ch)
+      std::copy_n(scratch.values[ch], kHaloSize, &scratch.halo[ch * kHaloSize]);
+  }
+
+  /// The pilot's roughness of the leaf in scratch.values and scratch.halo: its channels as the
+  /// grids keep them (a thresholded grid's voxels below the threshold are 0, as the error counts them).
   double pilotRoughness(LeafScratch& scratch) const {
-    std::vector<const double*> channels(scratch.values.begin(), scratch.values.end());
-    scratch.thresholded.resize(channels.size() * kBlockSize);
+    const size_t count = scratch.values.size();
+    std::vector<const double*> channels(scratch.values.begin(), scratch.values.end()), halos(count);
+    for (size_t c = 0; c < count; ++c) halos[c] = &scratch.halo[c * kHaloSize];
+    scratch.thresholded.resize(count * (kBlockSize + kHaloSize));
     for (size_t g = 0; g < mRecipe.grids.size(); ++g) {
       const GridSpec& spec = mRecipe.grids[g];
       if (!spec.hasThreshold) continue;
       const size_t c = mChannelStart[g];
-      double* out = &scratch.thresholded[c * kBlockSize];
-      for (size_t i = 0; i < kBlockSize; ++i) out[i] = channels[c][i] >= spec.threshold ? channels[c][i] : 0.0;
+      const auto below = [&spec](double v) { return v >= spec.threshold ? v : 0.0; };
+      double* out = &scratch.thresholded[c * (kBlockSize + kHaloSize)];
+      std::transform(channels[c], channels[c] + kBlockSize, out, below);
+      std::transform(halos[c], halos[c] + kHaloSize, out + kBlockSize, below);
       channels[c] = out;
+      halos[c] = out + kBlockSize;
     }
-    return leafRoughness(channels);
+    return leafRoughness(channels, halos);
   }
 
   /// Leaves where some grid has an active voxel: the evaluated ones that kept a leaf (a slot is

@@ -27,7 +27,7 @@ struct BakeOptions {
   std::optional<Quality> quality;
   Progress* progress = nullptr;
   /// Record every evaluated leaf's pilot roughness (bake/adaptive.h) in BakeResult::leafRoughness:
-  /// the accuracy probe scores adaptive settings from it. Costs a one-sample pass when k > 1.
+  /// the accuracy probe scores adaptive settings from it. Costs the halo's block, and a one-sample pass when k > 1.
   bool recordRoughness = false;
 };
 

@@ -95,10 +95,10 @@ CandidateFigures adaptiveFigures(const Recipe& recipe, const ProbePlan& plan, co
     }
     perBox.push_back(std::move(sum));
   }
-  // One level: exactly that uniform sampling's cost plus the pilot's, so ties with it stay ties.
+  // A leaf's cost: its level's samples, the halo's block, and above one sample the pilot's.
   const auto levelCost = [&](int level) {
-    return voxelCost(recipe, sampled(level, band, noise::Precision::kFloat)) +
-           (level > 1 ? voxelCost(recipe, sampled(1, band, noise::Precision::kFloat)) : 0.0);
+    const double oneSample = voxelCost(recipe, sampled(1, band, noise::Precision::kFloat));
+    return voxelCost(recipe, sampled(level, band, noise::Precision::kFloat)) + oneSample * (level > 1 ? 2 : 1);
   };
   double cost = weightAt.empty() ? c.voxelCost : 0, weight = 0;
   if (weightAt.size() == 1) cost = levelCost(weightAt.begin()->first);
@@ -180,7 +180,8 @@ ProbeFigures measureProbes(const Recipe& recipe, const std::vector<int64_t>& fra
   const std::vector<TargetCandidate> candidates = targetCandidates(recipe);
   const std::vector<Quality> settings = probeSettings();
   double perVoxel = 0;
-  for (const Quality& q : settings) perVoxel += voxelCost(recipe, q);
+  for (const Quality& q : settings)  // the one-sample bakes record roughness: their halos' blocks too
+    perVoxel += voxelCost(recipe, q) * (q.supersample == 1 ? 2 : 1);
   ProbeFigures f;
   // The budget: a share of the cheapest bake the probe can choose, for every frame baked, or the
   // floor (a small fixed cost), whichever is more.

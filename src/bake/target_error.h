@@ -78,9 +78,8 @@ struct ProbeFigures {
 };
 
 /// Plans the probe under the budget (kProbeShare / kProbeFloorSeconds) and bakes the reference,
-/// the convergence reference and kMeasuredSamples (band limited and not) on its boxes: the
-/// same settings, so the same cost, as before ss3, ss5 and adaptive sampling were candidates.
-/// `threads` 0: all cores.
+/// the convergence reference and kMeasuredSamples (band limited and not) on its boxes, the
+/// one-sample bakes with their pilots' roughness (and so their halos). `threads` 0: all cores.
 ProbeFigures measureProbes(const Recipe& recipe, const std::vector<int64_t>& frames, int threads);
 
 struct GridChoice {

@@ -12,6 +12,10 @@
 //     per recipe: the cost model's units per voxel at K^3 samples (default 1), every octave, float
 //     kernels, and the median CPU ns per evaluated voxel of that bake (plan, evaluate, assemble),
 //     every leaf evaluated unless --cull (then the bounds pass skips what it proves empty).
+//   accuracy_bench leaves RES band|every RECIPE
+//     per evaluated leaf of the first frame: its pilot roughness (-1: culled) and the density SSE
+//     against the 6^3 double reference at each adaptive level (1, 2, 4 samples per axis): where
+//     a pilot reads a leaf smoother than it is.
 // Output: tab-separated lines; a line starting with # is a comment.
 
 #include <openvdb/openvdb.h>
@@ -27,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "bake/adaptive.h"
 #include "bake/baker.h"
 #include "bake/cost_model.h"
 #include "bake/target_error.h"
@@ -166,6 +171,43 @@ int costs(int res, int rounds, int samples, bool cull, const std::vector<std::st
   return 0;
 }
 
+/// Per evaluated leaf of the whole domain: its pilot roughness (band limited or not) and the
+/// density SSE against the 6^3 double reference at each adaptive level: where a pilot under-reads.
+int leaves(int res, bool band, const std::string& path) {
+  const Recipe r = loadRecipe(path, {"domain.resolution=" + std::to_string(res)});
+  Quality refQ;
+  refQ.preset = "custom";
+  refQ.supersample = kReferenceSamples;
+  refQ.precision = noise::Precision::kDouble;
+  const BakeResult ref = bakeAt(r, refQ);
+  const VoxelRange all = VoxelRange::whole(r.domain);
+  size_t g = 0;
+  while (r.grids[g].name != "density") ++g;
+  std::map<uint64_t, double> rough;
+  std::vector<std::vector<BoxError>> errors;  // per level, per leaf (leavesOf order)
+  for (int k : kAdaptiveLevels) {
+    BakeOptions o;
+    o.frame = firstFrame(r);
+    Quality q;
+    q.preset = "custom";
+    q.supersample = k;
+    q.bandLimit = band;
+    o.quality = q;
+    o.recordRoughness = k == 1;
+    const BakeResult b = bake(r, o);
+    for (const auto& [leaf, v] : b.leafRoughness) rough[leaf] = v;
+    errors.push_back(compareBox(r, ref, b, all));
+  }
+  const auto ids = leavesOf(r, all);
+  for (size_t l = 0; l < ids.size(); ++l) {
+    const auto it = rough.find(ids[l].first);
+    std::printf("leaf\t%llu\t%.4g", static_cast<unsigned long long>(ids[l].first), it == rough.end() ? -1.0 : it->second);
+    for (const auto& e : errors) std::printf("\t%.4g", e[l].sse[g][0]);
+    std::printf("\n");
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -174,6 +216,7 @@ int main(int argc, char** argv) {
   try {
     if (mode == "targets" && argc > 5)
       return targets(std::atoi(argv[2]), std::atoi(argv[3]), parseList(argv[4]), std::vector<std::string>(argv + 5, argv + argc));
+    if (mode == "leaves" && argc == 5) return leaves(std::atoi(argv[2]), std::string(argv[3]) == "band", argv[4]);
     if (mode == "costs" && argc > 4) {
       int samples = 1, i = 4;
       bool cull = false;
@@ -190,6 +233,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "accuracy_bench: %s\n", e.what());
     return 1;
   }
-  std::fprintf(stderr, "usage: accuracy_bench targets RES ROUNDS E1,E2,... RECIPE... | costs RES ROUNDS [--samples K] [--cull] RECIPE...\n");
+  std::fprintf(stderr, "usage: accuracy_bench targets RES ROUNDS E1,E2,... RECIPE... | costs RES ROUNDS [--samples K] [--cull] RECIPE... | "
+                       "leaves RES band|every RECIPE\n");
   return 2;
 }
