@@ -246,6 +246,7 @@ vdbake_room(bake
   src/bake/memory_estimate.cpp
   src/bake/progress.cpp
   src/bake/tradeoff.cpp
+  src/bake/pilot_census.cpp
   src/bake/target_error.cpp
 )
 target_link_libraries(vdbake_bake PUBLIC ${VDBAKE_OPENVDB})

@@ -264,6 +264,12 @@ target_link_libraries(adaptive_tests PRIVATE vdbake_io vdbake_scene GTest::gtest
 target_compile_definitions(adaptive_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(adaptive_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+add_executable(pilot_census_tests pilot_census_test.cpp)
+target_compile_options(pilot_census_tests PRIVATE ${VDBAKE_WARNINGS})
+target_link_libraries(pilot_census_tests PRIVATE vdbake_io vdbake_scene GTest::gtest_main)
+target_compile_definitions(pilot_census_tests PRIVATE VDBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(pilot_census_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
 add_executable(target_error_tests target_error_test.cpp)
 target_compile_options(target_error_tests PRIVATE ${VDBAKE_WARNINGS})
 target_link_libraries(target_error_tests PRIVATE vdbake_job GTest::gtest_main)

@@ -71,10 +71,11 @@ grep -q "vdbake:measured_error = density RMSE" "$OUT/vinfo.log" && grep -q "vdba
 expect2 "--verify needs --target-error" bake "$R" --set domain.resolution=32 --verify -o "$OUT/x"
 # Too tight: a fine sine only in the blocks the probe's Morton spread skips, a linear ramp
 # elsewhere, so the probe finds one sample a voxel exact and verification does not. 64^3 is 512
-# blocks of 8^3 (the cost cap makes the boxes 8^3, 15 of them: checked below); the probe takes the
-# blocks at Morton index floor((2i + 1) 512 / 30), none of them 15 mod 16; verification takes 16
-# of the other 497, the first eight at 15 + 32 i, where the sine is: block x 3 mod 4, y and z odd
-# (the Morton index's low four bits).
+# blocks of 8^3 (the cost cap makes the boxes 8^3, 13 of them beside the pilot census' tenth of
+# the cap: checked below); the probe takes the blocks at Morton index floor((2i + 1) 512 / 26),
+# none of them 15 mod 16; verification takes 16 of the other 499, eight of them 15 mod 16 (15, 47,
+# 79, 175, 207, 239, 367, 399), where the sine is: block x 3 mod 4, y and z odd (the Morton
+# index's low four bits).
 cat >"$OUT/tight.toml" <<'EOF2'
 [domain]
 min = [-1, -1, -1]
@@ -90,8 +91,8 @@ set +e
 "$VDBAKE" bake "$OUT/tight.toml" --target-error 1e-3 --verify -o "$OUT/tight" >"$OUT/tight.log" 2>"$OUT/tight.err"
 rc=$?
 set -e
-grep -q "probe: 15 boxes of 8^3" "$OUT/tight.log" \
-  || { cat "$OUT/tight.log"; echo "the probe's boxes are not the 15 of 8^3 the rough blocks are placed against"; exit 1; }
+grep -q "probe: 13 boxes of 8^3" "$OUT/tight.log" \
+  || { cat "$OUT/tight.log"; echo "the probe's boxes are not the 13 of 8^3 the rough blocks are placed against"; exit 1; }
 [ "$rc" -eq 1 ] || { cat "$OUT/tight.log" "$OUT/tight.err"; echo "--verify of a too tight target: exit $rc, not 1"; exit 1; }
 [ "$(wc -l <"$OUT/tight.err")" -eq 1 ] && grep -q "^error: --verify: density RMSE measured .* exceeds the target 0.001" "$OUT/tight.err" \
   || { cat "$OUT/tight.err"; echo "--verify failure is not one line naming the target"; exit 1; }

@@ -6,11 +6,13 @@
 #include <gtest/gtest.h>
 #include <openvdb/openvdb.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 
+#include "bake/adaptive.h"
 #include "bake/baker.h"
 #include "bake/cost_model.h"
 #include "bake/probe_boxes.h"
@@ -115,22 +117,40 @@ INSTANTIATE_TEST_SUITE_P(Bundled, TargetErrorPromise, ::testing::Values("marble"
 // An adaptive candidate's error is heavier-tailed than its boxes show (a leaf whose pilot
 // under-reads its roughness may lie in no box: clouds at 48^3 promised 9.3e-4 and measured 1.67e-3),
 // so its bound never falls below the old margin over its estimate; uniform ones keep the spread's.
-TEST(TargetError, AdaptiveCandidatesKeepTheMarginOverTheirEstimate) {
+// The boxes of the flame at 48^3 all lie in its core, where every leaf takes 4 samples per axis at
+// TOL 2e-3; the leaves of middling roughness that take 2 hold most of the error and no box holds
+// one. Scored from the boxes alone adaptive-band@0.002 read 4.6e-4 (bound 6.9e-4) where the
+// whole domain measures 9.8e-4; the pilot census sees those leaves, and every band-limited
+// adaptive candidate's bound holds over the whole domain.
+TEST(TargetError, AdaptiveBoundsHoldOnLeavesNoProbeBoxHolds) {
   openvdb::initialize();
-  const Recipe recipe = loadRecipe(VDBAKE_SOURCE_DIR "/recipes/clouds.toml", {"domain.resolution=32"});
-  const ProbeFigures figures = measureProbes(recipe, {0}, 0);
-  int adaptive = 0, uniformBelowMargin = 0;
-  for (const auto& c : figures.candidates)
-    for (const auto& g : c.grids) {
-      if (c.name.rfind("adaptive", 0) == 0) {
-        ++adaptive;
-        EXPECT_GE(g.bound, kAdaptiveRmseMargin * g.rmse * (1 - 1e-12)) << c.name << " " << g.grid;
-      } else if (g.bound < kAdaptiveRmseMargin * g.rmse) {
-        ++uniformBelowMargin;
-      }
-    }
-  EXPECT_GT(adaptive, 0);
-  EXPECT_GT(uniformBelowMargin, 0) << "no uniform candidate's bound is tighter than the margin: the rule is not adaptive-only";
+  const Recipe recipe = loadRecipe(VDBAKE_SOURCE_DIR "/recipes/flame.toml", {"domain.resolution=48"});
+  const int64_t frame = recipe.animation.first;
+  const ProbeFigures figures = measureProbes(recipe, {frame}, 0);
+  EXPECT_GT(figures.censusSampled, 0u);
+  size_t g = 0;
+  while (recipe.grids[g].name != "density") ++g;
+  BakeOptions o;
+  o.frame = frame;
+  Quality ref;
+  ref.preset = "custom";
+  ref.supersample = kReferenceSamples;
+  ref.precision = noise::Precision::kDouble;
+  o.quality = ref;
+  const BakeResult reference = bake(recipe, o);
+  int checked = 0;
+  for (double tolerance : {1e-2, 5e-3, 2e-3, 1e-3}) {
+    const std::string name = adaptiveName(tolerance, true);
+    const auto c = std::find_if(figures.candidates.begin(), figures.candidates.end(),
+                                [&](const CandidateFigures& f) { return f.name == name; });
+    ASSERT_NE(c, figures.candidates.end()) << name;
+    EXPECT_EQ(c->source, "per leaf and census") << name;
+    o.quality = adaptiveQuality(tolerance, true);
+    const double measured = wholeDomainRmse(recipe, reference, bake(recipe, o), g);
+    EXPECT_GE(c->grids[g].bound, measured) << name << ": estimate " << c->grids[g].rmse;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 4);
 }
 
 // The error need not fall with k: a step on the voxel centres is hit by the centre sample of every

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <openvdb/tools/Prune.h>
 
 #include "bake/adaptive.h"
@@ -91,7 +92,9 @@ class Baker {
     const auto start = std::chrono::steady_clock::now();
     mRange = options.region ? *options.region : VoxelRange::whole(mDomain);
     mQuality = options.quality ? *options.quality : mRecipe.quality;
-    mRecordRoughness = options.recordRoughness;
+    mPilotsOnly = options.pilotCensusStride > 0;
+    if (mPilotsOnly && !adaptive()) throw std::logic_error("a pilot census needs an adaptive quality");
+    mRecordRoughness = options.recordRoughness || mPilotsOnly;
     const BakeTime when = bakeTimeOf(mRecipe, mFrame, mQuality);
     mLoopPeriod = when.loopPeriod;
     if (mLoopPeriod > 0) mLoopFade = (when.time - mRecipe.animation.timeOf(mRecipe.animation.first)) / mLoopPeriod;
@@ -107,7 +110,13 @@ class Baker {
       mEarlier[k] = mNow[k];
       mEarlier[k].time = at.time - mLoopPeriod;
     }
-    const LeafPlan plan = adaptive() ? adaptivePlan(options.cull) : planLeaves(mRecipe, when, options.cull, mRange);
+    LeafPlan plan = adaptive() ? adaptivePlan(options.cull) : planLeaves(mRecipe, when, options.cull, mRange);
+    const uint64_t plannedLeaves = plan.leaves.size();
+    if (mPilotsOnly) {  // every stride-th leaf of the plan, in plan order
+      std::vector<uint64_t> sample;
+      for (uint64_t i = 0; i < plan.leaves.size(); i += options.pilotCensusStride) sample.push_back(plan.leaves[i]);
+      plan.leaves = std::move(sample);
+    }
     const auto planned = std::chrono::steady_clock::now();
     const uint64_t leaves = plan.leaves.size();
     if (options.progress) options.progress->setTotal(leaves);
@@ -137,6 +146,7 @@ class Baker {
     BakeResult result = assemble(slots, leaves, plan.tiles, options);
     if (mRecordRoughness)
       for (uint64_t i = 0; i < leaves; ++i) result.leafRoughness.push_back({plan.leaves[i], mRoughness[i]});
+    if (mPilotsOnly) result.censusPopulation = plannedLeaves;
     const auto end = std::chrono::steady_clock::now();
     result.stats.seconds = std::chrono::duration<double>(end - start).count();
     result.stats.planSeconds = std::chrono::duration<double>(planned - start).count();
@@ -150,7 +160,9 @@ class Baker {
       for (int k = 1; k <= kAdaptiveMaxLevel; ++k) result.stats.leavesAtLevel[k] += s.leavesAtLevel[k];
     const uint64_t k = static_cast<uint64_t>(mQuality.supersample);
     result.stats.samplesEvaluated = leaves * kBlockSize * k * k * k;
-    if (adaptive()) {
+    if (mPilotsOnly) {
+      result.stats.samplesEvaluated = leaves * kBlockSize * 2;  // the pilot and the halo's block
+    } else if (adaptive()) {
       result.stats.samplesEvaluated = 0;
       for (uint64_t level = 1; level <= kAdaptiveMaxLevel; ++level)  // the halo's block, and above one sample the pilot's
         result.stats.samplesEvaluated += result.stats.leavesAtLevel[level] * kBlockSize * (level * level * level + (level > 1) + 1);
@@ -280,6 +292,7 @@ class Baker {
       sampleChannels(pos, 1, scratch);
       const double roughness = pilotRoughness(scratch);
       if (mRecordRoughness) mRoughness[slot] = roughness;
+      if (mPilotsOnly) return;
       const int level = adaptive() ? adaptiveLevel(roughness, mQuality.adaptiveTolerance) : mQuality.supersample;
       if (adaptive()) ++scratch.leavesAtLevel[level];
       if (level > 1) sampleChannels(pos, level, scratch);
@@ -487,6 +500,7 @@ class Baker {
   /// Indexed by samples per axis k (the band limit depends on it).
   std::vector<field::EvalSettings> mNow, mEarlier;
   bool mRecordRoughness = false;
+  bool mPilotsOnly = false;  ///< BakeOptions::pilotCensusStride: pilots and halos only
   mutable std::vector<double> mRoughness;  ///< per slot, when recorded (each slot written by one thread)
   double mLoopPeriod = 0;  ///< > 0 for seamless loops
   double mLoopFade = 0;    ///< weight of the earlier period, (t - t_first) / period

@@ -29,6 +29,11 @@ struct BakeOptions {
   /// Record every evaluated leaf's pilot roughness (bake/adaptive.h) in BakeResult::leafRoughness:
   /// the accuracy probe scores adaptive settings from it. Costs the halo's block, and a one-sample pass when k > 1.
   bool recordRoughness = false;
+  /// > 0, with an adaptive quality: the pilot census. Only every pilotCensusStride-th leaf the
+  /// adaptive plan keeps (plan order) is evaluated, and only its pilot and halo: their roughness
+  /// lands in BakeResult::leafRoughness, the plan's leaf count in BakeResult::censusPopulation, and
+  /// no grid holds a voxel. What the accuracy probe learns the domain's mix of levels from.
+  uint64_t pilotCensusStride = 0;
 };
 
 struct BakeStats {
@@ -51,6 +56,7 @@ struct BakeResult {
   BakeStats stats;
   /// With BakeOptions::recordRoughness: (domain leaf index, pilot roughness) of every evaluated leaf.
   std::vector<std::pair<uint64_t, double>> leafRoughness;
+  uint64_t censusPopulation = 0;  ///< with BakeOptions::pilotCensusStride: the leaves the plan keeps
 };
 
 /// Bakes every grid of `recipe`. Deterministic: the voxels do not depend on the thread count.

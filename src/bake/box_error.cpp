@@ -117,30 +117,35 @@ double samplingBound(const std::vector<double>& sse, double blocks) {
   return estimate + studentT95(sse.size() - 1) * blocks * std::sqrt(unsampled * var / n);
 }
 
+FrameSse frameSse(const ProbePlan& plan, const std::vector<BoxError>& perBox, size_t grid, int64_t frame) {
+  FrameSse f;
+  std::array<std::vector<double>, 3> perBoxSse;
+  double blocks = 0;
+  for (size_t b = 0; b < plan.boxes.size(); ++b) {
+    if (plan.boxes[b].frame != frame) continue;
+    const BoxError& e = perBox[b];
+    for (int a = 0; a < 3; ++a) {
+      f.sse[a] += plan.boxes[b].weight * e.sse[grid][a];
+      perBoxSse[a].push_back(e.sse[grid][a]);
+    }
+    f.flips += plan.boxes[b].weight * static_cast<double>(e.flips[grid]);
+    blocks += plan.boxes[b].weight;  // equal weights: together, the frame's non-empty blocks
+  }
+  for (int a = 0; a < 3; ++a) f.bound[a] = samplingBound(perBoxSse[a], blocks);
+  return f;
+}
+
 std::vector<GridFigure> figuresOf(const Recipe& recipe, const ProbePlan& plan, const std::vector<BoxError>& perBox) {
   std::vector<GridFigure> out;
   const double voxels = static_cast<double>(recipe.domain.voxelCount());
   for (size_t g = 0; g < recipe.grids.size(); ++g) {
     GridFigure f;
     f.grid = recipe.grids[g].name;
-    for (size_t i = 0; i < plan.frames.size(); ++i) {
-      std::array<double, 3> sse = {0, 0, 0}, bound = {0, 0, 0};
-      std::array<std::vector<double>, 3> perBoxSse;
-      double flips = 0, blocks = 0;
-      for (size_t b = 0; b < plan.boxes.size(); ++b) {
-        if (plan.boxes[b].frame != plan.frames[i]) continue;
-        const BoxError& e = perBox[b];
-        for (int a = 0; a < 3; ++a) {
-          sse[a] += plan.boxes[b].weight * e.sse[g][a];
-          perBoxSse[a].push_back(e.sse[g][a]);
-        }
-        flips += plan.boxes[b].weight * static_cast<double>(e.flips[g]);
-        blocks += plan.boxes[b].weight;  // equal weights: together, the frame's non-empty blocks
-      }
-      for (int a = 0; a < 3; ++a) bound[a] = samplingBound(perBoxSse[a], blocks);
-      f.rmse = std::max(f.rmse, std::sqrt(*std::max_element(sse.begin(), sse.end()) / voxels));
-      f.bound = std::max(f.bound, std::sqrt(*std::max_element(bound.begin(), bound.end()) / voxels));
-      f.flips = std::max(f.flips, flips);
+    for (int64_t frame : plan.frames) {
+      const FrameSse s = frameSse(plan, perBox, g, frame);
+      f.rmse = std::max(f.rmse, std::sqrt(*std::max_element(s.sse.begin(), s.sse.end()) / voxels));
+      f.bound = std::max(f.bound, std::sqrt(*std::max_element(s.bound.begin(), s.bound.end()) / voxels));
+      f.flips = std::max(f.flips, s.flips);
     }
     out.push_back(f);
   }

@@ -37,8 +37,6 @@ constexpr double kBoundConfidence = 0.95;
 /// estimate times kSingleBoxMargin.
 double samplingBound(const std::vector<double>& sse, double blocks);
 constexpr double kSingleBoxMargin = 2.25;  ///< on the SSE: 1.5 on the RMSE, the margin before bounds were measured
-/// An adaptive candidate's bound is at least its estimate times this (target_error.cpp says why).
-constexpr double kAdaptiveRmseMargin = 1.5;
 
 /// Per recipe grid, over some voxels: squared error sums per channel, and threshold flips.
 struct BoxError {
@@ -56,6 +54,14 @@ std::vector<BoxError> compareBox(const Recipe& recipe, const BakeResult& ref, co
 
 /// The sum of per-leaf errors.
 BoxError total(const std::vector<BoxError>& leaves, size_t grids);
+
+/// One frame's whole-domain SSE of one grid from the boxes of `plan` at that frame, per channel:
+/// the box SSEs scaled by their weights, and each one's samplingBound.
+struct FrameSse {
+  std::array<double, 3> sse{}, bound{};
+  double flips = 0;  ///< expected threshold flips
+};
+FrameSse frameSse(const ProbePlan& plan, const std::vector<BoxError>& perBox, size_t grid, int64_t frame);
 
 /// Whole-domain figures from the error on each box of `plan`: per frame, the SSE scaled by the
 /// box weights over the domain's voxels; the worst frame.

@@ -12,6 +12,7 @@
 #include "bake/adaptive.h"
 #include "bake/baker.h"
 #include "bake/cost_model.h"
+#include "bake/pilot_census.h"
 #include "util/number_text.h"
 
 namespace vdbake {
@@ -74,34 +75,50 @@ BoxMeasure measureBox(const Recipe& recipe, const ProbeBox& box, const std::vect
   return m;
 }
 
-/// An adaptive candidate on the probe: each leaf's error is that of the uniform sampling its pilot
-/// chose (bake/adaptive.h: the leaf is exactly that bake there); its cost the box-weighted mean of
-/// the leaves' (pilot + chosen level).
+/// An adaptive candidate on the probe: each probed leaf's error is that of the uniform sampling its
+/// pilot chose (bake/adaptive.h: the leaf is exactly that bake there); the leaves the boxes do not
+/// hold are bounded through the census (bake/pilot_census.h), and the figures are the larger of
+/// the two. Its cost: the census' mix of levels (else the probed leaves'), pilot and halo included.
 CandidateFigures adaptiveFigures(const Recipe& recipe, const ProbePlan& plan, const std::vector<BoxMeasure>& boxes,
-                                 const TargetCandidate& c) {
+                                 const std::vector<FrameCensus>& census, const TargetCandidate& c) {
   const bool band = c.quality.bandLimit;
   const double tolerance = c.quality.adaptiveTolerance;
-  std::vector<BoxError> perBox;
+  const size_t grids = recipe.grids.size();
+  const auto at = [&](size_t b, int k) -> const std::vector<BoxError>& { return boxes[b].perSetting[measuredIndex(k, band) - 1]; };
+  std::vector<BoxError> perBox, topPerBox;
+  std::vector<int> channels;
+  for (const GridSpec& spec : recipe.grids) channels.push_back(spec.kind == GridKind::kScalar ? 1 : 3);
+  ExcessModel model(channels);
   std::map<int, double> weightAt;  // box weight of the probed leaves at each level
   for (size_t b = 0; b < boxes.size(); ++b) {
-    BoxError sum(recipe.grids.size());
+    BoxError sum(grids);
     const auto leaves = leavesOf(recipe, plan.boxes[b].range);
     for (size_t l = 0; l < leaves.size(); ++l) {
       const auto& rough = boxes[b].roughness[band ? 1 : 0];
       const auto it = rough.find(leaves[l].first);
-      const int level = adaptiveLevel(it == rough.end() ? 0.0 : it->second, tolerance);
-      sum.add(boxes[b].perSetting[measuredIndex(level, band) - 1][l]);
+      const double r = it == rough.end() ? 0.0 : it->second;
+      const int level = adaptiveLevel(r, tolerance);
+      sum.add(at(b, level)[l]);
       weightAt[level] += plan.boxes[b].weight;
+      if (it != rough.end()) model.calibrate(r, at(b, 1)[l], at(b, 2)[l], at(b, kAdaptiveMaxLevel)[l]);
     }
     perBox.push_back(std::move(sum));
+    topPerBox.push_back(total(at(b, kAdaptiveMaxLevel), grids));
   }
   // A leaf's cost: its level's samples, the halo's block, and above one sample the pilot's.
   const auto levelCost = [&](int level) {
     const double oneSample = voxelCost(recipe, sampled(1, band, noise::Precision::kFloat));
     return voxelCost(recipe, sampled(level, band, noise::Precision::kFloat)) + oneSample * (level > 1 ? 2 : 1);
   };
+  bool censused = false;
+  for (const FrameCensus& f : census) censused = censused || !f.roughness.empty();
+  if (censused) {  // the census' mix: it stands for the domain, the boxes for a handful of leaves
+    weightAt.clear();
+    for (const FrameCensus& f : census)
+      for (double r : f.roughness) weightAt[adaptiveLevel(r, tolerance)] += f.population / static_cast<double>(f.roughness.size());
+  }
   double cost = weightAt.empty() ? c.voxelCost : 0, weight = 0;
-  if (weightAt.size() == 1) cost = levelCost(weightAt.begin()->first);
+  if (weightAt.size() == 1) cost = levelCost(weightAt.begin()->first);  // exactly that uniform's cost and the pilot's
   if (weightAt.size() > 1) {
     for (const auto& [level, w] : weightAt) {
       cost += w * levelCost(level);
@@ -109,12 +126,22 @@ CandidateFigures adaptiveFigures(const Recipe& recipe, const ProbePlan& plan, co
     }
     cost /= weight;
   }
-  // The boxes' spread cannot see a leaf whose pilot under-reads its roughness when no box holds
-  // such a leaf (clouds at 48^3, E = 1e-3: adaptive-band@0.002 bound 9.3e-4, measured 1.67e-3),
-  // so an adaptive candidate keeps the margin every candidate had before bounds were measured.
+  const double voxels = static_cast<double>(recipe.domain.voxelCount());
   std::vector<GridFigure> figures = figuresOf(recipe, plan, perBox);
-  for (GridFigure& f : figures) f.bound = std::max(f.bound, kAdaptiveRmseMargin * f.rmse);
-  return CandidateFigures{c.name, std::move(figures), cost, "per leaf"};
+  for (size_t i = 0; i < census.size(); ++i) {
+    const std::vector<std::array<double, 3>> excess = model.excess(census[i], tolerance);
+    for (size_t g = 0; g < grids; ++g) {
+      const FrameSse top = frameSse(plan, topPerBox, g, census[i].frame);
+      double sse = 0, bound = 0;
+      for (int a = 0; a < 3; ++a) {
+        sse = std::max(sse, top.sse[a] + excess[g][a]);
+        bound = std::max(bound, top.bound[a] + excess[g][a]);
+      }
+      figures[g].rmse = std::max(figures[g].rmse, std::sqrt(sse / voxels));
+      figures[g].bound = std::max(figures[g].bound, std::sqrt(bound / voxels));
+    }
+  }
+  return CandidateFigures{c.name, std::move(figures), cost, censused ? "per leaf and census" : "per leaf"};
 }
 
 std::string fmt(double v, const char* format = "%.3g") {
@@ -188,7 +215,9 @@ ProbeFigures measureProbes(const Recipe& recipe, const std::vector<int64_t>& fra
   f.capCost = std::max(kProbeShare * static_cast<double>(frames.size()) *
                            bakeCost(recipe, candidates.front().quality, recipe.domain.voxelCount()),
                        kProbeFloorSeconds * kModelUnitsPerSecond);
-  const uint64_t maxVoxels = perVoxel > 0 ? static_cast<uint64_t>(f.capCost / perVoxel) : UINT64_MAX;
+  // The census' share first (bake/pilot_census.h); the boxes get the rest.
+  const double boxBudget = (1.0 - kCensusShare) * f.capCost;
+  const uint64_t maxVoxels = perVoxel > 0 ? static_cast<uint64_t>(boxBudget / perVoxel) : UINT64_MAX;
   // Non-empty: kept by the reference's plan (widest sampling reach, every octave) or a band-limited
   // setting's (their bounds describe fewer octaves).
   std::vector<Quality> plannedWith = {settings[0]};
@@ -196,6 +225,14 @@ ProbeFigures measureProbes(const Recipe& recipe, const std::vector<int64_t>& fra
     if (q.bandLimit) plannedWith.push_back(q);
   f.plan = planProbes(recipe, frames, plannedWith, maxVoxels);
   f.modelledCost = perVoxel * static_cast<double>(f.plan.voxels);
+  double leavesPerFrame = 0;  // at most: every leaf of every non-empty block
+  const double leavesPerBlock = std::pow(f.plan.edge / kCullNodeVoxels[kCullLevels - 1], 3);
+  for (uint64_t blocks : f.plan.nonEmptyBlocks) leavesPerFrame = std::max(leavesPerFrame, leavesPerBlock * static_cast<double>(blocks));
+  const PilotCensus census = takeCensus(recipe, f.plan.frames, leavesPerFrame,
+                                        std::max(kCensusShare * f.capCost, f.capCost - f.modelledCost), threads);
+  f.modelledCost += census.modelledCost;
+  f.censusSampled = census.sampled;
+  f.censusPopulation = census.population;
 
   // Boxes in parallel, each bake single-threaded (one box is a handful of leaves).
   std::vector<BoxMeasure> perBox(f.plan.boxes.size());
@@ -214,7 +251,7 @@ ProbeFigures measureProbes(const Recipe& recipe, const std::vector<int64_t>& fra
     const int k = c.quality.supersample;
     const bool band = c.quality.bandLimit;
     if (c.quality.adaptiveTolerance > 0) {
-      f.candidates.push_back(adaptiveFigures(recipe, f.plan, perBox, c));
+      f.candidates.push_back(adaptiveFigures(recipe, f.plan, perBox, census.frames[band ? 1 : 0], c));
     } else {
       f.candidates.push_back({c.name, measured.at({k, band}), c.voxelCost, "measured"});
     }
@@ -312,10 +349,13 @@ std::string describeResolution(const TargetResolution& r, bool run) {
        std::to_string(f.plan.frames.size()) + " frame(s), " + std::to_string(f.plan.voxels) + " voxels, modelled cost " +
        fmt(f.modelledCost / kModelUnitsPerSecond, "%.2f") + " core-s (cap " + fmt(f.capCost / kModelUnitsPerSecond, "%.2f") +
        " core-s)" + (!run ? std::string() : f.fromCache ? ", read from the sidecar" : ", took " + fmt(f.seconds, "%.2f") + " s") + "\n";
+  if (f.censusPopulation > 0)
+    s += "  pilot census: " + std::to_string(f.censusSampled) + " leaf pilots of " + std::to_string(f.censusPopulation) +
+         " (both band limits, every probed frame): the adaptive settings' mix of levels\n";
   if (f.plan.shrunk)
     s += "  the budget bound: boxes of " + std::to_string(f.plan.edge) + "^3 instead of 16^3, " +
          std::to_string(f.plan.boxes.size() / std::max<size_t>(1, f.plan.frames.size())) + " per frame\n";
-  s += "  candidates (cheapest first; uniform ones measured, adaptive scored per leaf), estimated RMS "
+  s += "  candidates (cheapest first; uniform ones measured, adaptive scored per leaf and bounded by the census), estimated RMS "
        "(95% bound) of";
   for (const auto& t : r.targets) s += " " + t.grid;
   s += ":";

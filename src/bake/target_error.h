@@ -71,7 +71,10 @@ struct ProbeFigures {
   ProbePlan plan;
   std::vector<CandidateFigures> candidates;  ///< targetCandidates order (the choice ranks them by voxelCost)
   std::vector<GridFigure> referenceGap;      ///< 4^3 against 6^3 double, per grid
-  double modelledCost = 0;                   ///< of the probe, cost-model units
+  /// The pilot census (bake/pilot_census.h): leaf pilots evaluated, of the leaves they stand for
+  /// (summed over the probed frames and both band limits).
+  uint64_t censusSampled = 0, censusPopulation = 0;
+  double modelledCost = 0;                   ///< of the probe, cost-model units (boxes and census)
   double capCost = 0;                        ///< the budget it was planned under
   double seconds = 0;                        ///< wall time of the probe (0 when read from the sidecar)
   bool fromCache = false;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "bake/cost_model.h"
+#include "bake/pilot_census.h"
 #include "io/atomic_file.h"
 #include "recipe/hash.h"
 
@@ -42,7 +43,7 @@ std::string probeCacheKey(const Recipe& recipe, const std::vector<int64_t>& prob
   // Everything that shapes the figures besides the recipe: a sidecar of another probe method is
   // probed again, not read (the program version alone does not move when only the probe changes).
   s += " bound " + hex(kBoundConfidence) + " share " + hex(kProbeShare) + " floor " + hex(kProbeFloorSeconds) + " rate " +
-       hex(kModelUnitsPerSecond) + " adaptive margin " + hex(kAdaptiveRmseMargin) + " measured";
+       hex(kModelUnitsPerSecond) + " census " + hex(kCensusShare) + " measured";
   for (int k : kMeasuredSamples) s += " " + std::to_string(k);
   s += " " + std::string(VDBAKE_VERSION_STRING);
   return toHex(fnv1a64(s));
@@ -102,6 +103,8 @@ bool readProbeCache(const std::string& path, const std::string& key, const Recip
       }
     } else if (tag == "cost") {
       if (!readDouble(in, &f.modelledCost) || !readDouble(in, &f.capCost) || !readDouble(in, &f.seconds)) return false;
+    } else if (tag == "census") {
+      if (!(in >> f.censusSampled >> f.censusPopulation)) return false;
     } else if (tag == "cand") {  // before its figures: the candidate's cost and how its figures were made
       CandidateFigures c;
       if (!(in >> c.name) || !readDouble(in, &c.voxelCost) || !(in >> c.source)) return false;
@@ -146,6 +149,7 @@ void writeProbeCache(const std::string& path, const std::string& key, const Prob
         out << b.frame << ' ' << b.range.lo[0] << ' ' << b.range.lo[1] << ' ' << b.range.lo[2] << ' ' << b.range.hi[0] << ' '
             << b.range.hi[1] << ' ' << b.range.hi[2] << ' ' << hex(b.weight) << '\n';
       out << "cost " << hex(f.modelledCost) << ' ' << hex(f.capCost) << ' ' << hex(f.seconds) << '\n';
+      out << "census " << f.censusSampled << ' ' << f.censusPopulation << '\n';
       writeFigures(out, "gap", "reference", f.referenceGap);
       for (const auto& c : f.candidates) {
         std::string source = c.source;

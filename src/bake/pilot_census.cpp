@@ -1,0 +1,101 @@
+#include "bake/pilot_census.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+
+#include "bake/adaptive.h"
+#include "bake/baker.h"
+#include "bake/cost_model.h"
+#include "field/block.h"
+
+namespace vdbake {
+namespace {
+
+static_assert(std::size(kAdaptiveLevels) == 3, "ExcessModel keeps the two levels below the top one");
+
+/// The roughness model's SSE of a leaf at k samples per axis: RMS r / k^2 over its 512 voxels.
+double modelledSse(double roughness, int k) {
+  const double rms = roughness / (k * k);
+  return static_cast<double>(field::kBlockSize) * rms * rms;
+}
+
+/// Index into ExcessModel's per-level arrays of a level below the top one.
+size_t lowerLevel(int k) { return k == kAdaptiveLevels[0] ? 0 : 1; }
+
+/// Cost-model units of one leaf's census: its pilot and its halo's block, one sample each.
+double leafCensusCost(const Recipe& recipe, bool band) {
+  Quality q = adaptiveQuality(kDefaultAdaptiveTolerance, band);
+  q.supersample = 1;
+  q.adaptiveTolerance = 0;
+  return 2.0 * static_cast<double>(field::kBlockSize) * voxelCost(recipe, q);
+}
+
+}  // namespace
+
+PilotCensus takeCensus(const Recipe& recipe, const std::vector<int64_t>& frames, double leafEstimate, double budget,
+                       int threads) {
+  PilotCensus c;
+  double whole = 0;  // the cost of every leaf's census, by the estimate
+  for (bool band : {false, true}) whole += static_cast<double>(frames.size()) * leafEstimate * leafCensusCost(recipe, band);
+  c.stride = budget > 0 && whole > budget ? static_cast<uint64_t>(std::ceil(whole / budget)) : 1;
+  for (bool band : {false, true})
+    for (int64_t frame : frames) {
+      BakeOptions o;
+      o.threads = threads;
+      o.frame = frame;
+      o.quality = adaptiveQuality(kDefaultAdaptiveTolerance, band);  // the plan and pilot depend on the band limit only
+      o.pilotCensusStride = c.stride;
+      const BakeResult r = bake(recipe, o);
+      FrameCensus f;
+      f.frame = frame;
+      for (const auto& [leaf, rough] : r.leafRoughness) f.roughness.push_back(rough);
+      f.population = static_cast<double>(r.censusPopulation);
+      c.sampled += f.roughness.size();
+      c.population += r.censusPopulation;
+      c.modelledCost += static_cast<double>(f.roughness.size()) * leafCensusCost(recipe, band);
+      c.frames[band ? 1 : 0].push_back(std::move(f));
+    }
+  return c;
+}
+
+ExcessModel::ExcessModel(const std::vector<int>& channels) : mRatio(channels.size()), mFlatExcess(channels.size()) {
+  for (size_t g = 0; g < channels.size(); ++g) {
+    for (auto& level : mRatio[g])
+      for (int a = 0; a < 3; ++a) level[a] = a < channels[g] ? 1.0 : 0.0;
+    mFlatExcess[g].fill(0.0);
+  }
+}
+
+void ExcessModel::calibrate(double roughness, const BoxError& one, const BoxError& two, const BoxError& four) {
+  const BoxError* at[2] = {&one, &two};
+  for (size_t g = 0; g < mRatio.size(); ++g)
+    for (int a = 0; a < 3; ++a)
+      for (int k : {kAdaptiveLevels[0], kAdaptiveLevels[1]}) {
+        const double excess = std::max(0.0, at[lowerLevel(k)]->sse[g][a] - four.sse[g][a]);
+        if (roughness > 0) {
+          double& ratio = mRatio[g][lowerLevel(k)][a];
+          ratio = std::max(ratio, excess / modelledSse(roughness, k));
+        } else if (k == kAdaptiveLevels[0]) {  // roughness 0 always takes one sample
+          mFlatExcess[g][a] = std::max(mFlatExcess[g][a], excess);
+        }
+      }
+}
+
+std::vector<std::array<double, 3>> ExcessModel::excess(const FrameCensus& census, double tolerance) const {
+  std::vector<std::array<double, 3>> out(mRatio.size(), {0.0, 0.0, 0.0});
+  if (census.roughness.empty()) return out;
+  for (double r : census.roughness) {
+    const int k = adaptiveLevel(r, tolerance);
+    if (k == kAdaptiveMaxLevel) continue;
+    for (size_t g = 0; g < out.size(); ++g)
+      for (int a = 0; a < 3; ++a)
+        out[g][a] += r > 0 ? mRatio[g][lowerLevel(k)][a] * modelledSse(r, k) : mFlatExcess[g][a];
+  }
+  const double scale = census.population / static_cast<double>(census.roughness.size());
+  for (auto& g : out)
+    for (double& v : g) v *= scale;
+  return out;
+}
+
+}  // namespace vdbake
