@@ -119,7 +119,7 @@ INSTANTIATE_TEST_SUITE_P(Bundled, TargetErrorPromise, ::testing::Values("marble"
 // so its bound never falls below the old margin over its estimate; uniform ones keep the spread's.
 // The boxes of the flame at 48^3 all lie in its core, where every leaf takes 4 samples per axis at
 // TOL 2e-3; the leaves of middling roughness that take 2 hold most of the error and no box holds
-// one. Scored from the boxes alone adaptive-band@0.002 read 4.6e-4 (bound 6.9e-4) where the
+// one. Scored from the boxes alone adaptive-band@0.002 read 4.6e-4 (bound 7.3e-4) where the
 // whole domain measures 9.8e-4; the pilot census sees those leaves, and every band-limited
 // adaptive candidate's bound holds over the whole domain.
 TEST(TargetError, AdaptiveBoundsHoldOnLeavesNoProbeBoxHolds) {

@@ -343,7 +343,8 @@ std::string describeResolution(const TargetResolution& r, bool run) {
   std::string s = "target error " + formatTargets(r.targets) + ": chose " + r.choice.candidate + " (" + samples + ", " +
                   (r.choice.quality.bandLimit ? "band limited" : "every octave") + ", float kernels)\n";
   for (const auto& g : r.choice.grids)
-    s += "  " + g.grid + ": probe estimate " + fmt(g.estimate) + " RMS, its 95% bound from the boxes' spread " + fmt(g.bound) +
+    s += "  " + g.grid + ": probe estimate " + fmt(g.estimate) + " RMS, its 95% bound from the boxes' spread" +
+         (r.choice.quality.adaptiveTolerance > 0 ? " and the pilot census " : " ") + fmt(g.bound) +
          " <= " + fmt(g.target) + "; about " + fmt(g.flips, "%.0f") + " voxels expected to cross the threshold\n";
   s += "  probe: " + std::to_string(f.plan.boxes.size()) + " boxes of " + std::to_string(f.plan.edge) + "^3 at " +
        std::to_string(f.plan.frames.size()) + " frame(s), " + std::to_string(f.plan.voxels) + " voxels, modelled cost " +
