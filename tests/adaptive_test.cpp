@@ -45,6 +45,13 @@ std::pair<float, bool> voxel(const BakeResult& b, size_t g, const openvdb::Coord
 
 const char* kClouds = VDBAKE_SOURCE_DIR "/recipes/clouds.toml";
 
+/// The x index of a domain leaf (leaves are numbered x fastest).
+uint64_t leafColumn(const Recipe& r, uint64_t leaf) {
+  int64_t dims[3];
+  leafDims(r.domain, dims);
+  return leaf % static_cast<uint64_t>(dims[0]);
+}
+
 TEST(AdaptiveBake, EachLeafIsTheUniformBakeOfItsLevel) {
   openvdb::initialize();
   for (bool band : {false, true}) {
@@ -122,11 +129,9 @@ field = "f"
                                "rough.toml", {}, ".");
   const Quality q = adaptiveQuality(1e-3, false);
   const BakeResult a = bakeWith(r, q, 0, true);
-  int64_t dims[3];
-  leafDims(r.domain, dims);
   int smoothSide[5] = {}, roughSide[5] = {};
   for (const auto& [leaf, rough] : a.leafRoughness) {
-    const uint64_t column = leaf % static_cast<uint64_t>(dims[0]);  // x from -1: 0 and 1 flat, 2 and 3 rough
+    const uint64_t column = leafColumn(r, leaf);  // x from -1: 0 and 1 flat, 2 and 3 rough
     if (column != 1) ++(column == 0 ? smoothSide : roughSide)[adaptiveLevel(rough, q.adaptiveTolerance)];
   }
   EXPECT_GT(smoothSide[1], 0);
@@ -157,15 +162,13 @@ threshold = 0.01
                                "edge.toml", {}, ".");
   const Quality q = adaptiveQuality(1e-3, false);
   const BakeResult a = bakeWith(r, q, 0, true);
-  int64_t dims[3];
-  leafDims(r.domain, dims);
   size_t beside = 0;
   for (const auto& [leaf, rough] : a.leafRoughness)
-    if (leaf % static_cast<uint64_t>(dims[0]) == 1) {
+    if (leafColumn(r, leaf) == 1) {
       EXPECT_EQ(adaptiveLevel(rough, q.adaptiveTolerance), kAdaptiveMaxLevel) << "leaf " << leaf << " roughness " << rough;
       ++beside;
     }
-  EXPECT_EQ(beside, static_cast<size_t>(dims[1] * dims[2]));
+  EXPECT_EQ(beside, 16u) << "the second column of 4 x 4 x 4 leaves";
   // Its voxels along the edge are the 4^3 bake's: 1 of 4 sub-samples along x lies before it.
   const BakeResult four = bakeWith(r, uniform(4, false));
   for (int y = 0; y < r.domain.dims[1]; y += 5)

@@ -73,10 +73,11 @@ void ExcessModel::calibrate(double roughness, const BoxError& one, const BoxErro
     for (int a = 0; a < 3; ++a)
       for (int k : {kAdaptiveLevels[0], kAdaptiveLevels[1]}) {
         const double excess = std::max(0.0, at[lowerLevel(k)]->sse[g][a] - four.sse[g][a]);
-        if (roughness > 0) {
+        const double model = modelledSse(roughness, k);
+        if (model > 0) {
           double& ratio = mRatio[g][lowerLevel(k)][a];
-          ratio = std::max(ratio, excess / modelledSse(roughness, k));
-        } else if (k == kAdaptiveLevels[0]) {  // roughness 0 always takes one sample
+          ratio = std::max(ratio, excess / model);
+        } else if (k == kAdaptiveLevels[0]) {  // flat (or so nearly that the model underflows): one sample
           mFlatExcess[g][a] = std::max(mFlatExcess[g][a], excess);
         }
       }
@@ -90,7 +91,7 @@ std::vector<std::array<double, 3>> ExcessModel::excess(const FrameCensus& census
     if (k == kAdaptiveMaxLevel) continue;
     for (size_t g = 0; g < out.size(); ++g)
       for (int a = 0; a < 3; ++a)
-        out[g][a] += r > 0 ? mRatio[g][lowerLevel(k)][a] * modelledSse(r, k) : mFlatExcess[g][a];
+        out[g][a] += modelledSse(r, k) > 0 ? mRatio[g][lowerLevel(k)][a] * modelledSse(r, k) : mFlatExcess[g][a];
   }
   const double scale = census.population / static_cast<double>(census.roughness.size());
   for (auto& g : out)

@@ -4,18 +4,19 @@
 // non-empty region can all sit where the field is roughest (flame 48^3: all four took 4 samples
 // per axis at TOL 2e-3, so the estimate was ss4's, 4.6e-4, where the domain measured 9.8e-4: the
 // error sat in leaves of middling roughness that took 2). The census evaluates only the pilot and
-// halo of a spread of the leaves an adaptive bake evaluates (2 of the probe's ~730 samples a voxel,
-// so thousands of leaves cost less than one box) and bounds what the leaves below the top level
-// add over it, from the roughness model calibrated on the probed leaves:
+// halo of a spread of the leaves an adaptive bake evaluates (two one-sample blocks a leaf: about
+// 180 leaves cost one probe box of 8^3) and bounds what the leaves below the top level add over
+// it, from the roughness model calibrated on the probed leaves:
 //
 //   leaf SSE at level k  <=  leaf SSE at level 4  +  c_k * 512 (r / k^2)^2      (k = 1, 2)
 //
 // with c_k the largest ratio of excess (SSE at k minus SSE at 4) to the model's 512 (r / k^2)^2
-// over the probed leaves, per grid and channel, and never below 1, the model itself (probed leaves
-// that are all smooth say nothing of rougher ones elsewhere); a probed leaf of roughness 0 with an
-// excess adds it to every census leaf of roughness 0. The adaptive setting's SSE then is at most the boxes'
-// estimate (or bound) of the uniform top level plus the census' sum of those excesses, scaled from
-// the sample to the leaves it stands for. Deterministic: every stride-th leaf of the plan.
+// over the probed leaves, per grid and channel, and never below 1, the model itself (probed
+// leaves that are all smooth say nothing of rougher ones elsewhere); a probed leaf of roughness 0
+// with an excess adds it to every census leaf of roughness 0. The adaptive setting's SSE then is
+// at most the boxes' estimate (or bound) of the uniform top level plus the census' sum of those
+// excesses, scaled from the sample to the leaves it stands for. Deterministic: every stride-th
+// leaf of the plan, each leaf's roughness a function of the field alone.
 #pragma once
 
 #include <array>

@@ -2,8 +2,9 @@
 // possible". Each candidate setting's error is estimated on a few small probe boxes
 // (bake/probe_boxes.h) against a finer double-kernel reference, and the cheapest candidate in the
 // fixed cost model (bake/cost_model.h) whose bound (the estimate's upper 95% confidence bound from
-// the spread of the boxes: bake/box_error.h) is <= E wins. Resolve
-// once (resolveTargetError), then pass the chosen Quality to every frame and every farm part.
+// the spread of the boxes: bake/box_error.h; adaptive settings also by the pilot census of the
+// leaves no box holds: bake/pilot_census.h) is <= E wins. Resolve once (resolveTargetError),
+// then pass the chosen Quality to every frame and every farm part.
 // No CLI here.
 #pragma once
 
@@ -63,7 +64,8 @@ struct CandidateFigures {
   std::vector<GridFigure> grids;  ///< recipe grid order
   double voxelCost = 0;           ///< cost model units per evaluated voxel (adaptive: its probed mix of levels)
   /// How the figures were made: "measured" (baked on the boxes), "per leaf" (adaptive: each probed
-  /// leaf's error at the level its pilot chose).
+  /// leaf's error at the level its pilot chose), "per leaf and census" (and the pilot census' bound
+  /// on the other leaves: bake/pilot_census.h).
   std::string source = "measured";
 };
 
