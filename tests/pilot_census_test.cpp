@@ -70,7 +70,7 @@ BoxError leafError(double sse) {
 }
 
 TEST(ExcessModel, BoundsEachUnprobedLeafByTheLargestRatioOverItsModel) {
-  ExcessModel m({1});
+  ExcessModel m(1);
   // Probed leaves: r = 0.01 (model at 1 sample 512e-4, at 2: 512 x 2.5e-3^2), errors 0.5, 0.05, 0.01
   // at 1, 2, 4 samples per axis: ratios of excess to model 0.49 / 0.0512 and 0.04 / 0.0032. A
   // rougher leaf whose ratios are smaller changes nothing; a flat one adds its excess to flat ones.
@@ -89,12 +89,15 @@ TEST(ExcessModel, BoundsEachUnprobedLeafByTheLargestRatioOverItsModel) {
   EXPECT_EQ(x[0][1], 0.0);
   // A tolerance tight enough for every rough leaf to take 4: only the flat leaf is left.
   EXPECT_NEAR(m.excess(c, 1e-6)[0][0], 2 * 0.001, 1e-15);
+  // Every leaf at 2 samples per axis (a uniform bake); the flat leaf keeps its excess (measured at 1).
+  EXPECT_NEAR(m.excessAtLevel(c, 2)[0][0],
+              2 * (0.001 + 0.04 / 0.0032 * 512 * (0.001 * 0.001 + 0.003 * 0.003 + 0.05 * 0.05) / 16), 1e-12);
   // Probed leaves whose error does not fall between levels (never a negative excess), or that
-  // have none: the model itself, ratio 1.
-  ExcessModel flat({1});
+  // have none, calibrate nothing: no excess.
+  ExcessModel flat(1);
   flat.calibrate(0.01, leafError(0.001), leafError(0.002), leafError(0.003));
   flat.calibrate(0.02, leafError(0.0), leafError(0.0), leafError(0.0));
-  EXPECT_NEAR(flat.excess(c, 1e-3)[0][0], 2 * (512 * 0.001 * 0.001 + 512 * (0.003 / 4) * (0.003 / 4)), 1e-15);
+  EXPECT_EQ(flat.excess(c, 1e-3)[0][0], 0.0);
 }
 
 }  // namespace

@@ -59,10 +59,9 @@ PilotCensus takeCensus(const Recipe& recipe, const std::vector<int64_t>& frames,
   return c;
 }
 
-ExcessModel::ExcessModel(const std::vector<int>& channels) : mRatio(channels.size()), mFlatExcess(channels.size()) {
-  for (size_t g = 0; g < channels.size(); ++g) {
-    for (auto& level : mRatio[g])
-      for (int a = 0; a < 3; ++a) level[a] = a < channels[g] ? 1.0 : 0.0;
+ExcessModel::ExcessModel(size_t grids) : mRatio(grids), mFlatExcess(grids) {
+  for (size_t g = 0; g < grids; ++g) {
+    for (auto& level : mRatio[g]) level.fill(0.0);
     mFlatExcess[g].fill(0.0);
   }
 }
@@ -83,20 +82,29 @@ void ExcessModel::calibrate(double roughness, const BoxError& one, const BoxErro
       }
 }
 
-std::vector<std::array<double, 3>> ExcessModel::excess(const FrameCensus& census, double tolerance) const {
+template <typename LevelOf>
+std::vector<std::array<double, 3>> ExcessModel::sum(const FrameCensus& census, LevelOf levelOf) const {
   std::vector<std::array<double, 3>> out(mRatio.size(), {0.0, 0.0, 0.0});
   if (census.roughness.empty()) return out;
   for (double r : census.roughness) {
-    const int k = adaptiveLevel(r, tolerance);
+    const int k = levelOf(r);
     if (k == kAdaptiveMaxLevel) continue;
+    const double model = modelledSse(r, k);
     for (size_t g = 0; g < out.size(); ++g)
-      for (int a = 0; a < 3; ++a)
-        out[g][a] += modelledSse(r, k) > 0 ? mRatio[g][lowerLevel(k)][a] * modelledSse(r, k) : mFlatExcess[g][a];
+      for (int a = 0; a < 3; ++a) out[g][a] += model > 0 ? mRatio[g][lowerLevel(k)][a] * model : mFlatExcess[g][a];
   }
   const double scale = census.population / static_cast<double>(census.roughness.size());
   for (auto& g : out)
     for (double& v : g) v *= scale;
   return out;
+}
+
+std::vector<std::array<double, 3>> ExcessModel::excess(const FrameCensus& census, double tolerance) const {
+  return sum(census, [tolerance](double r) { return adaptiveLevel(r, tolerance); });
+}
+
+std::vector<std::array<double, 3>> ExcessModel::excessAtLevel(const FrameCensus& census, int level) const {
+  return sum(census, [level](double) { return level; });
 }
 
 }  // namespace vdbake

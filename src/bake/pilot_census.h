@@ -11,9 +11,11 @@
 //   leaf SSE at level k  <=  leaf SSE at level 4  +  c_k * 512 (r / k^2)^2      (k = 1, 2)
 //
 // with c_k the largest ratio of excess (SSE at k minus SSE at 4) to the model's 512 (r / k^2)^2
-// over the probed leaves, per grid and channel, and never below 1, the model itself (probed
-// leaves that are all smooth say nothing of rougher ones elsewhere); a probed leaf of roughness 0
-// with an excess adds it to every census leaf of roughness 0. The adaptive setting's SSE then is
+// over the probed leaves, per grid and channel (no probed leaf with an excess: no bound from the
+// census, the boxes' figures stand; the model's own ratio 1 is no floor, as a step on the voxel
+// centres is exact at 2 samples where the model reads 3.7e-3); a probed leaf of roughness 0 with
+// an excess (at 1 sample, the level it takes) adds it to every census leaf of roughness 0, at
+// whatever level below the top. The adaptive setting's SSE then is
 // at most the boxes' estimate (or bound) of the uniform top level plus the census' sum of those
 // excesses, scaled from the sample to the leaves it stands for. Deterministic: every stride-th
 // leaf of the plan, each leaf's roughness a function of the field alone.
@@ -53,16 +55,19 @@ PilotCensus takeCensus(const Recipe& recipe, const std::vector<int64_t>& frames,
 /// The roughness model's calibration on the probed leaves, per grid and channel.
 class ExcessModel {
  public:
-  /// channels[g]: grid g's channels (1 or 3); the others stay 0.
-  explicit ExcessModel(const std::vector<int>& channels);
+  explicit ExcessModel(size_t grids);
   /// One probed leaf: its roughness and its errors at 1, 2 and 4 samples per axis.
   void calibrate(double roughness, const BoxError& one, const BoxError& two, const BoxError& four);
   /// The SSE the census leaves of one frame add over the top level at `tolerance`, per grid and
   /// channel, scaled to the frame's population.
   std::vector<std::array<double, 3>> excess(const FrameCensus& census, double tolerance) const;
+  /// The same with every leaf at `level` samples per axis (a level below the top one): the uniform bake.
+  std::vector<std::array<double, 3>> excessAtLevel(const FrameCensus& census, int level) const;
 
  private:
-  /// [grid][level index 0: 1 sample, 1: 2 samples][channel]: the largest excess / model, at least 1.
+  template <typename LevelOf>
+  std::vector<std::array<double, 3>> sum(const FrameCensus& census, LevelOf levelOf) const;
+  /// [grid][level index 0: 1 sample, 1: 2 samples][channel]: the largest excess / model.
   std::vector<std::array<std::array<double, 3>, 2>> mRatio;
   std::vector<std::array<double, 3>> mFlatExcess;  ///< [grid][channel]: the largest excess of a probed leaf of roughness 0
 };

@@ -75,43 +75,83 @@ BoxMeasure measureBox(const Recipe& recipe, const ProbeBox& box, const std::vect
   return m;
 }
 
+/// What the census needs of the boxes for one band limit: the roughness model calibrated on every
+/// probed leaf, and the top level's error per box.
+struct CensusCalibration {
+  ExcessModel model;
+  std::vector<BoxError> topPerBox;
+};
+
+CensusCalibration calibrateCensus(const Recipe& recipe, const ProbePlan& plan, const std::vector<BoxMeasure>& boxes, bool band) {
+  CensusCalibration c{ExcessModel(recipe.grids.size()), {}};
+  for (size_t b = 0; b < boxes.size(); ++b) {
+    const auto at = [&](int k) -> const std::vector<BoxError>& { return boxes[b].perSetting[measuredIndex(k, band) - 1]; };
+    const auto leaves = leavesOf(recipe, plan.boxes[b].range);
+    const auto& rough = boxes[b].roughness[band ? 1 : 0];
+    for (size_t l = 0; l < leaves.size(); ++l)
+      if (const auto it = rough.find(leaves[l].first); it != rough.end())
+        c.model.calibrate(it->second, at(1)[l], at(2)[l], at(kAdaptiveMaxLevel)[l]);
+    c.topPerBox.push_back(total(at(kAdaptiveMaxLevel), recipe.grids.size()));
+  }
+  return c;
+}
+
+/// Raises `figures` to the census' bound (bake/pilot_census.h): per frame, the top level's box
+/// estimate and bound plus what excess(that frame's census) adds, per grid and channel.
+template <typename Excess>
+void raiseToCensus(const Recipe& recipe, const ProbePlan& plan, const CensusCalibration& calibration,
+                   const std::vector<FrameCensus>& census, Excess excess, std::vector<GridFigure>& figures) {
+  const double voxels = static_cast<double>(recipe.domain.voxelCount());
+  for (const FrameCensus& frame : census) {
+    const std::vector<std::array<double, 3>> added = excess(frame);
+    for (size_t g = 0; g < figures.size(); ++g) {
+      const FrameSse top = frameSse(plan, calibration.topPerBox, g, frame.frame);
+      double sse = 0, bound = 0;
+      for (int a = 0; a < 3; ++a) {
+        sse = std::max(sse, top.sse[a] + added[g][a]);
+        bound = std::max(bound, top.bound[a] + added[g][a]);
+      }
+      figures[g].rmse = std::max(figures[g].rmse, std::sqrt(sse / voxels));
+      figures[g].bound = std::max(figures[g].bound, std::sqrt(bound / voxels));
+    }
+  }
+}
+
+bool hasCensus(const std::vector<FrameCensus>& census) {
+  for (const FrameCensus& f : census)
+    if (!f.roughness.empty()) return true;
+  return false;
+}
+
 /// An adaptive candidate on the probe: each probed leaf's error is that of the uniform sampling its
 /// pilot chose (bake/adaptive.h: the leaf is exactly that bake there); the leaves the boxes do not
-/// hold are bounded through the census (bake/pilot_census.h), and the figures are the larger of
-/// the two. Its cost: the census' mix of levels (else the probed leaves'), pilot and halo included.
+/// hold are bounded through the census, and the figures are the larger of the two. Its cost: the
+/// census' mix of levels (else the probed leaves'), pilot and halo included.
 CandidateFigures adaptiveFigures(const Recipe& recipe, const ProbePlan& plan, const std::vector<BoxMeasure>& boxes,
-                                 const std::vector<FrameCensus>& census, const TargetCandidate& c) {
+                                 const std::vector<FrameCensus>& census, const CensusCalibration& calibration,
+                                 const TargetCandidate& c) {
   const bool band = c.quality.bandLimit;
   const double tolerance = c.quality.adaptiveTolerance;
-  const size_t grids = recipe.grids.size();
-  const auto at = [&](size_t b, int k) -> const std::vector<BoxError>& { return boxes[b].perSetting[measuredIndex(k, band) - 1]; };
-  std::vector<BoxError> perBox, topPerBox;
-  std::vector<int> channels;
-  for (const GridSpec& spec : recipe.grids) channels.push_back(spec.kind == GridKind::kScalar ? 1 : 3);
-  ExcessModel model(channels);
+  std::vector<BoxError> perBox;
   std::map<int, double> weightAt;  // box weight of the probed leaves at each level
   for (size_t b = 0; b < boxes.size(); ++b) {
-    BoxError sum(grids);
+    BoxError sum(recipe.grids.size());
     const auto leaves = leavesOf(recipe, plan.boxes[b].range);
+    const auto& rough = boxes[b].roughness[band ? 1 : 0];
     for (size_t l = 0; l < leaves.size(); ++l) {
-      const auto& rough = boxes[b].roughness[band ? 1 : 0];
       const auto it = rough.find(leaves[l].first);
-      const double r = it == rough.end() ? 0.0 : it->second;
-      const int level = adaptiveLevel(r, tolerance);
-      sum.add(at(b, level)[l]);
+      const int level = adaptiveLevel(it == rough.end() ? 0.0 : it->second, tolerance);
+      sum.add(boxes[b].perSetting[measuredIndex(level, band) - 1][l]);
       weightAt[level] += plan.boxes[b].weight;
-      if (it != rough.end()) model.calibrate(r, at(b, 1)[l], at(b, 2)[l], at(b, kAdaptiveMaxLevel)[l]);
     }
     perBox.push_back(std::move(sum));
-    topPerBox.push_back(total(at(b, kAdaptiveMaxLevel), grids));
   }
   // A leaf's cost: its level's samples, the halo's block, and above one sample the pilot's.
   const auto levelCost = [&](int level) {
     const double oneSample = voxelCost(recipe, sampled(1, band, noise::Precision::kFloat));
     return voxelCost(recipe, sampled(level, band, noise::Precision::kFloat)) + oneSample * (level > 1 ? 2 : 1);
   };
-  bool censused = false;
-  for (const FrameCensus& f : census) censused = censused || !f.roughness.empty();
+  const bool censused = hasCensus(census);
   if (censused) {  // the census' mix: it stands for the domain, the boxes for a handful of leaves
     weightAt.clear();
     for (const FrameCensus& f : census)
@@ -126,21 +166,9 @@ CandidateFigures adaptiveFigures(const Recipe& recipe, const ProbePlan& plan, co
     }
     cost /= weight;
   }
-  const double voxels = static_cast<double>(recipe.domain.voxelCount());
   std::vector<GridFigure> figures = figuresOf(recipe, plan, perBox);
-  for (size_t i = 0; i < census.size(); ++i) {
-    const std::vector<std::array<double, 3>> excess = model.excess(census[i], tolerance);
-    for (size_t g = 0; g < grids; ++g) {
-      const FrameSse top = frameSse(plan, topPerBox, g, census[i].frame);
-      double sse = 0, bound = 0;
-      for (int a = 0; a < 3; ++a) {
-        sse = std::max(sse, top.sse[a] + excess[g][a]);
-        bound = std::max(bound, top.bound[a] + excess[g][a]);
-      }
-      figures[g].rmse = std::max(figures[g].rmse, std::sqrt(sse / voxels));
-      figures[g].bound = std::max(figures[g].bound, std::sqrt(bound / voxels));
-    }
-  }
+  raiseToCensus(recipe, plan, calibration, census,
+                [&](const FrameCensus& f) { return calibration.model.excess(f, tolerance); }, figures);
   return CandidateFigures{c.name, std::move(figures), cost, censused ? "per leaf and census" : "per leaf"};
 }
 
@@ -247,14 +275,27 @@ ProbeFigures measureProbes(const Recipe& recipe, const std::vector<int64_t>& fra
   std::map<std::pair<int, bool>, std::vector<GridFigure>> measured;
   for (int k : kMeasuredSamples)
     for (bool band : {true, false}) measured[{k, band}] = settingFigures(measuredIndex(k, band));
+  const CensusCalibration calibrations[2] = {calibrateCensus(recipe, f.plan, perBox, false),
+                                             calibrateCensus(recipe, f.plan, perBox, true)};
   for (const TargetCandidate& c : candidates) {
     const int k = c.quality.supersample;
     const bool band = c.quality.bandLimit;
+    const std::vector<FrameCensus>& frames = census.frames[band ? 1 : 0];
     if (c.quality.adaptiveTolerance > 0) {
-      f.candidates.push_back(adaptiveFigures(recipe, f.plan, perBox, census.frames[band ? 1 : 0], c));
-    } else {
-      f.candidates.push_back({c.name, measured.at({k, band}), c.voxelCost, "measured"});
+      f.candidates.push_back(adaptiveFigures(recipe, f.plan, perBox, frames, calibrations[band ? 1 : 0], c));
+      continue;
     }
+    CandidateFigures u{c.name, measured.at({k, band}), c.voxelCost, "measured"};
+    // A uniform level below the top one is the adaptive bake with every leaf there: the census
+    // bounds the leaves its boxes miss the same way (flame 80^3, E = 2e-3: ss2-band's boxes read
+    // 7.7e-4, bound 1.41e-3, two of four leaves empty; the domain measures 1.86e-3).
+    if ((k == kAdaptiveLevels[0] || k == kAdaptiveLevels[1]) && hasCensus(frames)) {
+      const CensusCalibration& calibration = calibrations[band ? 1 : 0];
+      raiseToCensus(recipe, f.plan, calibration, frames,
+                    [&](const FrameCensus& fc) { return calibration.model.excessAtLevel(fc, k); }, u.grids);
+      u.source = "measured and census";
+    }
+    f.candidates.push_back(std::move(u));
   }
   f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return f;
@@ -356,7 +397,8 @@ std::string describeResolution(const TargetResolution& r, bool run) {
   if (f.plan.shrunk)
     s += "  the budget bound: boxes of " + std::to_string(f.plan.edge) + "^3 instead of 16^3, " +
          std::to_string(f.plan.boxes.size() / std::max<size_t>(1, f.plan.frames.size())) + " per frame\n";
-  s += "  candidates (cheapest first; uniform ones measured, adaptive scored per leaf and bounded by the census), estimated RMS "
+  s += "  candidates (cheapest first; uniform ones measured, adaptive scored per leaf; 1 and 2 samples per axis and adaptive "
+       "bounded by the census too), estimated RMS "
        "(95% bound) of";
   for (const auto& t : r.targets) s += " " + t.grid;
   s += ":";
