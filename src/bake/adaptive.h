@@ -38,6 +38,11 @@ int adaptiveLevel(double roughness, double tolerance);
 constexpr int kHaloSize = 6 * 64;
 inline int haloIndex(int axis, int side, int u, int v) { return ((axis * 2 + side) << 6) | (u << 3) | v; }
 
+/// Blocks of one sample a leaf evaluates besides its level's k^3 samples: the halo's, and above one
+/// sample the pilot's (at one sample the pilot is the leaf's values). What the cost model, the
+/// probe's budget and BakeStats::samplesEvaluated count for a pilot.
+constexpr int pilotBlocks(int level) { return level > 1 ? 2 : 1; }
+
 /// The pilot's roughness of one leaf: the largest over `channels` (each 512 values, leaf order
 /// x-major, z fastest; halos[c] its kHaloSize halo values) of the RMS of |discrete Laplacian| / 24,
 /// the second differences at the leaf's faces taken across them with the halo.

@@ -161,11 +161,12 @@ class Baker {
     const uint64_t k = static_cast<uint64_t>(mQuality.supersample);
     result.stats.samplesEvaluated = leaves * kBlockSize * k * k * k;
     if (mPilotsOnly) {
-      result.stats.samplesEvaluated = leaves * kBlockSize * 2;  // the pilot and the halo's block
+      result.stats.samplesEvaluated = leaves * kBlockSize * (1 + pilotBlocks(1));  // the pilot and the halo
     } else if (adaptive()) {
       result.stats.samplesEvaluated = 0;
-      for (uint64_t level = 1; level <= kAdaptiveMaxLevel; ++level)  // the halo's block, and above one sample the pilot's
-        result.stats.samplesEvaluated += result.stats.leavesAtLevel[level] * kBlockSize * (level * level * level + (level > 1) + 1);
+      for (int level = 1; level <= kAdaptiveMaxLevel; ++level)
+        result.stats.samplesEvaluated += result.stats.leavesAtLevel[level] * kBlockSize *
+                                         static_cast<uint64_t>(level * level * level + pilotBlocks(level));
     }
     result.stats.leavesEvaluated = leaves;
     result.stats.cull = plan.stats;

@@ -23,12 +23,11 @@ double modelledSse(double roughness, int k) {
 /// Index into ExcessModel's per-level arrays of a level below the top one.
 size_t lowerLevel(int k) { return k == kAdaptiveLevels[0] ? 0 : 1; }
 
-/// Cost-model units of one leaf's census: its pilot and its halo's block, one sample each.
+/// Cost-model units of one leaf's census: its pilot and its halo, one sample a voxel each.
 double leafCensusCost(const Recipe& recipe, bool band) {
-  Quality q = adaptiveQuality(kDefaultAdaptiveTolerance, band);
-  q.supersample = 1;
-  q.adaptiveTolerance = 0;
-  return 2.0 * static_cast<double>(field::kBlockSize) * voxelCost(recipe, q);
+  Quality one;  // one sample, float kernels
+  one.bandLimit = band;
+  return (1 + pilotBlocks(1)) * static_cast<double>(field::kBlockSize) * voxelCost(recipe, one);
 }
 
 }  // namespace
@@ -59,12 +58,7 @@ PilotCensus takeCensus(const Recipe& recipe, const std::vector<int64_t>& frames,
   return c;
 }
 
-ExcessModel::ExcessModel(size_t grids) : mRatio(grids), mFlatExcess(grids) {
-  for (size_t g = 0; g < grids; ++g) {
-    for (auto& level : mRatio[g]) level.fill(0.0);
-    mFlatExcess[g].fill(0.0);
-  }
-}
+ExcessModel::ExcessModel(size_t grids) : mRatio(grids), mFlatExcess(grids) {}  // value-initialised: all 0
 
 void ExcessModel::calibrate(double roughness, const BoxError& one, const BoxError& two, const BoxError& four) {
   const BoxError* at[2] = {&one, &two};

@@ -146,10 +146,9 @@ CandidateFigures adaptiveFigures(const Recipe& recipe, const ProbePlan& plan, co
     }
     perBox.push_back(std::move(sum));
   }
-  // A leaf's cost: its level's samples, the halo's block, and above one sample the pilot's.
-  const auto levelCost = [&](int level) {
-    const double oneSample = voxelCost(recipe, sampled(1, band, noise::Precision::kFloat));
-    return voxelCost(recipe, sampled(level, band, noise::Precision::kFloat)) + oneSample * (level > 1 ? 2 : 1);
+  const auto levelCost = [&](int level) {  // its level's samples and the pilot's blocks
+    return voxelCost(recipe, sampled(level, band, noise::Precision::kFloat)) +
+           pilotBlocks(level) * voxelCost(recipe, sampled(1, band, noise::Precision::kFloat));
   };
   const bool censused = hasCensus(census);
   if (censused) {  // the census' mix: it stands for the domain, the boxes for a handful of leaves
@@ -235,8 +234,8 @@ ProbeFigures measureProbes(const Recipe& recipe, const std::vector<int64_t>& fra
   const std::vector<TargetCandidate> candidates = targetCandidates(recipe);
   const std::vector<Quality> settings = probeSettings();
   double perVoxel = 0;
-  for (const Quality& q : settings)  // the one-sample bakes record roughness: their halos' blocks too
-    perVoxel += voxelCost(recipe, q) * (q.supersample == 1 ? 2 : 1);
+  for (const Quality& q : settings)  // the one-sample bakes record roughness: their pilots' blocks too
+    perVoxel += voxelCost(recipe, q) * (q.supersample == 1 ? 1 + pilotBlocks(1) : 1);
   ProbeFigures f;
   // The budget: a share of the cheapest bake the probe can choose, for every frame baked, or the
   // floor (a small fixed cost), whichever is more.
@@ -378,14 +377,18 @@ std::string formatTargets(const std::vector<ErrorTarget>& targets) {
 std::string describeResolution(const TargetResolution& r, bool run) {
   const ProbeFigures& f = r.figures;
   std::string samples = std::to_string(r.choice.quality.supersample) + "^3 samples";
-  for (const auto& c : f.candidates)
-    if (c.name == r.choice.candidate && r.choice.quality.adaptiveTolerance > 0)
+  bool censused = false;  // the choice's bound takes the pilot census in
+  for (const auto& c : f.candidates) {
+    if (c.name != r.choice.candidate) continue;
+    censused = c.source.find("census") != std::string::npos;
+    if (r.choice.quality.adaptiveTolerance > 0)
       samples = "adaptive: 1, 2 or 4 samples per axis by leaf, modelled cost " + fmt(c.voxelCost) + " a voxel on the probe";
+  }
   std::string s = "target error " + formatTargets(r.targets) + ": chose " + r.choice.candidate + " (" + samples + ", " +
                   (r.choice.quality.bandLimit ? "band limited" : "every octave") + ", float kernels)\n";
   for (const auto& g : r.choice.grids)
     s += "  " + g.grid + ": probe estimate " + fmt(g.estimate) + " RMS, its 95% bound from the boxes' spread" +
-         (r.choice.quality.adaptiveTolerance > 0 ? " and the pilot census " : " ") + fmt(g.bound) +
+         (censused ? " and the pilot census " : " ") + fmt(g.bound) +
          " <= " + fmt(g.target) + "; about " + fmt(g.flips, "%.0f") + " voxels expected to cross the threshold\n";
   s += "  probe: " + std::to_string(f.plan.boxes.size()) + " boxes of " + std::to_string(f.plan.edge) + "^3 at " +
        std::to_string(f.plan.frames.size()) + " frame(s), " + std::to_string(f.plan.voxels) + " voxels, modelled cost " +

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "bake/adaptive.h"
+#include "bake/bake_settings.h"
 #include "bake/baker.h"
 #include "bake/cost_model.h"
 #include "bake/target_error.h"
@@ -53,6 +54,15 @@ double cpuSeconds() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// The 6^3 double reference the errors are measured against (the probe's).
+Quality referenceQuality() {
+  Quality q;
+  q.preset = "custom";
+  q.supersample = kReferenceSamples;
+  q.precision = noise::Precision::kDouble;
+  return q;
 }
 
 /// Bakes with one thread; stats.seconds is then the bake's CPU seconds.
@@ -100,12 +110,8 @@ std::vector<double> parseList(const std::string& s) {
 int targets(int res, int rounds, const std::vector<double>& es, const std::vector<std::string>& recipes) {
   for (const std::string& path : recipes) {
     const Recipe r = loadRecipe(path, {"domain.resolution=" + std::to_string(res)});
-    Quality refQ;
-    refQ.preset = "custom";
-    refQ.supersample = kReferenceSamples;
-    refQ.precision = noise::Precision::kDouble;
     const auto t0 = std::chrono::steady_clock::now();
-    const BakeResult ref = bakeAt(r, refQ);
+    const BakeResult ref = bakeAt(r, referenceQuality());
     std::printf("reference\t%s\t%d\t%.2f\t%.2f\n", r.name.c_str(), res, ref.stats.seconds,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     std::fflush(stdout);
@@ -175,11 +181,7 @@ int costs(int res, int rounds, int samples, bool cull, const std::vector<std::st
 /// density SSE against the 6^3 double reference at each adaptive level: where a pilot under-reads.
 int leaves(int res, bool band, const std::string& path) {
   const Recipe r = loadRecipe(path, {"domain.resolution=" + std::to_string(res)});
-  Quality refQ;
-  refQ.preset = "custom";
-  refQ.supersample = kReferenceSamples;
-  refQ.precision = noise::Precision::kDouble;
-  const BakeResult ref = bakeAt(r, refQ);
+  const BakeResult ref = bakeAt(r, referenceQuality());
   const VoxelRange all = VoxelRange::whole(r.domain);
   size_t g = 0;
   while (r.grids[g].name != "density") ++g;
@@ -188,11 +190,7 @@ int leaves(int res, bool band, const std::string& path) {
   for (int k : kAdaptiveLevels) {
     BakeOptions o;
     o.frame = firstFrame(r);
-    Quality q;
-    q.preset = "custom";
-    q.supersample = k;
-    q.bandLimit = band;
-    o.quality = q;
+    o.quality = samplingQuality(r, "ss" + std::to_string(k) + (band ? "-band" : ""));
     o.recordRoughness = k == 1;
     const BakeResult b = bake(r, o);
     for (const auto& [leaf, v] : b.leafRoughness) rough[leaf] = v;
