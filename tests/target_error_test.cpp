@@ -132,11 +132,7 @@ TEST(TargetError, AdaptiveBoundsHoldOnLeavesNoProbeBoxHolds) {
   while (recipe.grids[g].name != "density") ++g;
   BakeOptions o;
   o.frame = frame;
-  Quality ref;
-  ref.preset = "custom";
-  ref.supersample = kReferenceSamples;
-  ref.precision = noise::Precision::kDouble;
-  o.quality = ref;
+  o.quality = referenceQuality();
   const BakeResult reference = bake(recipe, o);
   int checked = 0;
   for (double tolerance : {1e-2, 5e-3, 2e-3, 1e-3}) {

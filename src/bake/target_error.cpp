@@ -28,8 +28,6 @@ Quality sampled(int k, bool band, noise::Precision precision) {
   return q;
 }
 
-Quality referenceQuality(int k) { return sampled(k, false, noise::Precision::kDouble); }
-
 /// Settings baked on every box: the reference, the convergence reference, then kMeasuredSamples
 /// band limited and not (measuredIndex).
 std::vector<Quality> probeSettings() {
@@ -178,6 +176,8 @@ std::string fmt(double v, const char* format = "%.3g") {
 }
 
 }  // namespace
+
+Quality referenceQuality(int k) { return sampled(k, false, noise::Precision::kDouble); }
 
 std::vector<ErrorTarget> parseErrorTargets(const std::string& text) {
   std::vector<ErrorTarget> out;

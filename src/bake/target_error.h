@@ -38,6 +38,9 @@ constexpr double kProbeFloorSeconds = 2.0;
 /// convergence is the gap to 4^3, the smallest error it can certify.
 constexpr int kReferenceSamples = 6;
 constexpr int kConvergenceSamples = 4;
+/// A reference of k^3 samples a voxel: double kernels, every octave (kReferenceSamples: the one
+/// errors are measured against, by the probe, --verify and the accuracy benchmarks).
+Quality referenceQuality(int k = kReferenceSamples);
 
 struct TargetCandidate {
   std::string name;  ///< "ss1", "ss1-band", ... "ss5" (k^3 samples, band limit or every octave), "adaptive@0.001", ...

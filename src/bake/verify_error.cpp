@@ -14,21 +14,13 @@ std::string fmt(double v) {
   return b;
 }
 
-Quality reference() {
-  Quality q;
-  q.preset = "custom";
-  q.supersample = kReferenceSamples;
-  q.precision = noise::Precision::kDouble;
-  return q;
-}
-
 }  // namespace
 
 VerifyFigures verifyAccuracy(const Recipe& recipe, const Quality& quality, const ProbePlan& probe, double capCost, int threads) {
   const auto start = std::chrono::steady_clock::now();
   VerifyFigures v;
   v.capCost = capCost;
-  const Quality ref = reference();
+  const Quality ref = referenceQuality();
   const double perVoxel = voxelCost(recipe, ref) + voxelCost(recipe, quality);
   const uint64_t maxVoxels = perVoxel > 0 ? static_cast<uint64_t>(capCost / perVoxel) : UINT64_MAX;
   std::vector<Quality> plannedWith = {ref};

@@ -56,15 +56,6 @@ double cpuSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-/// The 6^3 double reference the errors are measured against (the probe's).
-Quality referenceQuality() {
-  Quality q;
-  q.preset = "custom";
-  q.supersample = kReferenceSamples;
-  q.precision = noise::Precision::kDouble;
-  return q;
-}
-
 /// Bakes with one thread; stats.seconds is then the bake's CPU seconds.
 BakeResult bakeAt(const Recipe& r, const Quality& q, bool cull = true) {
   const double start = cpuSeconds();
